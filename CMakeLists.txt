@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.22)
+# C is needed by Cyclone's idlc-generated sources (later issues).
+project(evolving_swarm VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SWARM_WERROR "Treat warnings as errors (CI turns this on)" OFF)
+option(SWARM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SWARM_BUILD_BENCH "Build the Google Benchmark targets" ON)
+
+# Every dependency is a Debian package (scripts/install-deps.sh); a missing one
+# fails here, at configure time, with CMake's own message naming the package.
+find_package(CycloneDDS REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(Protobuf REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+
+# Determinism: same seed, same bits. No fast-math, and no fused multiply-add
+# contraction, so results do not depend on what the optimiser fuses.
+add_compile_options(-ffp-contract=off -fno-fast-math)
+add_compile_options(-Wall -Wextra)
+if(SWARM_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+add_subdirectory(idl)
+add_subdirectory(common)
+add_subdirectory(world_server)
+add_subdirectory(robot_node)
+
+if(SWARM_BUILD_TESTS)
+  enable_testing()
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(SWARM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,9 @@
+# What every process shares. Header-only pieces plus the in-memory radio and
+# the fault-injecting wrapper. Nothing here includes a DDS header except dds_*.
+add_library(swarm_common STATIC
+  radio_memory.cc
+  radio_faults.cc
+)
+add_library(swarm::common ALIAS swarm_common)
+target_include_directories(swarm_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(swarm_common PUBLIC spdlog::spdlog)

@@ -1,0 +1,25 @@
+#pragma once
+// The robot-to-robot radio (DESIGN.md §1, §5): addressed, unreliable,
+// fire-and-forget. Implementations: InMemoryRadio (tests, the one-process
+// swarm; deterministic), FaultyRadio (wraps any radio: loss, delay,
+// duplication, nodes down), and later a DDS radio at the edge.
+
+#include <cstdint>
+#include <vector>
+
+#include "common/gossip.h"
+
+namespace swarm {
+
+class Radio {
+ public:
+  virtual ~Radio() = default;
+  // Hands `msg` to the radio for msg.destination. Never blocks, never fails
+  // loudly: a lost message is simply not delivered. `now` is the sender's tick.
+  virtual void send(const GossipMessage& msg, uint64_t now) = 0;
+  // Appends to `out` every message that has arrived for `node` by tick `now`,
+  // in a deterministic order, and forgets them.
+  virtual void receive(uint32_t node, uint64_t now, std::vector<GossipMessage>& out) = 0;
+};
+
+}  // namespace swarm

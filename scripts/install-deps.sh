@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs the Debian packages this project builds and tests with.
+# Does nothing when they are all present; works as root or through sudo.
+set -euo pipefail
+
+PACKAGES=(
+  cmake g++ make
+  cyclonedds-dev cyclonedds-tools
+  libeigen3-dev
+  libprotobuf-dev protobuf-compiler
+  libspdlog-dev
+  libgtest-dev libgmock-dev
+  libbenchmark-dev
+  gnuplot-nox
+  iproute2
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then
+  SUDO="sudo"
+fi
+
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
