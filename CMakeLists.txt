@@ -37,6 +37,8 @@ add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(world_server)
 add_subdirectory(robot_node)
+add_subdirectory(monitor)
+add_subdirectory(launch)
 
 if(SWARM_BUILD_TESTS)
   enable_testing()

@@ -6,3 +6,4 @@ endfunction()
 
 add_subdirectory(world)
 add_subdirectory(robot)
+add_subdirectory(swarm)

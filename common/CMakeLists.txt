@@ -7,3 +7,8 @@ add_library(swarm_common STATIC
 add_library(swarm::common ALIAS swarm_common)
 target_include_directories(swarm_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swarm_common PUBLIC spdlog::spdlog)
+
+# Experiment config loading (protobuf text format with file:line errors).
+target_sources(swarm_common PRIVATE config.cc)
+target_link_libraries(swarm_common PUBLIC swarm::proto)
+target_sources(swarm_common PRIVATE flags.cc)

@@ -1,1 +1,82 @@
-#include "common/radio.h"
+#include "common/radio_faults.h"
+
+#include <utility>
+
+namespace swarm {
+
+FaultyRadio::FaultyRadio(Radio& inner, FaultDef def, uint64_t seed)
+    : inner_(inner), def_(def), rng_(seed, Rng::kRadioFaultStream) {}
+
+void FaultyRadio::set_down(uint32_t node, bool down) {
+  if (down) {
+    down_.insert(node);
+  } else {
+    down_.erase(node);
+  }
+}
+
+bool FaultyRadio::lose_one() {
+  bool lost = false;
+  if (def_.gilbert_elliott) {
+    // Step the channel, then lose with the loss rate of the new state.
+    bad_ = bad_ ? !rng_.bernoulli(def_.p_bad_to_good) : rng_.bernoulli(def_.p_good_to_bad);
+    lost = rng_.bernoulli(bad_ ? def_.loss_in_bad : def_.loss_in_good);
+  }
+  if (def_.loss > 0.0 && rng_.bernoulli(def_.loss)) lost = true;
+  return lost;
+}
+
+void FaultyRadio::send(const GossipMessage& msg, uint64_t now) {
+  ++counters_.sent;
+  if (is_down(msg.sender) || is_down(msg.destination)) {
+    ++counters_.dropped_down;
+    return;
+  }
+  if (lose_one()) {
+    ++counters_.dropped_loss;
+    return;
+  }
+  inner_.send(msg, now);
+  ++counters_.forwarded;
+  if (def_.duplicate > 0.0 && rng_.bernoulli(def_.duplicate)) {
+    inner_.send(msg, now);
+    ++counters_.forwarded;
+    ++counters_.duplicated;
+  }
+}
+
+void FaultyRadio::receive(uint32_t node, uint64_t now, std::vector<GossipMessage>& out) {
+  scratch_.clear();
+  inner_.receive(node, now, scratch_);
+  if (is_down(node)) {
+    auto it = held_.find(node);
+    if (it != held_.end()) {
+      counters_.dropped_down += it->second.size();
+      held_.erase(it);
+    }
+    counters_.dropped_down += scratch_.size();
+    scratch_.clear();
+    return;
+  }
+  if (def_.delay == 0 && held_.empty()) {
+    counters_.delivered += scratch_.size();
+    for (GossipMessage& m : scratch_) out.push_back(std::move(m));
+    scratch_.clear();
+    return;
+  }
+  std::vector<Held>& q = held_[node];
+  for (GossipMessage& m : scratch_) q.push_back(Held{now + def_.delay, std::move(m)});
+  scratch_.clear();
+  // Release in arrival order; arrival ticks are non-decreasing, so the ready
+  // ones form a prefix.
+  size_t n = 0;
+  while (n < q.size() && q[n].release <= now) {
+    out.push_back(std::move(q[n].msg));
+    ++n;
+  }
+  counters_.delivered += n;
+  q.erase(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(n));
+  if (q.empty()) held_.erase(node);
+}
+
+}  // namespace swarm

@@ -2,6 +2,9 @@
 add_library(swarm_proto STATIC
   world_state.proto
   robot_state.proto
+  experiment.proto
+  checkpoint.proto
+  summary.proto
 )
 add_library(swarm::proto ALIAS swarm_proto)
 protobuf_generate(TARGET swarm_proto LANGUAGE cpp)

@@ -1,1 +1,11 @@
-# placeholder: filled by its issue
+# A robot's mind: controller, genome, evolution, newscast. No DDS here
+# (DESIGN.md §2); the robot_node main (a later issue) adds the DDS edge.
+add_library(swarm_robot STATIC
+  robot_def.cc
+  genome.cc
+  controller.cc
+  newscast.cc
+  robot.cc
+)
+add_library(swarm::robot ALIAS swarm_robot)
+target_link_libraries(swarm_robot PUBLIC swarm::common swarm::proto Eigen3::Eigen spdlog::spdlog)

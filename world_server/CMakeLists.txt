@@ -1,1 +1,21 @@
-# placeholder: filled by its issue
+# The world: arena, bodies, collisions, ray sensors, plants, seasons.
+# No DDS here (DESIGN.md §2): only common/ interfaces and the protobuf schemas.
+add_library(swarm_world STATIC
+  world_def.cc
+  world.cc
+  world_state.cc
+  placement.cc
+  plants.cc
+  grid.cc
+  phase_motors.cc
+  phase_move.cc
+  phase_eat.cc
+  phase_sense.cc
+)
+add_library(swarm::world ALIAS swarm_world)
+target_include_directories(swarm_world PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(swarm_world PUBLIC swarm::common swarm::proto)
+
+# Runs the world alone with random motors: the throughput check.
+add_executable(world_demo demo_main.cpp)
+target_link_libraries(world_demo PRIVATE swarm::world)

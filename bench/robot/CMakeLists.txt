@@ -1,1 +1,3 @@
-# placeholder: filled by its issue
+swarm_add_bench(robot_bench
+  SOURCES robot_bench.cc
+  LIBS swarm::robot)

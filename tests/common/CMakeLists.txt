@@ -1,1 +1,3 @@
-# placeholder: filled by its issue
+swarm_add_test(common_tests
+  SOURCES radio_memory_test.cc radio_faults_test.cc
+  LIBS swarm::common)

@@ -1,1 +1,10 @@
-# placeholder: filled by its issue
+swarm_add_test(robot_tests
+  SOURCES
+    def_test.cc
+    genome_test.cc
+    controller_test.cc
+    evolution_test.cc
+    newscast_test.cc
+    newscast_validation_test.cc
+    snapshot_test.cc
+  LIBS swarm::robot GTest::gmock)

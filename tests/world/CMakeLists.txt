@@ -1,1 +1,12 @@
-# placeholder: filled by its issue
+# world_server tests: geometry and sensors on hand-worked cases, motion and
+# collisions, invariants over random runs, season statistics, determinism.
+swarm_add_test(world_tests
+  SOURCES
+    sensor_test.cc
+    motion_test.cc
+    property_test.cc
+    season_test.cc
+    determinism_test.cc
+    def_test.cc
+  LIBS swarm::world
+)

@@ -1,0 +1,1 @@
+swarm_add_bench(swarm_bench SOURCES swarm_bench.cc LIBS swarm::launch)

@@ -1,0 +1,207 @@
+#include "common/config.h"
+
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/text_format.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace swarm {
+namespace {
+
+using google::protobuf::Descriptor;
+using google::protobuf::FieldDescriptor;
+using google::protobuf::TextFormat;
+
+class Collector : public google::protobuf::io::ErrorCollector {
+ public:
+  Collector(const std::string& file, std::vector<ConfigError>* errors)
+      : file_(file), errors_(errors) {}
+  void AddError(int line, google::protobuf::io::ColumnNumber column,
+                const std::string& message) override {
+    errors_->push_back({file_, line + 1, column + 1, "", message});
+  }
+  void AddWarning(int, google::protobuf::io::ColumnNumber, const std::string&) override {}
+
+ private:
+  const std::string& file_;
+  std::vector<ConfigError>* errors_;
+};
+
+std::vector<std::string> split(const std::string& path) {
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  std::string p;
+  while (std::getline(ss, p, '.')) parts.push_back(p);
+  return parts;
+}
+
+}  // namespace
+
+std::string ConfigError::to_string() const {
+  std::ostringstream os;
+  os << file;
+  if (line > 0) os << ":" << line;
+  if (column > 0) os << ":" << column;
+  os << ": ";
+  if (!field.empty()) os << "field '" << field << "': ";
+  os << reason;
+  return os.str();
+}
+
+std::string to_string(const std::vector<ConfigError>& errors) {
+  std::string s;
+  for (const auto& e : errors) s += e.to_string() + "\n";
+  return s;
+}
+
+struct ExperimentFile::Impl {
+  TextFormat::ParseInfoTree tree;
+};
+
+ExperimentFile::ExperimentFile() : impl_(std::make_unique<Impl>()) {}
+ExperimentFile::~ExperimentFile() = default;
+
+ConfigError ExperimentFile::error_at(const std::string& field_path,
+                                     const std::string& reason) const {
+  ConfigError err{file_, 0, 0, field_path, reason};
+  const TextFormat::ParseInfoTree* tree = &impl_->tree;
+  const Descriptor* desc = proto::Experiment::descriptor();
+  for (const auto& name : split(field_path)) {
+    if (tree == nullptr || desc == nullptr) break;
+    const FieldDescriptor* fd = desc->FindFieldByName(name);
+    if (fd == nullptr) break;
+    // Repeated fields: point at the first occurrence.
+    const int index = fd->is_repeated() ? 0 : -1;
+    const auto loc = tree->GetLocation(fd, index);
+    if (loc.line >= 0) {
+      err.line = loc.line + 1;
+      err.column = loc.column + 1;
+    }
+    if (fd->type() != FieldDescriptor::TYPE_MESSAGE) break;
+    tree = tree->GetTreeForNested(fd, index);
+    desc = fd->message_type();
+  }
+  return err;
+}
+
+std::vector<ConfigError> ExperimentFile::load(const std::string& path) {
+  file_ = path;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {{path, 0, 0, "", "cannot open file"}};
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return {{path, 0, 0, "", "cannot read file"}};
+  return parse(ss.str(), path);
+}
+
+std::vector<ConfigError> ExperimentFile::parse(const std::string& text, const std::string& file) {
+  file_ = file;
+  impl_ = std::make_unique<Impl>();
+  exp_.Clear();
+  std::vector<ConfigError> errors;
+  Collector collector(file_, &errors);
+  TextFormat::Parser parser;
+  parser.RecordErrorsTo(&collector);
+  parser.WriteLocationsTo(&impl_->tree);
+  if (!parser.ParseFromString(text, &exp_)) {
+    if (errors.empty()) errors.push_back({file_, 0, 0, "", "cannot parse"});
+    return errors;
+  }
+
+  // Each field's own range. Cross-field checks against defaults (such as
+  // tau min <= max when only one is given) happen where the defaults live.
+  auto check = [&](bool ok, const std::string& field, const std::string& reason) {
+    if (!ok) errors.push_back(error_at(field, reason));
+  };
+  auto finite = [](double v) { return std::isfinite(v); };
+  auto prob = [&](bool has, double v, const std::string& field) {
+    check(!has || (finite(v) && v >= 0.0 && v <= 1.0), field,
+          "must be a probability in [0, 1] (got " + std::to_string(v) + ")");
+  };
+  auto positive = [&](bool has, double v, const std::string& field) {
+    check(!has || (finite(v) && v > 0.0), field, "must be > 0 (got " + std::to_string(v) + ")");
+  };
+  const auto& e = exp_;
+  check(!e.has_ticks() || e.ticks() >= 1, "ticks", "must be >= 1");
+  check(!e.has_robots() || (e.robots() >= 1 && e.robots() <= 1000), "robots",
+        "must be in [1, 1000] (got " + std::to_string(e.robots()) + ")");
+  for (int i = 0; i < e.seasons_size(); ++i) {
+    check(e.seasons(i) >= 1 && e.seasons(i) <= 3, "seasons",
+          "each season must be 1, 2 or 3 (got " + std::to_string(e.seasons(i)) + ")");
+  }
+  if (e.has_arena()) {
+    const auto& a = e.arena();
+    positive(a.has_width(), a.width(), "arena.width");
+    positive(a.has_height(), a.height(), "arena.height");
+    for (const auto& b : a.obstacle()) {
+      check(finite(b.min_x() + b.min_y() + b.max_x() + b.max_y()) && b.min_x() < b.max_x() &&
+                b.min_y() < b.max_y(),
+            "arena.obstacle", "needs min_x < max_x and min_y < max_y");
+    }
+  }
+  if (e.has_body()) {
+    const auto& b = e.body();
+    positive(b.has_diameter(), b.diameter(), "body.diameter");
+    positive(b.has_max_speed(), b.max_speed(), "body.max_speed");
+    check(!b.has_max_turn_deg() || (b.max_turn_deg() > 0 && b.max_turn_deg() <= 180),
+          "body.max_turn_deg", "must be in (0, 180]");
+    positive(b.has_proximity_range(), b.proximity_range(), "body.proximity_range");
+    positive(b.has_plant_ray_range(), b.plant_ray_range(), "body.plant_ray_range");
+    positive(b.has_smell_range(), b.smell_range(), "body.smell_range");
+  }
+  if (e.has_plants()) {
+    const auto& p = e.plants();
+    positive(p.has_radius(), p.radius(), "plants.radius");
+    for (auto [has, v, name] : {std::tuple{p.has_season1_count(), p.season1_count(), "plants.season1_count"},
+                                std::tuple{p.has_season2_count(), p.season2_count(), "plants.season2_count"},
+                                std::tuple{p.has_season3_count(), p.season3_count(), "plants.season3_count"}}) {
+      check(!has || (v >= 1 && v <= 100000), name, "must be in [1, 100000]");
+    }
+  }
+  if (e.has_tau()) {
+    const auto& t = e.tau();
+    if (t.has_fixed()) check(t.fixed() >= 1, "tau.fixed", "must be >= 1 tick");
+    if (t.has_self_adaptive()) {
+      const auto& s = t.self_adaptive();
+      check(!s.has_min() || s.min() >= 1, "tau.self_adaptive.min", "must be >= 1 tick");
+      check(!(s.has_min() && s.has_max()) || s.min() <= s.max(), "tau.self_adaptive.max",
+            "must be >= tau.self_adaptive.min");
+    }
+  }
+  if (e.has_evolution()) {
+    const auto& v = e.evolution();
+    check(!v.has_mu() || (v.mu() >= 1 && v.mu() <= 100), "evolution.mu",
+          "must be in [1, 100] (got " + std::to_string(v.mu()) + ")");
+    prob(v.has_rho(), v.rho(), "evolution.rho");
+    positive(v.has_sigma_floor(), v.sigma_floor(), "evolution.sigma_floor");
+    check(!v.has_x_tau_step() || (finite(v.x_tau_step()) && v.x_tau_step() >= 0),
+          "evolution.x_tau_step", "must be >= 0");
+  }
+  if (e.has_newscast()) {
+    const auto& n = e.newscast();
+    check(!n.has_cache_size() || (n.cache_size() >= 1 && n.cache_size() <= 1000),
+          "newscast.cache_size", "must be in [1, 1000]");
+    check(!n.has_period() || n.period() >= 1, "newscast.period", "must be >= 1 tick");
+    check(!n.has_reply_timeout() || n.reply_timeout() >= 1, "newscast.reply_timeout",
+          "must be >= 1 tick");
+  }
+  if (e.has_radio()) {
+    const auto& r = e.radio();
+    prob(r.has_loss(), r.loss(), "radio.loss");
+    prob(r.has_p_good_to_bad(), r.p_good_to_bad(), "radio.p_good_to_bad");
+    prob(r.has_p_bad_to_good(), r.p_bad_to_good(), "radio.p_bad_to_good");
+    prob(r.has_loss_in_good(), r.loss_in_good(), "radio.loss_in_good");
+    prob(r.has_loss_in_bad(), r.loss_in_bad(), "radio.loss_in_bad");
+    prob(r.has_duplicate(), r.duplicate(), "radio.duplicate");
+  }
+  if (e.has_output()) {
+    const auto& o = e.output();
+    check(!o.has_sample_step() || o.sample_step() >= 1, "output.sample_step", "must be >= 1 tick");
+    check(!o.has_window() || o.window() >= 1, "output.window", "must be >= 1 tick");
+  }
+  return errors;
+}
+
+}  // namespace swarm

@@ -1,0 +1,52 @@
+#pragma once
+// Loading an experiment file (idl/experiment.proto, protobuf text format).
+// A bad file is refused with "file:line:column: field: reason" so a person
+// can fix it without reading the code (DESIGN.md §8).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "experiment.pb.h"
+
+namespace swarm {
+
+struct ConfigError {
+  std::string file;
+  int line = 0;    // 1-based; 0 = not tied to a line
+  int column = 0;  // 1-based; 0 = unknown
+  std::string field;   // dotted path, e.g. "evolution.mu"; may be empty
+  std::string reason;
+  std::string to_string() const;
+};
+
+std::string to_string(const std::vector<ConfigError>& errors);
+
+class ExperimentFile {
+ public:
+  ExperimentFile();
+  ~ExperimentFile();
+
+  // Reads and parses the file at `path`. A missing or unreadable file is an error.
+  std::vector<ConfigError> load(const std::string& path);
+  // Parses `text`, named `file` in messages. Checks syntax, field names and
+  // types, and every field's own range. Empty result = usable.
+  std::vector<ConfigError> parse(const std::string& text, const std::string& file);
+
+  const proto::Experiment& experiment() const { return exp_; }
+  proto::Experiment& mutable_experiment() { return exp_; }
+  const std::string& file() const { return file_; }
+
+  // An error about `field_path` (dotted, e.g. "tau.self_adaptive.min"),
+  // located at the line where the file set it (or the nearest enclosing
+  // message that it set); for checks made after parsing.
+  ConfigError error_at(const std::string& field_path, const std::string& reason) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  proto::Experiment exp_;
+  std::string file_;
+};
+
+}  // namespace swarm

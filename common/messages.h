@@ -1,0 +1,61 @@
+#pragma once
+// The messages of DESIGN.md §1 as plain structs, shared by the world, the
+// robots and the monitor; the bus carries them, the DDS edge converts them.
+
+#include <cstdint>
+#include <vector>
+
+#include "common/body_types.h"
+
+namespace swarm {
+
+// Frame(t): every robot's sensors after t world steps, and what each ate in
+// the step that led here. One sample for the whole swarm (DESIGN.md §1).
+struct Frame {
+  uint64_t tick = 0;
+  int season = 1;
+  std::vector<Sensors> sensors;
+  std::vector<int> plants_eaten;
+};
+
+// Motor(t): one robot's answer to Frame(t).
+struct MotorCommand {
+  uint32_t robot_id = 0;
+  uint64_t tick = 0;
+  Motor motor;
+};
+
+// Sent by a robot when one of its evaluations ends (paper §3.3).
+struct EvaluationReport {
+  uint32_t robot_id = 0;
+  uint64_t tick = 0;           // world tick at which the evaluation ended
+  uint32_t tau = 0;            // its evaluation time, ticks
+  double fitness = 0.0;        // 100 * plants / tau
+  uint32_t plants = 0;
+  bool is_child = false;       // false: a re-evaluation of a local genome
+  uint64_t genome_id = 0;
+  uint64_t parent_a = 0;
+  uint64_t parent_b = 0;
+  double genome_fitness = 0.0;     // the genome's fitness after this update
+  uint32_t genome_evaluations = 0;
+  // Newscast health at that moment.
+  uint32_t cache_fill = 0;
+  uint64_t gossip_sent = 0;
+  uint64_t gossip_received = 0;
+  uint64_t gossip_rejected = 0;
+  friend bool operator==(const EvaluationReport&, const EvaluationReport&) = default;
+};
+
+// Published by the world after each step: the swarm's state as a whole.
+// tick = t means tick t is done: Frame(t) was answered (so every report of
+// tick t has been published) and the step with Motor(t) has been applied.
+struct WorldStatus {
+  uint64_t tick = 0;
+  int season = 1;
+  uint32_t robots = 0;
+  uint32_t robots_present = 0;
+  uint64_t plants_eaten_total = 0;
+  uint64_t collisions_total = 0;
+};
+
+}  // namespace swarm

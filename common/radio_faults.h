@@ -1,0 +1,81 @@
+#pragma once
+// FaultyRadio: wraps any Radio and injects seeded faults (DESIGN.md §1: the
+// application-level fault wrapper). It assumes nothing about the inner radio
+// (in-memory today, DDS later): faults are decided when a message is handed to
+// send() and, for delay and down nodes, when it comes out of receive().
+//
+// Faults, in the order they are applied to one sent message:
+//  1. down nodes: a message from or to a node that is down is dropped;
+//  2. loss: Gilbert-Elliott two-state channel (if enabled), stepped once per
+//     message, then independent loss with probability `loss` (both may apply);
+//  3. duplication: a surviving message is sent twice with probability
+//     `duplicate`.
+// On receive: a node that is down drains and discards everything; otherwise
+// each message is held `delay` ticks after the inner radio produced it.
+// All randomness comes from Rng(seed, Rng::kRadioFaultStream).
+
+#include <cstdint>
+#include <set>
+#include <map>
+#include <vector>
+
+#include "common/radio.h"
+#include "common/rng.h"
+
+namespace swarm {
+
+struct FaultDef {
+  double loss = 0.0;  // independent loss probability per message
+  // Gilbert-Elliott bursty loss. State changes once per message sent.
+  bool gilbert_elliott = false;
+  double p_good_to_bad = 0.0;
+  double p_bad_to_good = 1.0;
+  double loss_in_good = 0.0;
+  double loss_in_bad = 1.0;
+  uint64_t delay = 0;      // extra ticks a message is held on the receive side
+  double duplicate = 0.0;  // probability a surviving message is delivered twice
+};
+
+struct FaultCounters {
+  uint64_t sent = 0;          // calls to send()
+  uint64_t dropped_loss = 0;  // by the loss models
+  uint64_t dropped_down = 0;  // from/to a down node (at send or receive)
+  uint64_t duplicated = 0;    // extra copies forwarded
+  uint64_t forwarded = 0;     // handed to the inner radio (copies included)
+  uint64_t delivered = 0;     // handed out by receive()
+};
+
+class FaultyRadio : public Radio {
+ public:
+  // `inner` must outlive this wrapper.
+  FaultyRadio(Radio& inner, FaultDef def, uint64_t seed);
+
+  void send(const GossipMessage& msg, uint64_t now) override;
+  void receive(uint32_t node, uint64_t now, std::vector<GossipMessage>& out) override;
+
+  // A down node sends and receives nothing until brought back up.
+  void set_down(uint32_t node, bool down);
+  bool is_down(uint32_t node) const { return down_.count(node) != 0; }
+
+  const FaultCounters& counters() const { return counters_; }
+  const FaultDef& def() const { return def_; }
+  bool channel_bad() const { return bad_; }  // Gilbert-Elliott state
+
+ private:
+  struct Held {
+    uint64_t release;
+    GossipMessage msg;
+  };
+  bool lose_one();
+
+  Radio& inner_;
+  FaultDef def_;
+  Rng rng_;
+  bool bad_ = false;
+  std::set<uint32_t> down_;
+  std::map<uint32_t, std::vector<Held>> held_;  // by destination, arrival order
+  std::vector<GossipMessage> scratch_;
+  FaultCounters counters_;
+};
+
+}  // namespace swarm

@@ -1,0 +1,43 @@
+#pragma once
+// InMemoryRadio: the radio of tests and of the one-process swarm (DESIGN.md §1b).
+//
+// Contract beyond Radio's:
+//  - A message sent with `now` = t becomes receivable at tick t+1 or later,
+//    never at t, so the order in which robots are stepped within a tick does
+//    not change what anyone receives.
+//  - Lossless. Per (sender, destination) pair delivery is FIFO.
+//  - Deterministic order: receive() hands out the ready messages for a node
+//    sorted by (send tick, sender id, send order), whatever order the senders
+//    were stepped in.
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "common/radio.h"
+
+namespace swarm {
+
+class InMemoryRadio : public Radio {
+ public:
+  void send(const GossipMessage& msg, uint64_t now) override;
+  void receive(uint32_t node, uint64_t now, std::vector<GossipMessage>& out) override;
+
+  // Messages sent and not yet received, over all destinations.
+  size_t in_flight() const;
+  uint64_t sent_count() const { return sent_; }
+
+ private:
+  struct Entry {
+    uint64_t sent_tick;
+    uint64_t seq;  // global send order; ties within one sender and tick
+    GossipMessage msg;
+  };
+  std::map<uint32_t, std::vector<Entry>> queues_;  // by destination
+  std::vector<Entry> ready_;                       // scratch for receive()
+  uint64_t seq_ = 0;
+  uint64_t sent_ = 0;
+};
+
+}  // namespace swarm

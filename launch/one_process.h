@@ -1,0 +1,67 @@
+#pragma once
+// The whole swarm in one process (DESIGN.md §1 "one logic, two transports",
+// transport (b)): the world, every robot and the monitor as bus participants
+// on an InMemoryBus, gossip over an InMemoryRadio (behind the fault wrapper
+// when the experiment injects faults). Deterministic for a given seed: the
+// bus dispatches synchronously and the radio delivers in a fixed order.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/bus.h"
+#include "common/radio_faults.h"
+#include "common/radio_memory.h"
+#include "launch/experiment.h"
+#include "monitor/monitor_node.h"
+#include "robot_node/robot.h"
+#include "robot_node/robot_node.h"
+#include "world_server/world.h"
+#include "world_server/world_node.h"
+
+namespace swarm::proto {
+class Checkpoint;
+}
+
+namespace swarm::launch {
+
+class OneProcessSwarm {
+ public:
+  // `out` may be null (no files). Throws std::invalid_argument if the setup
+  // cannot be built (make_setup has already checked it).
+  OneProcessSwarm(const Setup& setup, monitor::RunOutputs* out);
+
+  // One lockstep tick: Frame(t) to every robot, their Motor(t) back, step.
+  void step();
+  uint64_t tick() const { return world_.tick(); }
+
+  const Setup& setup() const { return setup_; }
+  const world::World& world() const { return world_; }
+  const robot::Robot& robot(size_t i) const { return *robots_[i]; }
+  size_t robot_count() const { return robots_.size(); }
+  const monitor::MonitorNode& monitor() const { return monitor_; }
+  const FaultyRadio* faulty_radio() const { return faulty_.get(); }
+
+  // A hash of the world and every robot's whole state: equal hashes after
+  // the same ticks mean bit-identical runs.
+  uint64_t state_hash() const;
+
+  // Everything needed to continue bit-identically.
+  void save(proto::Checkpoint* out) const;
+  // "" on success. REQUIRES: built from the same setup.
+  std::string restore(const proto::Checkpoint& in);
+
+ private:
+  Setup setup_;
+  InMemoryBus bus_;
+  InMemoryRadio radio_;
+  std::unique_ptr<FaultyRadio> faulty_;
+  world::World world_;
+  world::WorldNode world_node_;
+  std::vector<std::unique_ptr<robot::Robot>> robots_;
+  std::vector<std::unique_ptr<robot::RobotNode>> robot_nodes_;
+  monitor::MonitorNode monitor_;
+};
+
+}  // namespace swarm::launch

@@ -1,0 +1,229 @@
+#include "launch/run_loop.h"
+
+#include <google/protobuf/util/message_differencer.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "checkpoint.pb.h"
+#include "launch/one_process.h"
+#include "monitor/run_outputs.h"
+#include "monitor/summary.h"
+
+#ifndef SWARM_GIT_REVISION
+#define SWARM_GIT_REVISION "unknown"
+#endif
+
+namespace swarm::launch {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr const char* kCheckpoint = "checkpoint.pb";
+constexpr const char* kSummary = "summary.json";
+
+std::string format_duration(double seconds) {
+  if (!(seconds >= 0) || seconds > 1e8) return "?";
+  const auto s = static_cast<long long>(seconds + 0.5);
+  std::ostringstream os;
+  if (s >= 3600) os << s / 3600 << "h" << std::setw(2) << std::setfill('0') << (s / 60) % 60 << "m";
+  else if (s >= 60) os << s / 60 << "m" << std::setw(2) << std::setfill('0') << s % 60 << "s";
+  else os << s << "s";
+  return os.str();
+}
+
+bool read_file(const fs::path& p, std::string* out) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return false;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  *out = ss.str();
+  return !in.bad();
+}
+
+std::string write_checkpoint(const OneProcessSwarm& swarm, monitor::RunOutputs& out,
+                             double wall_seconds, const std::string& dir) {
+  proto::Checkpoint cp;
+  swarm.save(&cp);
+  const auto offsets = out.flush();
+  cp.set_timeseries_offset(offsets.timeseries);
+  cp.set_evaluations_offset(offsets.evaluations);
+  cp.set_wall_seconds(wall_seconds);
+  std::string bytes;
+  if (!cp.SerializeToString(&bytes)) return "cannot serialise the checkpoint";
+  return monitor::write_file_atomically(dir, kCheckpoint, bytes);
+}
+
+proto::RunSummary make_summary(const OneProcessSwarm& swarm, double wall, double tps) {
+  const auto& s = swarm.setup();
+  const auto& m = swarm.monitor().metrics();
+  proto::RunSummary sum;
+  sum.set_name(s.name);
+  sum.set_seed(s.seed);
+  sum.set_tau_mode(tau_label(s.robot.evolution));
+  sum.set_ticks_planned(s.ticks);
+  sum.set_ticks_done(swarm.tick());
+  sum.set_complete(swarm.tick() >= s.ticks);
+  sum.set_wall_seconds(wall);
+  sum.set_ticks_per_second(tps);
+  sum.set_evaluations(m.evaluations());
+  sum.set_final_fitness(m.current_fitness());
+  sum.set_final_mean_tau(m.current_mean_tau());
+  monitor::fill_phase(m.overall(swarm.tick()), sum.mutable_overall());
+  for (const auto& p : m.per_phase(swarm.tick())) monitor::fill_phase(p, sum.add_phases());
+  sum.set_git_revision(git_revision());
+  *sum.mutable_config() = effective_experiment(s);
+  sum.set_robots(static_cast<uint32_t>(s.world.robot_count));
+  sum.set_plants_eaten(swarm.world().total_plants_eaten());
+  sum.set_collisions(swarm.world().total_collisions());
+  return sum;
+}
+
+}  // namespace
+
+const char* git_revision() { return SWARM_GIT_REVISION; }
+
+RunFolder inspect_run_folder(const std::string& dir) {
+  std::string json;
+  if (read_file(fs::path(dir) / kSummary, &json)) {
+    proto::RunSummary s;
+    if (monitor::from_json(json, &s).empty() && s.complete()) return RunFolder::kComplete;
+  }
+  if (fs::exists(fs::path(dir) / kCheckpoint)) return RunFolder::kPartial;
+  return RunFolder::kEmpty;
+}
+
+RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::atomic<bool>& stop,
+                       std::ostream& log) {
+  const std::string& dir = setup.out_dir;
+  const RunFolder folder = inspect_run_folder(dir);
+  if (!opt.force) {
+    if (folder == RunFolder::kComplete) {
+      log << dir << ": this run is already complete (use --force to run it again)\n";
+      return opt.resume ? kRunComplete : kRunRefused;
+    }
+    if (folder == RunFolder::kPartial && !opt.resume) {
+      log << dir << ": holds a stopped run; --resume continues it, --force starts over\n";
+      return kRunRefused;
+    }
+  }
+  const bool resuming = opt.resume && !opt.force && folder == RunFolder::kPartial;
+
+  proto::Checkpoint cp;
+  if (resuming) {
+    std::string bytes;
+    if (!read_file(fs::path(dir) / kCheckpoint, &bytes) || !cp.ParseFromString(bytes)) {
+      log << dir << "/" << kCheckpoint << ": cannot read the checkpoint\n";
+      return kRunFailed;
+    }
+    if (!google::protobuf::util::MessageDifferencer::Equals(cp.experiment(),
+                                                            effective_experiment(setup))) {
+      log << dir << ": the checkpoint was made with another experiment setup; "
+          << "resume with the same config and flags, or --force to start over\n";
+      return kRunRefused;
+    }
+  }
+
+  // Build first, open files second: a swarm that cannot be built writes
+  // nothing. Writes to `out` before open() are dropped (none happen).
+  monitor::RunOutputs out;
+  std::unique_ptr<OneProcessSwarm> swarm;
+  try {
+    swarm = std::make_unique<OneProcessSwarm>(setup, &out);
+  } catch (const std::exception& e) {
+    log << "cannot build the swarm: " << e.what() << "\n";
+    return kRunRefused;
+  }
+  const monitor::OutputOffsets at{cp.timeseries_offset(), cp.evaluations_offset()};
+  if (auto why = out.open(dir, resuming, at); !why.empty()) {
+    log << why << "\n";
+    return kRunFailed;
+  }
+  double wall_before = 0.0;
+  if (resuming) {
+    if (auto why = swarm->restore(cp); !why.empty()) {
+      log << dir << "/" << kCheckpoint << ": " << why << "\n";
+      return kRunFailed;
+    }
+    wall_before = cp.wall_seconds();
+    log << "resuming " << dir << " at tick " << swarm->tick() << "\n";
+  }
+
+  const uint64_t start_tick = swarm->tick();
+  const auto t0 = Clock::now();
+  auto last_progress = t0;
+  const bool tty = isatty(STDERR_FILENO);
+  auto seconds_since = [](Clock::time_point a) {
+    return std::chrono::duration<double>(Clock::now() - a).count();
+  };
+  auto print_progress = [&](bool final_line) {
+    const double el = seconds_since(t0);
+    const double tps = el > 0 ? (swarm->tick() - start_tick) / el : 0.0;
+    const double eta = tps > 0 ? (setup.ticks - swarm->tick()) / tps : -1;
+    const auto& m = swarm->monitor().metrics();
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "tick %llu/%llu (%.1f%%)  %.0f ticks/s  ETA %s  F=%.3f  mean tau=%.0f  evals=%llu",
+                  static_cast<unsigned long long>(swarm->tick()),
+                  static_cast<unsigned long long>(setup.ticks),
+                  100.0 * swarm->tick() / setup.ticks, tps, format_duration(eta).c_str(),
+                  m.current_fitness(), m.current_mean_tau(),
+                  static_cast<unsigned long long>(m.evaluations()));
+    if (tty) log << "\r" << line << "\x1b[K" << (final_line ? "\n" : "") << std::flush;
+    else log << line << "\n" << std::flush;
+  };
+
+  const double progress_every = tty ? opt.progress_seconds : 10 * opt.progress_seconds;
+  auto stop_requested = [&] {
+    return stop.load(std::memory_order_relaxed) ||
+           (opt.stop_at_tick > 0 && swarm->tick() >= opt.stop_at_tick);
+  };
+  while (swarm->tick() < setup.ticks && !stop_requested()) {
+    swarm->step();
+    const uint64_t t = swarm->tick();
+    if (setup.checkpoint_every > 0 && t % setup.checkpoint_every == 0 && t < setup.ticks) {
+      if (auto why = write_checkpoint(*swarm, out, wall_before + seconds_since(t0), dir);
+          !why.empty()) {
+        log << "\n" << why << "\n";
+        return kRunFailed;
+      }
+    }
+    if (opt.progress && (t & 1023) == 0 && seconds_since(last_progress) >= progress_every) {
+      last_progress = Clock::now();
+      print_progress(false);
+    }
+  }
+  const double elapsed = seconds_since(t0);
+  if (opt.progress) print_progress(true);
+  const bool complete = swarm->tick() >= setup.ticks;
+  if (auto why = write_checkpoint(*swarm, out, wall_before + elapsed, dir); !why.empty()) {
+    log << why << "\n";
+    return kRunFailed;
+  }
+  const double tps = elapsed > 0 ? (swarm->tick() - start_tick) / elapsed : 0.0;
+  const auto summary = make_summary(*swarm, wall_before + elapsed, tps);
+  out.close();
+  if (auto why = monitor::write_file_atomically(dir, kSummary, monitor::to_json(summary));
+      !why.empty()) {
+    log << why << "\n";
+    return kRunFailed;
+  }
+  if (!complete) {
+    log << "stopped at tick " << swarm->tick() << "; continue with --resume\n";
+    return kRunStopped;
+  }
+  log << "done: " << swarm->tick() << " ticks in " << format_duration(elapsed) << " ("
+      << static_cast<long long>(tps) << " ticks/s), plateau F_W=" << summary.overall().plateau()
+      << ", convergence " << summary.overall().convergence_ticks() << " ticks -> " << dir << "\n";
+  return kRunComplete;
+}
+
+}  // namespace swarm::launch

@@ -1,0 +1,67 @@
+// swarm_report: tables and figures (paper Fig. 3 and 4) from a grid of run
+// folders written by swarm_sweep / swarm_run.
+#include <iostream>
+#include <string>
+
+#include "common/flags.h"
+#include "monitor/report.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: swarm_report --runs DIR --out DIR [--gnuplot PROGRAM]
+
+Reads every run folder DIR/<scenario>/tau-<label>/seed-<S>/ that has a
+summary.json (incomplete runs are used as far as they got, and listed) and
+writes into --out:
+  results.md    per scenario: a table of runs, plateau and convergence time
+                (mean over seeds +- 95% CI half-width) per tau setting and,
+                for dynamic scenarios, the per-season plateau normalised by
+                the static plateau of that season; links the figures
+  results.csv   the same numbers
+  fig_<scenario>.png             F_W over time per tau setting, mean over
+                                 seeds with a 95% confidence band (Fig. 3)
+  fig_<scenario>_normalised.png  dynamic scenarios: F_W divided by the
+                                 static plateau of each season (Fig. 4);
+                                 needs runs of season1..3 in DIR
+  fig_<scenario>_tau.png         self-adaptive runs: the share of robots per
+                                 tau octave over time, and the mean tau
+  fig_*.dat, fig_*.gp            the figures' data and gnuplot scripts
+                                 (re-plot: cd OUT && gnuplot fig_x.gp)
+Figures need gnuplot; without it the tables are still written (exit 0).
+
+  --runs DIR         grid root written by swarm_sweep (required)
+  --out DIR          output folder (required; created if missing)
+  --gnuplot PROGRAM  gnuplot executable (default: gnuplot in PATH)
+  --help             this text
+
+Exit status: 0 report written, 1 no runs found or output not writable,
+2 bad arguments. Formulas: docs/tools.md.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  swarm::Flags flags({"runs", "out", "gnuplot"}, {});
+  if (auto err = flags.parse(argc, argv); !err.empty()) {
+    std::cerr << "swarm_report: " << err << "\n";
+    return 2;
+  }
+  if (flags.help()) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (!flags.positional().empty()) {
+    std::cerr << "swarm_report: unexpected argument '" << flags.positional()[0]
+              << "' (see --help)\n";
+    return 2;
+  }
+  if (!flags.has("runs") || !flags.has("out")) {
+    std::cerr << "swarm_report: --runs DIR and --out DIR are required (see --help)\n";
+    return 2;
+  }
+  swarm::report::ReportOptions opt;
+  opt.runs = flags.get("runs");
+  opt.out = flags.get("out");
+  opt.gnuplot = flags.get("gnuplot", "gnuplot");
+  return swarm::report::write_report(opt, std::cerr);
+}

@@ -1,0 +1,84 @@
+// swarm_run: one experiment, the whole swarm in one process (DESIGN.md §1 (b)).
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
+#include "common/config.h"
+#include "common/flags.h"
+#include "launch/experiment.h"
+#include "launch/run_loop.h"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop.store(true); }
+
+constexpr const char* kUsage = R"(usage: swarm_run [--config FILE] [options]
+
+Runs one experiment: a world, N robots evolving their controllers with
+newscast gossip, and the monitor, all in this process, deterministic for a
+given seed. Writes timeseries.csv, evaluations.csv, summary.json and
+checkpoint.pb into the run folder. Ctrl-C stops cleanly (resumable).
+
+  --config FILE     experiment file (protobuf text, idl/experiment.proto);
+                    without one, the embedded defaults (DESIGN.md section 7)
+  --tau T           'adaptive' or a fixed evaluation time in ticks (64..2048)
+  --seed S          random seed
+  --ticks N         run length in ticks (default 15000000)
+  --robots N        swarm size (default 50)
+  --seasons LIST    e.g. 2,1,3: seasons in succession, a third of the run each
+  --out DIR         run folder (default runs/<name>/tau-<mode>/seed-<seed>)
+  --resume          continue a stopped run from its checkpoint
+  --force           start over even if the run folder holds a run
+  --quiet           no progress line
+  --help            this text
+
+Exit status: 0 done, 1 failed, 2 refused (bad input; nothing written),
+130 stopped (resume with --resume).
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  swarm::Flags flags({"config", "tau", "seed", "ticks", "robots", "seasons", "out"},
+                     {"resume", "force", "quiet"});
+  if (auto err = flags.parse(argc, argv); !err.empty()) {
+    std::cerr << "swarm_run: " << err << "\n";
+    return 2;
+  }
+  if (flags.help()) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (!flags.positional().empty()) {
+    std::cerr << "swarm_run: unexpected argument '" << flags.positional()[0] << "' (see --help)\n";
+    return 2;
+  }
+
+  swarm::ExperimentFile file;
+  std::vector<swarm::ConfigError> errors;
+  if (flags.has("config")) errors = file.load(flags.get("config"));
+  if (errors.empty()) {
+    swarm::launch::Overrides o{flags.get("tau"),     flags.get("seed"), flags.get("ticks"),
+                               flags.get("robots"),  flags.get("seasons"), flags.get("out")};
+    errors = swarm::launch::apply_overrides(o, &file);
+  }
+  swarm::launch::Setup setup;
+  if (errors.empty()) errors = swarm::launch::make_setup(file, &setup);
+  if (!errors.empty()) {
+    std::cerr << swarm::to_string(errors);
+    return 2;
+  }
+
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  swarm::launch::RunOptions opt;
+  opt.resume = flags.has("resume");
+  opt.force = flags.has("force");
+  opt.progress = !flags.has("quiet");
+  return swarm::launch::run_experiment(setup, opt, g_stop, std::cerr);
+}

@@ -1,0 +1,169 @@
+// swarm_sweep: the paper's grid (scenario x tau x seed) as swarm_run child
+// processes, a few at a time; skips complete runs, resumes partial ones.
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "common/flags.h"
+#include "launch/sweep.h"
+
+namespace {
+namespace fs = std::filesystem;
+
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop.store(true); }
+
+constexpr const char* kUsage = R"(usage: swarm_sweep --out DIR [options]
+
+Runs the experiment grid scenario x tau x seed (paper section 4) as swarm_run
+child processes, at most --jobs at a time, into
+  DIR/<scenario>/tau-<adaptive|fixed-T>/seed-<S>/
+Complete runs are skipped, partial ones (checkpoint.pb, not complete) are
+resumed with --resume, the others start fresh. Each child's output goes to
+<run dir>/run.log. Runs start in grid order: scenario, tau, seed.
+Ctrl-C / SIGTERM: the running children are told to stop (they checkpoint),
+and the same command resumes the sweep later.
+
+  --out DIR           grid root (required)
+  --scenarios LIST    comma list of names and the groups static (season1-3),
+                      dynamic (the 6 permutations) and all (default: all)
+  --taus LIST         fixed evaluation times and/or adaptive
+                      (default: 64,128,256,512,1024,2048,adaptive)
+  --seeds LIST        ranges and/or single seeds, e.g. 1-5 or 1,2,7 or 1-3,9
+                      (default: 1-30, the paper's 30 trials)
+  --ticks N           run length passed to swarm_run (default: swarm_run's,
+                      15000000 as in the paper)
+  --jobs J            concurrent runs (default: number of online CPUs)
+  --runner PATH       the swarm_run executable (default: swarm_run next to
+                      this executable)
+  --scenario-dir DIR  where <scenario>.txtpb files are (default:
+                      ./launch/scenarios if it exists, else
+                      <this executable's dir>/../../launch/scenarios)
+  --print-commands    print one shell command per pending run (for GNU
+                      parallel) and run nothing
+  --slurm             print a SLURM array job script for the pending runs
+                      and run nothing
+  --help              this text
+
+Exit status: 0 all runs done or skipped, 1 some run failed, 2 bad arguments,
+130 stopped by Ctrl-C / SIGTERM (resumable).
+)";
+
+fs::path exe_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::current_path() : exe.parent_path();
+}
+
+fs::path default_scenario_dir() {
+  const fs::path here = fs::absolute("launch/scenarios");
+  if (fs::is_directory(here)) return here;
+  const fs::path beside = (exe_dir() / ".." / ".." / "launch" / "scenarios").lexically_normal();
+  return fs::is_directory(beside) ? beside : here;
+}
+
+int refuse(const std::string& why) {
+  std::cerr << "swarm_sweep: " << why << "\n";
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace swarm::sweep;
+  swarm::Flags flags({"out", "scenarios", "taus", "seeds", "ticks", "jobs", "runner",
+                      "scenario-dir"},
+                     {"print-commands", "slurm"});
+  if (auto err = flags.parse(argc, argv); !err.empty()) return refuse(err);
+  if (flags.help()) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (!flags.positional().empty()) {
+    return refuse("unexpected argument '" + flags.positional()[0] + "' (see --help)");
+  }
+  if (!flags.has("out")) return refuse("--out DIR is required (see --help)");
+  if (flags.has("print-commands") && flags.has("slurm")) {
+    return refuse("--print-commands and --slurm exclude each other");
+  }
+
+  SweepDef def;
+  def.out = fs::absolute(flags.get("out")).lexically_normal().string();
+  if (auto e = parse_scenarios(flags.get("scenarios", "all"), &def.scenarios); !e.empty()) {
+    return refuse("--scenarios: " + e);
+  }
+  if (auto e = parse_taus(flags.get("taus", kDefaultTaus), &def.taus); !e.empty()) {
+    return refuse("--taus: " + e);
+  }
+  if (auto e = parse_seeds(flags.get("seeds", kDefaultSeeds), &def.seeds); !e.empty()) {
+    return refuse("--seeds: " + e);
+  }
+  if (flags.has("ticks")) {
+    try {
+      size_t used = 0;
+      const std::string t = flags.get("ticks");
+      def.ticks = std::stoull(t, &used);
+      if (used != t.size() || def.ticks == 0 || t[0] == '-') throw std::invalid_argument(t);
+    } catch (const std::exception&) {
+      return refuse("--ticks: '" + flags.get("ticks") + "' is not a positive number of ticks");
+    }
+  }
+  def.jobs = static_cast<int>(std::max(1L, ::sysconf(_SC_NPROCESSORS_ONLN)));
+  if (flags.has("jobs")) {
+    try {
+      size_t used = 0;
+      const std::string j = flags.get("jobs");
+      def.jobs = std::stoi(j, &used);
+      if (used != j.size() || def.jobs < 1) throw std::invalid_argument(j);
+    } catch (const std::exception&) {
+      return refuse("--jobs: '" + flags.get("jobs") + "' is not a positive number");
+    }
+  }
+  def.runner = fs::absolute(flags.has("runner") ? fs::path(flags.get("runner"))
+                                                 : exe_dir() / "swarm_run")
+                   .lexically_normal()
+                   .string();
+  def.scenario_dir = (flags.has("scenario-dir") ? fs::absolute(flags.get("scenario-dir"))
+                                                : default_scenario_dir())
+                         .lexically_normal()
+                         .string();
+  if (auto e = check_scenarios(def); !e.empty()) return refuse(e);
+  const bool dry = flags.has("print-commands") || flags.has("slurm");
+  if (::access(def.runner.c_str(), X_OK) != 0) {
+    const std::string why = "runner " + def.runner + " is not an executable file (see --runner)";
+    if (!dry) return refuse(why);
+    std::cerr << "swarm_sweep: warning: " << why << "\n";
+  }
+
+  const Plan plan = plan_sweep(def);
+  for (const auto& w : plan.warnings) std::cerr << "swarm_sweep: warning: " << w << "\n";
+  if (flags.has("print-commands")) {
+    std::cout << print_commands(def, plan);
+    return 0;
+  }
+  if (flags.has("slurm")) {
+    if (plan.pending.empty()) std::cerr << "swarm_sweep: nothing pending: every run is complete\n";
+    std::cout << slurm_script(def, plan);
+    return 0;
+  }
+
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  std::cout << "swarm_sweep: " << plan.total << " runs in the grid: " << plan.skipped
+            << " complete (skipped), " << plan.resumed << " to resume, "
+            << plan.pending.size() - plan.resumed << " to start; " << def.jobs
+            << " at a time; runner " << def.runner << std::endl;
+  std::vector<std::string> args(argv, argv + argc);
+  const SweepResult r = run_sweep(def, plan, g_stop, std::cout, shell_join(args));
+  return r.exit_status();
+}

@@ -1,0 +1,497 @@
+#include "launch/sweep.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+#include <thread>
+
+#include "monitor/summary.h"
+
+namespace swarm::sweep {
+namespace {
+namespace fs = std::filesystem;
+
+// Large enough for any sensible grid, small enough that a typo ("1-1000000000")
+// is refused instead of filling memory.
+constexpr uint64_t kMaxSeeds = 100000;
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t");
+  return s.substr(b, e - b + 1);
+}
+
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> parts;
+  std::string cur;
+  for (char c : text) {
+    if (c == ',') {
+      parts.push_back(trim(cur));
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  parts.push_back(trim(cur));
+  return parts;
+}
+
+bool parse_u64(const std::string& s, uint64_t* out) {
+  if (s.empty()) return false;
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), *out);
+  return ec == std::errc() && p == s.data() + s.size();
+}
+
+template <typename T>
+void push_unique(std::vector<T>* v, const T& x) {
+  if (std::find(v->begin(), v->end(), x) == v->end()) v->push_back(x);
+}
+
+bool read_file(const fs::path& p, std::string* out) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return false;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  *out = ss.str();
+  return true;
+}
+
+std::string run_name(const RunSpec& r) {
+  return r.scenario + " tau-" + tau_label(r.tau) + " seed-" + std::to_string(r.seed);
+}
+
+}  // namespace
+
+std::string parse_seeds(const std::string& text, std::vector<uint64_t>* out) {
+  out->clear();
+  if (trim(text).empty()) return "empty seed list (e.g. 1-5 or 1,2,7)";
+  for (const std::string& part : split_commas(text)) {
+    if (part.empty()) return "seed list '" + text + "' has an empty item";
+    const auto dash = part.find('-');
+    uint64_t lo = 0, hi = 0;
+    if (dash == std::string::npos) {
+      if (!parse_u64(part, &lo)) return "seed '" + part + "' is not a non-negative integer";
+      hi = lo;
+    } else {
+      const std::string a = trim(part.substr(0, dash)), b = trim(part.substr(dash + 1));
+      if (!parse_u64(a, &lo) || !parse_u64(b, &hi)) {
+        return "seed range '" + part + "' is not of the form FIRST-LAST (e.g. 1-5)";
+      }
+      if (hi < lo) return "seed range '" + part + "' runs backwards";
+    }
+    if (hi - lo >= kMaxSeeds) {
+      return "seed range '" + part + "' has more than " + std::to_string(kMaxSeeds) + " seeds";
+    }
+    for (uint64_t s = lo;; ++s) {
+      push_unique(out, s);
+      if (s == hi) break;
+    }
+    if (out->size() > kMaxSeeds) return "more than " + std::to_string(kMaxSeeds) + " seeds";
+  }
+  return "";
+}
+
+std::string parse_scenarios(const std::string& text, std::vector<std::string>* out) {
+  out->clear();
+  if (trim(text).empty()) return "empty scenario list (e.g. season1,dynamic123 or all)";
+  for (const std::string& part : split_commas(text)) {
+    if (part.empty()) return "scenario list '" + text + "' has an empty item";
+    if (part == "static" || part == "all") {
+      for (const auto& s : kStaticScenarios) push_unique(out, s);
+    }
+    if (part == "dynamic" || part == "all") {
+      for (const auto& s : kDynamicScenarios) push_unique(out, s);
+    }
+    if (part == "static" || part == "dynamic" || part == "all") continue;
+    if (part.find_first_of("/ \t") != std::string::npos || part == "." || part == "..") {
+      return "scenario '" + part + "' is not a name (a file <scenario-dir>/<name>.txtpb)";
+    }
+    push_unique(out, part);
+  }
+  return "";
+}
+
+std::string parse_taus(const std::string& text, std::vector<std::string>* out) {
+  out->clear();
+  if (trim(text).empty()) return "empty tau list (e.g. 64,256,adaptive)";
+  for (const std::string& part : split_commas(text)) {
+    if (part == "adaptive") {
+      push_unique(out, part);
+      continue;
+    }
+    uint64_t t = 0;
+    if (!parse_u64(part, &t) || t == 0) {
+      return "tau '" + part + "' is neither 'adaptive' nor a positive number of ticks";
+    }
+    push_unique(out, std::to_string(t));
+  }
+  return "";
+}
+
+std::string tau_label(const std::string& tau) {
+  return tau == "adaptive" ? tau : "fixed-" + tau;
+}
+
+std::string check_scenarios(const SweepDef& def) {
+  std::string missing;
+  for (const auto& s : def.scenarios) {
+    if (!fs::is_regular_file(fs::path(def.scenario_dir) / (s + ".txtpb"))) {
+      if (!missing.empty()) missing += ", ";
+      missing += s;
+    }
+  }
+  if (missing.empty()) return "";
+  return "no scenario file for " + missing + " in " + def.scenario_dir +
+         " (expected <name>.txtpb; see --scenario-dir)";
+}
+
+std::vector<RunSpec> expand_grid(const SweepDef& def) {
+  std::vector<RunSpec> runs;
+  for (const auto& scenario : def.scenarios) {
+    for (const auto& tau : def.taus) {
+      for (uint64_t seed : def.seeds) {
+        RunSpec r;
+        r.scenario = scenario;
+        r.tau = tau;
+        r.seed = seed;
+        r.dir = (fs::path(def.out) / scenario / ("tau-" + tau_label(tau)) /
+                 ("seed-" + std::to_string(seed)))
+                    .string();
+        runs.push_back(r);
+      }
+    }
+  }
+  return runs;
+}
+
+const char* to_string(FolderState s) {
+  switch (s) {
+    case FolderState::kEmpty: return "empty";
+    case FolderState::kPartial: return "partial";
+    case FolderState::kComplete: return "complete";
+  }
+  return "?";
+}
+
+FolderInfo classify_folder(const std::string& dir) {
+  FolderInfo info;
+  std::string json;
+  if (read_file(fs::path(dir) / "summary.json", &json)) {
+    proto::RunSummary s;
+    if (monitor::from_json(json, &s).empty()) {
+      info.ticks_planned = s.ticks_planned();
+      if (s.complete()) {
+        info.state = FolderState::kComplete;
+        return info;
+      }
+    }
+  }
+  std::error_code ec;
+  if (fs::exists(fs::path(dir) / "checkpoint.pb", ec)) info.state = FolderState::kPartial;
+  return info;
+}
+
+std::vector<std::string> build_command(const SweepDef& def, const RunSpec& run, bool resume) {
+  std::vector<std::string> argv = {
+      def.runner,
+      "--config",
+      (fs::path(def.scenario_dir) / (run.scenario + ".txtpb")).string(),
+      "--tau",
+      run.tau,
+      "--seed",
+      std::to_string(run.seed),
+  };
+  if (def.ticks > 0) {
+    argv.push_back("--ticks");
+    argv.push_back(std::to_string(def.ticks));
+  }
+  argv.push_back("--out");
+  argv.push_back(run.dir);
+  argv.push_back("--quiet");
+  if (resume) argv.push_back("--resume");
+  return argv;
+}
+
+std::string shell_quote(const std::string& word) {
+  const bool safe =
+      !word.empty() && std::all_of(word.begin(), word.end(), [](unsigned char c) {
+        return std::isalnum(c) || std::strchr("_./:=+-,@%", c) != nullptr;
+      });
+  if (safe) return word;
+  std::string q = "'";
+  for (char c : word) {
+    if (c == '\'') {
+      q += "'\"'\"'";
+    } else {
+      q += c;
+    }
+  }
+  return q + "'";
+}
+
+std::string shell_join(const std::vector<std::string>& argv) {
+  std::string s;
+  for (const auto& a : argv) {
+    if (!s.empty()) s += ' ';
+    s += shell_quote(a);
+  }
+  return s;
+}
+
+std::string shell_line(const SweepDef& def, const RunSpec& run, bool resume) {
+  const std::string log = (fs::path(run.dir) / "run.log").string();
+  return "mkdir -p " + shell_quote(run.dir) + " && " + shell_join(build_command(def, run, resume)) +
+         " >>" + shell_quote(log) + " 2>&1";
+}
+
+Plan plan_sweep(const SweepDef& def) {
+  Plan plan;
+  for (const RunSpec& run : expand_grid(def)) {
+    ++plan.total;
+    const FolderInfo info = classify_folder(run.dir);
+    if (info.state == FolderState::kComplete) {
+      ++plan.skipped;
+      if (def.ticks > 0 && info.ticks_planned != def.ticks) {
+        plan.warnings.push_back(run_name(run) + ": complete with " +
+                                std::to_string(info.ticks_planned) + " ticks, not " +
+                                std::to_string(def.ticks) +
+                                "; skipped (remove " + run.dir + " to run it again)");
+      }
+      continue;
+    }
+    const bool resume = info.state == FolderState::kPartial;
+    if (resume) ++plan.resumed;
+    plan.pending.push_back({run, resume});
+  }
+  return plan;
+}
+
+std::string print_commands(const SweepDef& def, const Plan& plan) {
+  std::string s;
+  for (const auto& p : plan.pending) s += shell_line(def, p.spec, p.resume) + "\n";
+  return s;
+}
+
+std::string slurm_script(const SweepDef& def, const Plan& plan) {
+  const size_t n = plan.pending.size();
+  std::ostringstream o;
+  o << "#!/bin/bash\n"
+    << "# Generated by swarm_sweep: " << n << " pending runs of the grid under " << def.out
+    << ",\n"
+    << "# one per array index. Submit with: sbatch <this file>. A run stopped by the\n"
+    << "# time limit checkpoints; run swarm_sweep --slurm again to get a script that\n"
+    << "# resumes it (complete runs are left out).\n"
+    << "#SBATCH --job-name=swarm-sweep\n"
+    << "#SBATCH --array=0-" << (n == 0 ? 0 : n - 1) << "\n"
+    << "#SBATCH --ntasks=1\n"
+    << "#SBATCH --cpus-per-task=1\n"
+    << "#SBATCH --output=" << (fs::path(def.out) / "slurm-%A_%a.out").string() << "\n"
+    << "set -eu\n"
+    << "case \"${SLURM_ARRAY_TASK_ID:?not running as a SLURM array job}\" in\n";
+  for (size_t i = 0; i < n; ++i) {
+    o << "  " << i << ") " << shell_line(def, plan.pending[i].spec, plan.pending[i].resume)
+      << " ;;\n";
+  }
+  o << "  *) echo \"no run for array index $SLURM_ARRAY_TASK_ID\" >&2; exit 2 ;;\n"
+    << "esac\n";
+  return o.str();
+}
+
+std::string format_duration(double seconds) {
+  const auto s = static_cast<long long>(seconds + 0.5);
+  char buf[32];
+  if (s < 60) {
+    std::snprintf(buf, sizeof buf, "%llds", s);
+  } else if (s < 3600) {
+    std::snprintf(buf, sizeof buf, "%lldm%02llds", s / 60, s % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%lldh%02lldm", s / 3600, (s % 3600) / 60);
+  }
+  return buf;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Child {
+  pid_t pid = -1;
+  size_t index = 0;
+  Clock::time_point start;
+};
+
+// Creates the folder, opens run.log and forks the runner. Returns the pid, or
+// -1 with `*why` set.
+pid_t start_child(const SweepDef& def, const PendingRun& run, std::string* why) {
+  std::error_code ec;
+  fs::create_directories(run.spec.dir, ec);
+  if (ec) {
+    *why = "cannot create " + run.spec.dir + ": " + ec.message();
+    return -1;
+  }
+  const std::string log_path = (fs::path(run.spec.dir) / "run.log").string();
+  const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (log < 0) {
+    *why = "cannot open " + log_path + ": " + std::strerror(errno);
+    return -1;
+  }
+  const std::vector<std::string> args = build_command(def, run.spec, run.resume);
+  const std::string header = "# swarm_sweep: " + shell_join(args) + "\n";
+  (void)!::write(log, header.data(), header.size());
+
+  // Everything the child needs is prepared before fork: after it, only
+  // async-signal-safe calls until exec.
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const std::string exec_error = "swarm_sweep: cannot execute " + def.runner + "\n";
+  const pid_t parent = ::getpid();
+
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    *why = std::string("fork failed: ") + std::strerror(errno);
+    ::close(log);
+    return -1;
+  }
+  if (pid == 0) {
+    // If the sweep dies without forwarding a signal, the child still gets
+    // SIGTERM (and checkpoints) instead of running on as an orphan.
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(130);
+    struct sigaction dfl {};
+    dfl.sa_handler = SIG_DFL;
+    sigemptyset(&dfl.sa_mask);
+    ::sigaction(SIGINT, &dfl, nullptr);
+    ::sigaction(SIGTERM, &dfl, nullptr);
+    ::sigaction(SIGPIPE, &dfl, nullptr);
+    sigset_t none;
+    sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    const int null = ::open("/dev/null", O_RDONLY);
+    if (null >= 0) ::dup2(null, 0);
+    ::dup2(log, 1);
+    ::dup2(log, 2);
+    ::execv(argv[0], argv.data());
+    (void)!::write(2, exec_error.data(), exec_error.size());
+    ::_exit(127);
+  }
+  ::close(log);
+  return pid;
+}
+
+}  // namespace
+
+SweepResult run_sweep(const SweepDef& def, const Plan& plan, const std::atomic<bool>& stop,
+                      std::ostream& progress, const std::string& resume_hint) {
+  SweepResult result;
+  const size_t n = plan.pending.size();
+  const size_t jobs = static_cast<size_t>(std::max(1, def.jobs));
+  std::vector<Child> running;
+  size_t next = 0;
+  size_t finished = 0;
+  bool forwarded = false;
+
+  auto line = [&](const PendingRun& run, const std::string& what) {
+    ++finished;
+    progress << "[" << finished << "/" << n << "] " << run_name(run.spec) << ": " << what
+             << std::endl;
+  };
+
+  for (;;) {
+    if (stop.load() && !forwarded) {
+      for (const Child& c : running) ::kill(c.pid, SIGTERM);
+      forwarded = true;
+      progress << "swarm_sweep: stop requested: sent SIGTERM to " << running.size()
+               << " running runs, waiting for them to checkpoint" << std::endl;
+    }
+    while (!stop.load() && running.size() < jobs && next < n) {
+      const size_t i = next++;
+      std::string why;
+      const pid_t pid = start_child(def, plan.pending[i], &why);
+      if (pid < 0) {
+        ++result.failed;
+        line(plan.pending[i], "failed to start: " + why);
+        continue;
+      }
+      running.push_back({pid, i, Clock::now()});
+    }
+    if (running.empty() && (stop.load() || next >= n)) break;
+
+    bool reaped = false;
+    for (auto it = running.begin(); it != running.end();) {
+      int status = 0;
+      const pid_t r = ::waitpid(it->pid, &status, WNOHANG);
+      if (r == 0 || (r < 0 && errno == EINTR)) {
+        ++it;
+        continue;
+      }
+      reaped = true;
+      const PendingRun& run = plan.pending[it->index];
+      const double secs = std::chrono::duration<double>(Clock::now() - it->start).count();
+      const std::string took = format_duration(secs);
+      const std::string log = (fs::path(run.spec.dir) / "run.log").string();
+      const bool asked_to_stop = stop.load();
+      if (r < 0) {
+        ++result.failed;
+        line(run, std::string("failed: lost the child process (") + std::strerror(errno) +
+                      "); log: " + log);
+      } else if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+        ++result.done;
+        line(run, "done in " + took);
+      } else if (asked_to_stop &&
+                 ((WIFEXITED(status) && WEXITSTATUS(status) == 130) ||
+                  (WIFSIGNALED(status) &&
+                   (WTERMSIG(status) == SIGTERM || WTERMSIG(status) == SIGINT)))) {
+        ++result.stopped;
+        line(run, "stopped after " + took + " (resumable)");
+      } else if (WIFEXITED(status)) {
+        ++result.failed;
+        const int code = WEXITSTATUS(status);
+        std::string what = "failed with exit code " + std::to_string(code);
+        if (code == 2) what += " (refused: bad input)";
+        if (code == 127) what += " (runner could not be executed)";
+        if (code == 130) what += " (stopped by a signal from elsewhere; resumable)";
+        line(run, what + " after " + took + "; log: " + log);
+      } else {
+        ++result.failed;
+        line(run, "failed: killed by signal " + std::to_string(WTERMSIG(status)) + " after " +
+                      took + "; log: " + log);
+      }
+      it = running.erase(it);
+    }
+    if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+
+  progress << "swarm_sweep: " << result.done << " done, " << plan.skipped
+           << " skipped (complete), " << result.failed << " failed";
+  if (result.stopped > 0 || stop.load()) progress << ", " << result.stopped << " stopped";
+  progress << " (" << plan.total << " in the grid)" << std::endl;
+  result.interrupted = stop.load();
+  if (result.interrupted) {
+    const size_t not_started = n - next;
+    progress << "swarm_sweep: stopped on request; " << result.stopped
+             << " runs checkpointed, " << not_started << " not started.";
+    if (!resume_hint.empty()) {
+      progress << " To resume, run the same command again:\n  " << resume_hint;
+    }
+    progress << std::endl;
+  }
+  return result;
+}
+
+}  // namespace swarm::sweep

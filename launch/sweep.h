@@ -1,0 +1,130 @@
+#pragma once
+// The experiment grid of the paper (§4: scenario x tau setting x seed) run as
+// many swarm_run child processes, a few at a time. Everything here is a
+// function of its inputs so it can be tested; swarm_sweep.cpp is a thin main.
+//
+// Run folder layout: <out>/<scenario>/tau-<label>/seed-<S>/, label "adaptive"
+// or "fixed-<tau>". A folder is complete iff its summary.json parses and says
+// "complete": true; partial iff it is not complete and checkpoint.pb exists;
+// empty otherwise (the same rule as swarm_run's inspect_run_folder, written
+// again here because the tools do not link the simulation).
+
+#include <atomic>
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace swarm::sweep {
+
+// The paper's grid (§4).
+inline const std::vector<std::string> kStaticScenarios = {"season1", "season2", "season3"};
+inline const std::vector<std::string> kDynamicScenarios = {"dynamic123", "dynamic132",
+                                                           "dynamic213", "dynamic231",
+                                                           "dynamic312", "dynamic321"};
+inline constexpr const char* kDefaultTaus = "64,128,256,512,1024,2048,adaptive";
+inline constexpr const char* kDefaultSeeds = "1-30";
+
+// "1-5", "1,2,7", "1-3,8,10-12": seeds in the order written, duplicates
+// dropped. "" on success, else why `text` is not a seed list.
+std::string parse_seeds(const std::string& text, std::vector<uint64_t>* out);
+
+// Comma list of scenario names and the groups "static", "dynamic", "all",
+// expanded in the order written, duplicates dropped. Names are not checked
+// against files here (see check_scenarios).
+std::string parse_scenarios(const std::string& text, std::vector<std::string>* out);
+
+// Comma list of "adaptive" and positive integers (ticks), e.g. "64,adaptive".
+std::string parse_taus(const std::string& text, std::vector<std::string>* out);
+
+// "adaptive" -> "adaptive", "256" -> "fixed-256": the label used in folder
+// names and in summary.json's tau_mode.
+std::string tau_label(const std::string& tau);
+
+struct SweepDef {
+  std::string out;                      // grid root
+  std::vector<std::string> scenarios;
+  std::vector<std::string> taus;        // as given to swarm_run --tau
+  std::vector<uint64_t> seeds;
+  uint64_t ticks = 0;                   // 0: the runner's default
+  int jobs = 1;                         // concurrent children
+  std::string runner;                   // path to swarm_run
+  std::string scenario_dir;             // holds <scenario>.txtpb
+};
+
+// "" if every scenario has a file <scenario_dir>/<scenario>.txtpb, else a
+// message naming the missing ones and the directory looked in.
+std::string check_scenarios(const SweepDef& def);
+
+struct RunSpec {
+  std::string scenario;
+  std::string tau;    // as given to --tau
+  uint64_t seed = 0;
+  std::string dir;    // <out>/<scenario>/tau-<label>/seed-<S>
+};
+
+// Every run of the grid, in the order they are started: scenario, then tau,
+// then seed, each in the order of its list.
+std::vector<RunSpec> expand_grid(const SweepDef& def);
+
+enum class FolderState { kEmpty, kPartial, kComplete };
+const char* to_string(FolderState s);
+
+struct FolderInfo {
+  FolderState state = FolderState::kEmpty;
+  uint64_t ticks_planned = 0;  // from summary.json, 0 if none
+};
+FolderInfo classify_folder(const std::string& dir);
+
+// The runner's argv for one run: fresh runs plainly, partial ones with --resume.
+std::vector<std::string> build_command(const SweepDef& def, const RunSpec& run, bool resume);
+
+// POSIX shell quoting: 'it'"'"'s' style; words made only of safe characters
+// are left as they are.
+std::string shell_quote(const std::string& word);
+std::string shell_join(const std::vector<std::string>& argv);
+// One line for a shell (or GNU parallel): creates the run folder and runs
+// the command with stderr appended to <run dir>/run.log, as the sweep does.
+std::string shell_line(const SweepDef& def, const RunSpec& run, bool resume);
+
+struct PendingRun {
+  RunSpec spec;
+  bool resume = false;
+};
+
+struct Plan {
+  std::vector<PendingRun> pending;   // fresh and partial runs, in grid order
+  int total = 0;
+  int skipped = 0;                   // complete
+  int resumed = 0;                   // partial
+  std::vector<std::string> warnings; // e.g. complete with another tick count
+};
+Plan plan_sweep(const SweepDef& def);
+
+// --print-commands: one shell line per pending run.
+std::string print_commands(const SweepDef& def, const Plan& plan);
+// --slurm: a batch script with #SBATCH --array=0-(n-1), one command per index.
+std::string slurm_script(const SweepDef& def, const Plan& plan);
+
+struct SweepResult {
+  int done = 0;
+  int failed = 0;
+  int stopped = 0;   // interrupted on request, resumable
+  bool interrupted = false;  // `stop` was set
+  // 130 if stopped on request, else 1 if any run failed, else 0.
+  int exit_status() const { return interrupted ? 130 : failed > 0 ? 1 : 0; }
+};
+
+// Runs `plan.pending` with at most def.jobs children at once (fork/exec; each
+// child's stdout and stderr appended to <run dir>/run.log), writing one line
+// per finished run to `progress`. When `stop` becomes true: no new runs start,
+// SIGTERM goes to every running child, and this waits for all of them (they
+// checkpoint). Children get SIGTERM if this process dies (PR_SET_PDEATHSIG),
+// so none is left orphaned. `resume_hint` is the command to print on stop.
+SweepResult run_sweep(const SweepDef& def, const Plan& plan, const std::atomic<bool>& stop,
+                      std::ostream& progress, const std::string& resume_hint = "");
+
+// "41s", "3m05s", "2h01m".
+std::string format_duration(double seconds);
+
+}  // namespace swarm::sweep

@@ -1,0 +1,44 @@
+#pragma once
+// Genome operators (paper §3.3-3.4, DESIGN.md §4). A genome is a
+// swarm::GenomeRecord whose genes are x_1..x_n, sigma_1..sigma_n, x_tau
+// (n = kWeightCount = 42). These functions are pure apart from the Rng.
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "common/gossip.h"
+#include "common/rng.h"
+#include "robot_node/robot_def.h"
+
+namespace swarm::robot {
+
+// Learning rates of Schwefel's self-adaptation with n step sizes. Named eta,
+// never tau: tau is the evaluation time.
+inline double eta0() { return 1.0 / std::sqrt(2.0 * kWeightCount); }
+inline double eta() { return 1.0 / std::sqrt(2.0 * std::sqrt(static_cast<double>(kWeightCount))); }
+
+// paper §3.4: tau = exp(alpha * x_tau + beta), alpha = ln tau_max - ln tau_min,
+// beta = ln tau_min, so with x_tau ~ U[0,1], p(tau) = 1/(alpha tau).
+// Rounded to whole ticks and clamped to [tau_min, tau_max]; x_tau outside
+// [0,1] is clamped first. Fixed-tau mode returns def.fixed_tau.
+uint32_t tau_of(const EvolutionDef& def, double x_tau);
+
+// All 2n+1 genes U[0,1]; step sizes raised to the floor (paper §3.3).
+std::vector<double> random_genes(const EvolutionDef& def, Rng& rng);
+
+// Averaging crossover over all genes: child_i = (a_i + b_i) / 2.
+// REQUIRES: a.size() == b.size() == kGeneCount.
+void average_crossover(const std::vector<double>& a, const std::vector<double>& b,
+                       std::vector<double>& child);
+
+// In place: sigma_i' = max(floor, sigma_i * exp(eta0*N(0,1) + eta*N_i(0,1))),
+// x_i' = x_i + sigma_i' * N_i(0,1); x_tau' = x_tau + x_tau_step*N(0,1)
+// reflected into [0,1]. REQUIRES: genes.size() == kGeneCount.
+void mutate(const EvolutionDef& def, Rng& rng, std::vector<double>& genes);
+
+// Folds v into [0,1] by reflection at both ends (keeps a uniform x_tau
+// uniform, unlike clamping, which would pile mass on tau_min and tau_max).
+double reflect_unit(double v);
+
+}  // namespace swarm::robot

@@ -1,0 +1,27 @@
+#include "robot_node/robot_node.h"
+
+#include <optional>
+
+namespace swarm::robot {
+
+void RobotNode::on_frame(const Frame& f) {
+  const uint32_t id = robot_->id();
+  if (id >= f.sensors.size() || id >= f.plants_eaten.size()) {
+    ++frames_ignored_;
+    return;
+  }
+  // A republished frame (the world's wait timed out before our answer came)
+  // gets the same answer again; the robot never steps twice for one tick.
+  if (f.tick == last_tick_) {
+    ++frames_repeated_;
+    bus_->publish(MotorCommand{id, f.tick, last_motor_});
+    return;
+  }
+  last_tick_ = f.tick;
+  std::optional<EvaluationReport> report;
+  last_motor_ = robot_->step(f.tick, f.sensors[id], f.plants_eaten[id], report);
+  bus_->publish(MotorCommand{id, f.tick, last_motor_});
+  if (report) bus_->publish(*report);
+}
+
+}  // namespace swarm::robot

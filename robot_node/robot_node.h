@@ -1,0 +1,33 @@
+#pragma once
+// A robot as a bus participant: Frame(t) in, Motor(t) out, plus an
+// evaluation report whenever an evaluation ends. Same class in one process
+// and in a robot_node process over DDS; gossip goes through the Robot's own
+// radio, not the bus.
+
+#include <cstdint>
+
+#include "common/bus.h"
+#include "robot_node/robot.h"
+
+namespace swarm::robot {
+
+class RobotNode : public FrameHandler {
+ public:
+  RobotNode(Robot* robot, Bus* bus) : robot_(robot), bus_(bus) {}
+
+  void on_frame(const Frame& f) override;
+
+  const Robot& robot() const { return *robot_; }
+  uint64_t frames_ignored() const { return frames_ignored_; }
+  uint64_t frames_repeated() const { return frames_repeated_; }
+
+ private:
+  Robot* robot_;
+  Bus* bus_;
+  uint64_t last_tick_ = UINT64_MAX;  // the frame last answered
+  Motor last_motor_;
+  uint64_t frames_ignored_ = 0;
+  uint64_t frames_repeated_ = 0;
+};
+
+}  // namespace swarm::robot

@@ -1,0 +1,167 @@
+#include "common/radio_faults.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "common/radio_memory.h"
+
+namespace swarm {
+namespace {
+
+GossipMessage msg(uint32_t from, uint32_t to, uint64_t exchange_id = 0) {
+  GossipMessage m;
+  m.sender = from;
+  m.destination = to;
+  m.exchange_id = exchange_id;
+  return m;
+}
+
+// Sends `n` messages 0 -> 1, one per tick, and returns which were lost (in
+// send order), judged by the exchange ids that come out.
+std::vector<bool> lost_pattern(FaultyRadio& radio, int n) {
+  std::vector<bool> lost(n, true);
+  std::vector<GossipMessage> got;
+  for (int t = 0; t < n; ++t) {
+    radio.send(msg(0, 1, t), t);
+    radio.receive(1, t + 1, got);
+  }
+  radio.receive(1, n + 1, got);
+  for (const auto& m : got) lost[m.exchange_id] = false;
+  return lost;
+}
+
+TEST(FaultyRadioTest, IndependentLossRateIsCloseToP) {
+  InMemoryRadio inner;
+  FaultDef def;
+  def.loss = 0.3;
+  FaultyRadio radio(inner, def, 42);
+  const int n = 20000;
+  const auto lost = lost_pattern(radio, n);
+  int count = 0;
+  for (bool l : lost) count += l;
+  // Binomial sd = sqrt(n p (1-p)) ~ 65 messages; allow ~4.5 sd.
+  EXPECT_NEAR(count / static_cast<double>(n), 0.3, 0.015);
+  EXPECT_EQ(radio.counters().sent, static_cast<uint64_t>(n));
+  EXPECT_EQ(radio.counters().dropped_loss, static_cast<uint64_t>(count));
+  EXPECT_EQ(radio.counters().delivered, static_cast<uint64_t>(n - count));
+}
+
+TEST(FaultyRadioTest, GilbertElliottLossComesInBurstsOfMeanLengthOneOverPBadToGood) {
+  InMemoryRadio inner;
+  FaultDef def;
+  def.gilbert_elliott = true;
+  def.p_good_to_bad = 0.02;
+  def.p_bad_to_good = 0.25;
+  def.loss_in_good = 0.0;
+  def.loss_in_bad = 1.0;
+  FaultyRadio radio(inner, def, 7);
+  const int n = 200000;
+  const auto lost = lost_pattern(radio, n);
+  int bursts = 0, lost_total = 0;
+  for (int i = 0; i < n; ++i) {
+    lost_total += lost[i];
+    if (lost[i] && (i == 0 || !lost[i - 1])) ++bursts;
+  }
+  const double mean_burst = lost_total / static_cast<double>(bursts);
+  EXPECT_NEAR(mean_burst, 1.0 / def.p_bad_to_good, 0.3);  // 4 +- 7.5%
+  // Stationary share of the bad state: p_gb / (p_gb + p_bg) = 0.074.
+  EXPECT_NEAR(lost_total / static_cast<double>(n), 0.02 / 0.27, 0.01);
+  // Independent loss at the same rate would give bursts of ~1.08.
+  EXPECT_GT(mean_burst, 3.0);
+}
+
+TEST(FaultyRadioTest, DownNodeSendsAndReceivesNothingUntilBackUp) {
+  InMemoryRadio inner;
+  FaultyRadio radio(inner, FaultDef{}, 1);
+  radio.send(msg(1, 2), 0);  // in flight before 2 goes down
+  radio.set_down(2, true);
+  EXPECT_TRUE(radio.is_down(2));
+  radio.send(msg(1, 2), 1);
+  radio.send(msg(2, 1), 1);
+  std::vector<GossipMessage> got;
+  radio.receive(2, 5, got);
+  radio.receive(1, 5, got);
+  EXPECT_TRUE(got.empty());
+  EXPECT_EQ(radio.counters().dropped_down, 3u);  // two at send, one drained at receive
+  radio.set_down(2, false);
+  radio.send(msg(1, 2, 9), 6);
+  radio.receive(2, 7, got);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].exchange_id, 9u);
+}
+
+TEST(FaultyRadioTest, DelayHoldsMessagesForTheGivenTicks) {
+  InMemoryRadio inner;
+  FaultDef def;
+  def.delay = 5;
+  FaultyRadio radio(inner, def, 1);
+  radio.send(msg(0, 1, 1), 10);
+  radio.send(msg(0, 1, 2), 12);
+  std::vector<GossipMessage> got;
+  std::vector<uint64_t> arrival;
+  for (uint64_t t = 10; t < 30; ++t) {
+    got.clear();
+    radio.receive(1, t, got);
+    for (auto& m : got) arrival.push_back(t * 100 + m.exchange_id);
+  }
+  // Without delay they would arrive at 11 and 13.
+  EXPECT_EQ(arrival, (std::vector<uint64_t>{1601, 1802}));
+}
+
+TEST(FaultyRadioTest, DuplicationDeliversSomeMessagesTwice) {
+  InMemoryRadio inner;
+  FaultDef def;
+  def.duplicate = 0.25;
+  FaultyRadio radio(inner, def, 3);
+  std::vector<GossipMessage> got;
+  const int n = 8000;
+  for (int t = 0; t < n; ++t) radio.send(msg(0, 1, t), t);
+  radio.receive(1, n + 1, got);
+  EXPECT_NEAR((got.size() - n) / static_cast<double>(n), 0.25, 0.02);
+  EXPECT_EQ(radio.counters().duplicated, got.size() - n);
+  EXPECT_EQ(radio.counters().forwarded, got.size());
+}
+
+// The wrapper must not assume anything about the inner radio: here an inner
+// radio that delivers at once and in reverse order.
+class ReversingRadio : public Radio {
+ public:
+  void send(const GossipMessage& m, uint64_t) override { q_.push_back(m); }
+  void receive(uint32_t node, uint64_t, std::vector<GossipMessage>& out) override {
+    for (auto it = q_.rbegin(); it != q_.rend(); ++it) {
+      if (it->destination == node) out.push_back(*it);
+    }
+    std::erase_if(q_, [&](const GossipMessage& m) { return m.destination == node; });
+  }
+
+ private:
+  std::vector<GossipMessage> q_;
+};
+
+TEST(FaultyRadioTest, WrapsAnyRadioAndKeepsItsOrder) {
+  ReversingRadio inner;
+  FaultyRadio radio(inner, FaultDef{}, 1);
+  radio.send(msg(0, 1, 1), 0);
+  radio.send(msg(0, 1, 2), 0);
+  std::vector<GossipMessage> got;
+  radio.receive(1, 0, got);
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[0].exchange_id, 2u);
+  EXPECT_EQ(got[1].exchange_id, 1u);
+}
+
+TEST(FaultyRadioTest, SameSeedSameFaults) {
+  FaultDef def;
+  def.loss = 0.2;
+  def.duplicate = 0.1;
+  def.gilbert_elliott = true;
+  def.p_good_to_bad = 0.05;
+  def.p_bad_to_good = 0.3;
+  InMemoryRadio i1, i2;
+  FaultyRadio a(i1, def, 99), b(i2, def, 99);
+  EXPECT_EQ(lost_pattern(a, 3000), lost_pattern(b, 3000));
+}
+
+}  // namespace
+}  // namespace swarm

@@ -1,0 +1,100 @@
+#include "common/config.h"
+
+#include <gtest/gtest.h>
+
+namespace swarm {
+namespace {
+
+std::vector<ConfigError> parse(const std::string& text, proto::Experiment* out = nullptr) {
+  ExperimentFile f;
+  auto errors = f.parse(text, "exp.txtpb");
+  if (out) *out = f.experiment();
+  return errors;
+}
+
+TEST(ConfigTest, EmptyFileIsValidAndLeavesEverythingUnset) {
+  proto::Experiment e;
+  EXPECT_TRUE(parse("", &e).empty());
+  EXPECT_FALSE(e.has_seed());
+  EXPECT_FALSE(e.has_tau());
+}
+
+TEST(ConfigTest, ParsesNestedFields) {
+  proto::Experiment e;
+  const auto errors = parse(
+      "seed: 7\nticks: 1000\nseasons: [2, 1, 3]\n"
+      "tau { self_adaptive { min: 40 max: 4000 } }\n"
+      "evolution { mu: 5 rho: 0.25 }\nradio { loss: 0.2 }\n",
+      &e);
+  ASSERT_TRUE(errors.empty()) << to_string(errors);
+  EXPECT_EQ(e.seed(), 7u);
+  EXPECT_EQ(e.seasons_size(), 3);
+  EXPECT_EQ(e.tau().self_adaptive().max(), 4000u);
+  EXPECT_EQ(e.evolution().mu(), 5u);
+  EXPECT_DOUBLE_EQ(e.radio().loss(), 0.2);
+}
+
+TEST(ConfigTest, UnknownFieldNamesFileLineAndField) {
+  const auto errors = parse("seed: 1\nevolution {\n  mew: 3\n}\n");
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].file, "exp.txtpb");
+  EXPECT_EQ(errors[0].line, 3);
+  EXPECT_NE(errors[0].reason.find("mew"), std::string::npos) << errors[0].reason;
+}
+
+TEST(ConfigTest, WrongTypeIsReportedWithLine) {
+  const auto errors = parse("seed: 1\nticks: \"many\"\n");
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].line, 2);
+}
+
+TEST(ConfigTest, ZeroMuIsOutOfRangeAtItsLine) {
+  const auto errors = parse("seed: 1\n\nevolution {\n  rho: 0.5\n  mu: 0\n}\n");
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].field, "evolution.mu");
+  EXPECT_EQ(errors[0].line, 5);
+  EXPECT_EQ(errors[0].to_string().rfind("exp.txtpb:5:", 0), 0u) << errors[0].to_string();
+}
+
+TEST(ConfigTest, TauMinAboveMaxIsRefused) {
+  const auto errors = parse("tau { self_adaptive { min: 500 max: 100 } }\n");
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].field, "tau.self_adaptive.max");
+  EXPECT_EQ(errors[0].line, 1);
+}
+
+TEST(ConfigTest, ProbabilitiesOutsideUnitIntervalAreRefused) {
+  auto errors = parse("radio { loss: 1.5 }\n");
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].field, "radio.loss");
+  errors = parse("evolution { rho: -0.1 }\n");
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].field, "evolution.rho");
+}
+
+TEST(ConfigTest, BadSeasonIsRefused) {
+  const auto errors = parse("seasons: [1, 4]\n");
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].field, "seasons");
+}
+
+TEST(ConfigTest, MissingFileIsAnError) {
+  ExperimentFile f;
+  const auto errors = f.load("/nonexistent/exp.txtpb");
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].to_string().find("cannot open"), std::string::npos);
+}
+
+TEST(ConfigTest, ErrorAtPointsAtNestedField) {
+  ExperimentFile f;
+  ASSERT_TRUE(f.parse("seed: 3\ntau {\n  self_adaptive {\n    min: 9000\n  }\n}\n", "x").empty());
+  const auto e = f.error_at("tau.self_adaptive.min", "must be <= max");
+  EXPECT_EQ(e.line, 4);
+  // Not set at all: no line, but the field is still named.
+  const auto e2 = f.error_at("evolution.mu", "bad");
+  EXPECT_EQ(e2.line, 0);
+  EXPECT_EQ(e2.field, "evolution.mu");
+}
+
+}  // namespace
+}  // namespace swarm

@@ -1,0 +1,109 @@
+// A corpus of malformed experiment files, each refused with its own error.
+// Each file's first line says what is expected:
+//   # expect: <line> | <field or empty> | <substring of the reason>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/config.h"
+#include "launch/experiment.h"
+
+namespace swarm::launch {
+namespace {
+namespace fs = std::filesystem;
+
+struct Expect {
+  int line = 0;
+  std::string field;
+  std::string reason;
+};
+
+std::string trim(std::string s) {
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\n')) s.pop_back();
+  while (!s.empty() && s.front() == ' ') s.erase(s.begin());
+  return s;
+}
+
+Expect read_expect(const fs::path& p) {
+  std::ifstream in(p);
+  std::string first;
+  std::getline(in, first);
+  const std::string tag = "# expect:";
+  EXPECT_EQ(first.rfind(tag, 0), 0u) << p;
+  std::stringstream ss(first.substr(tag.size()));
+  std::string a, b, c;
+  std::getline(ss, a, '|');
+  std::getline(ss, b, '|');
+  std::getline(ss, c);
+  return {std::stoi(trim(a)), trim(b), trim(c)};
+}
+
+std::vector<fs::path> corpus() {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(SWARM_BAD_CONFIGS)) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(BadConfigTest, CorpusIsNotEmpty) { EXPECT_GE(corpus().size(), 12u); }
+
+TEST(BadConfigTest, EachFileGivesItsSpecificError) {
+  for (const auto& path : corpus()) {
+    SCOPED_TRACE(path.filename().string());
+    const Expect want = read_expect(path);
+    ExperimentFile f;
+    auto errors = f.load(path.string());
+    if (errors.empty()) {
+      Setup s;
+      errors = make_setup(f, &s);
+    }
+    ASSERT_FALSE(errors.empty()) << "accepted";
+    const auto& e = errors.front();
+    EXPECT_EQ(e.file, path.string());
+    EXPECT_EQ(e.line, want.line) << e.to_string();
+    EXPECT_EQ(e.field, want.field) << e.to_string();
+    EXPECT_NE(e.reason.find(want.reason), std::string::npos) << e.to_string();
+  }
+}
+
+TEST(BadConfigTest, EveryShippedScenarioIsValid) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(SWARM_SCENARIOS)) {
+    SCOPED_TRACE(e.path().string());
+    ExperimentFile f;
+    auto errors = f.load(e.path().string());
+    Setup s;
+    if (errors.empty()) errors = make_setup(f, &s);
+    EXPECT_TRUE(errors.empty()) << to_string(errors);
+    ++n;
+  }
+  EXPECT_EQ(n, 9);  // 3 static + 6 dynamic (paper §4)
+}
+
+TEST(BadConfigTest, BadOverridesNameTheFlag) {
+  ExperimentFile f;
+  ASSERT_TRUE(f.parse("", "x").empty());
+  Overrides o;
+  o.tau = "often";
+  o.seasons = "1,5";
+  const auto errors = apply_overrides(o, &f);
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[0].field, "--tau");
+  EXPECT_EQ(errors[1].field, "--seasons");
+}
+
+TEST(BadConfigTest, DynamicScenarioSplitsRunInThirds) {
+  ExperimentFile f;
+  ASSERT_TRUE(f.parse("ticks: 900\nseasons: [2, 1, 3]\n", "x").empty());
+  Setup s;
+  ASSERT_TRUE(make_setup(f, &s).empty());
+  ASSERT_EQ(s.world.schedule.size(), 3u);
+  EXPECT_EQ(s.world.schedule[1].start_tick, 300u);
+  EXPECT_EQ(s.world.schedule[2].start_tick, 600u);
+  EXPECT_EQ(s.world.schedule[2].season, 3);
+}
+
+}  // namespace
+}  // namespace swarm::launch

@@ -1,0 +1,99 @@
+#include "launch/one_process.h"
+
+#include <gtest/gtest.h>
+
+#include "checkpoint.pb.h"
+
+namespace swarm::launch {
+namespace {
+
+Setup small_setup(uint64_t seed, const std::string& extra = "") {
+  ExperimentFile f;
+  const std::string text = "robots: 10\nticks: 20000\nseasons: [2]\nseed: " +
+                           std::to_string(seed) +
+                           "\noutput { sample_step: 1000 window: 5000 }\n" + extra;
+  EXPECT_TRUE(f.parse(text, "test").empty());
+  Setup s;
+  EXPECT_TRUE(make_setup(f, &s).empty());
+  return s;
+}
+
+void run(OneProcessSwarm& s, uint64_t ticks) {
+  for (uint64_t i = 0; i < ticks; ++i) s.step();
+}
+
+TEST(OneProcessSwarmTest, SameSeedIsBitIdenticalAndAnotherSeedDiffers) {
+  OneProcessSwarm a(small_setup(5), nullptr);
+  OneProcessSwarm b(small_setup(5), nullptr);
+  OneProcessSwarm c(small_setup(6), nullptr);
+  run(a, 20000);
+  run(b, 20000);
+  run(c, 20000);
+  EXPECT_EQ(a.state_hash(), b.state_hash());
+  EXPECT_NE(a.state_hash(), c.state_hash());
+  ASSERT_EQ(a.monitor().metrics().samples().size(), 20u);
+  for (size_t i = 0; i < 20; ++i) {
+    EXPECT_EQ(a.monitor().metrics().samples()[i].fitness_w,
+              b.monitor().metrics().samples()[i].fitness_w);
+  }
+  EXPECT_GT(a.monitor().metrics().evaluations(), 0u);
+}
+
+TEST(OneProcessSwarmTest, GossipFillsCaches) {
+  OneProcessSwarm s(small_setup(3), nullptr);
+  run(s, 5000);
+  for (size_t i = 0; i < s.robot_count(); ++i) {
+    // 10 robots: each can know the 9 others (cache size 20 > 9).
+    EXPECT_EQ(s.robot(i).cache_fill(), 9u) << "robot " << i;
+  }
+}
+
+TEST(OneProcessSwarmTest, GossipOffLeavesCachesEmpty) {
+  OneProcessSwarm s(small_setup(3, "newscast { enabled: false }\n"), nullptr);
+  run(s, 2000);
+  for (size_t i = 0; i < s.robot_count(); ++i) EXPECT_EQ(s.robot(i).cache_fill(), 0u);
+}
+
+// Resume after a stop gives the same final state as an uninterrupted run,
+// with radio faults on so that in-flight and delayed messages are exercised.
+TEST(OneProcessSwarmTest, RestoredCheckpointContinuesBitIdentically) {
+  const auto setup = small_setup(11, "radio { loss: 0.2 delay: 3 duplicate: 0.05 }\n");
+  OneProcessSwarm whole(setup, nullptr);
+  run(whole, 20000);
+
+  OneProcessSwarm first(setup, nullptr);
+  run(first, 8123);
+  proto::Checkpoint cp;
+  first.save(&cp);
+  std::string bytes;
+  ASSERT_TRUE(cp.SerializeToString(&bytes));
+  proto::Checkpoint parsed;
+  ASSERT_TRUE(parsed.ParseFromString(bytes));
+
+  OneProcessSwarm resumed(setup, nullptr);
+  ASSERT_EQ(resumed.restore(parsed), "");
+  EXPECT_EQ(resumed.tick(), 8123u);
+  EXPECT_EQ(resumed.state_hash(), first.state_hash());
+  run(resumed, 20000 - 8123);
+  EXPECT_EQ(resumed.state_hash(), whole.state_hash());
+  const auto& a = whole.monitor().metrics().samples();
+  const auto& b = resumed.monitor().metrics().samples();
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].fitness_w, b[i].fitness_w) << i;
+  ASSERT_NE(whole.faulty_radio(), nullptr);
+  EXPECT_EQ(whole.faulty_radio()->counters().delivered,
+            resumed.faulty_radio()->counters().delivered);
+}
+
+TEST(OneProcessSwarmTest, RestoreRefusesAnotherRobotCount) {
+  OneProcessSwarm a(small_setup(1), nullptr);
+  proto::Checkpoint cp;
+  a.save(&cp);
+  auto other = small_setup(1);
+  other.world.robot_count = 12;
+  OneProcessSwarm b(other, nullptr);
+  EXPECT_NE(b.restore(cp), "");
+}
+
+}  // namespace
+}  // namespace swarm::launch

@@ -1,0 +1,120 @@
+#include "launch/run_loop.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "monitor/run_outputs.h"
+#include "monitor/summary.h"
+
+namespace swarm::launch {
+namespace {
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class RunLoopTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("swarm_runloop_" + std::to_string(getpid()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  Setup setup(const std::string& dir, uint64_t ticks = 12000) {
+    ExperimentFile f;
+    const std::string text = "robots: 8\nseasons: [2, 3]\nseed: 4\nticks: " +
+                             std::to_string(ticks) +
+                             "\noutput { sample_step: 500 window: 2000 checkpoint_every: 2500 dir: \"" +
+                             (root_ / dir).string() + "\" }\n";
+    EXPECT_TRUE(f.parse(text, "test").empty());
+    Setup s;
+    EXPECT_TRUE(make_setup(f, &s).empty());
+    return s;
+  }
+
+  RunExit run(const Setup& s, RunOptions opt = {}) {
+    opt.progress = false;
+    std::ostringstream log;
+    const auto rc = run_experiment(s, opt, stop_, log);
+    log_ = log.str();
+    return rc;
+  }
+
+  fs::path root_;
+  std::atomic<bool> stop_{false};
+  std::string log_;
+};
+
+TEST_F(RunLoopTest, CompleteRunWritesParsableOutputs) {
+  const auto s = setup("a");
+  ASSERT_EQ(run(s), kRunComplete) << log_;
+  const auto ts = slurp(root_ / "a" / "timeseries.csv");
+  EXPECT_EQ(ts.rfind(monitor::RunOutputs::timeseries_header(), 0), 0u);
+  EXPECT_EQ(std::count(ts.begin(), ts.end(), '\n'), 1 + 12000 / 500);
+  const auto ev = slurp(root_ / "a" / "evaluations.csv");
+  EXPECT_EQ(ev.rfind(monitor::RunOutputs::evaluations_header(), 0), 0u);
+  EXPECT_GT(std::count(ev.begin(), ev.end(), '\n'), 8);
+  proto::RunSummary sum;
+  ASSERT_EQ(monitor::from_json(slurp(root_ / "a" / "summary.json"), &sum), "");
+  EXPECT_TRUE(sum.complete());
+  EXPECT_EQ(sum.ticks_done(), 12000u);
+  EXPECT_EQ(sum.seed(), 4u);
+  EXPECT_EQ(sum.phases_size(), 2);
+  EXPECT_EQ(sum.phases(1).season(), 3);
+  EXPECT_EQ(sum.config().robots(), 8u);
+  EXPECT_GT(sum.ticks_per_second(), 0.0);
+  EXPECT_EQ(inspect_run_folder((root_ / "a").string()), RunFolder::kComplete);
+}
+
+TEST_F(RunLoopTest, StopThenResumeGivesTheSameFilesAsOneRun) {
+  ASSERT_EQ(run(setup("whole")), kRunComplete) << log_;
+  const auto s = setup("parts");
+  RunOptions opt;
+  opt.stop_at_tick = 4321;  // between checkpoints and samples on purpose
+  ASSERT_EQ(run(s, opt), kRunStopped) << log_;
+  EXPECT_EQ(inspect_run_folder(s.out_dir), RunFolder::kPartial);
+  // A partial folder is not started over by accident.
+  EXPECT_EQ(run(s), kRunRefused);
+  RunOptions resume;
+  resume.resume = true;
+  ASSERT_EQ(run(s, resume), kRunComplete) << log_;
+  for (const char* f : {"timeseries.csv", "evaluations.csv"}) {
+    EXPECT_EQ(slurp(root_ / "whole" / f), slurp(root_ / "parts" / f)) << f;
+  }
+  // Resuming a complete run does nothing and succeeds.
+  EXPECT_EQ(run(s, resume), kRunComplete);
+}
+
+TEST_F(RunLoopTest, ResumeRefusesAnotherSetup) {
+  auto s = setup("x");
+  RunOptions opt;
+  opt.stop_at_tick = 3000;
+  ASSERT_EQ(run(s, opt), kRunStopped);
+  s.robot.evolution.rho = 0.25;
+  RunOptions resume;
+  resume.resume = true;
+  EXPECT_EQ(run(s, resume), kRunRefused);
+  EXPECT_NE(log_.find("another experiment"), std::string::npos) << log_;
+}
+
+TEST_F(RunLoopTest, CompleteRunIsNotOverwrittenWithoutForce) {
+  const auto s = setup("c", 2000);
+  ASSERT_EQ(run(s), kRunComplete);
+  EXPECT_EQ(run(s), kRunRefused);
+  RunOptions force;
+  force.force = true;
+  EXPECT_EQ(run(s, force), kRunComplete);
+}
+
+}  // namespace
+}  // namespace swarm::launch

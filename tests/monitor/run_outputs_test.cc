@@ -1,0 +1,91 @@
+#include "monitor/run_outputs.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace swarm::monitor {
+namespace {
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class RunOutputsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("swarm_outputs_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(RunOutputsTest, WritesHeadersAndRows) {
+  RunOutputs out;
+  ASSERT_EQ(out.open(dir_.string(), false, {}), "");
+  Sample s;
+  s.tick = 10;
+  s.fitness = 1.25;
+  out.write_sample(s);
+  EvaluationReport r;
+  r.robot_id = 3;
+  r.fitness = 0.1;
+  out.write_evaluation(r);
+  out.close();
+  const auto ts = slurp(dir_ / "timeseries.csv");
+  EXPECT_EQ(ts.rfind(RunOutputs::timeseries_header(), 0), 0u);
+  EXPECT_NE(ts.find("\n10,1,1.25,"), std::string::npos) << ts;
+  const auto ev = slurp(dir_ / "evaluations.csv");
+  EXPECT_NE(ev.find("\n3,0,0,0.10000000000000001,"), std::string::npos) << ev;
+}
+
+TEST_F(RunOutputsTest, ResumeTruncatesToCheckpointOffsets) {
+  OutputOffsets at;
+  {
+    RunOutputs out;
+    ASSERT_EQ(out.open(dir_.string(), false, {}), "");
+    EvaluationReport r;
+    r.robot_id = 1;
+    out.write_evaluation(r);
+    at = out.flush();
+    r.robot_id = 2;  // written after the checkpoint: must vanish on resume
+    out.write_evaluation(r);
+  }
+  RunOutputs out;
+  ASSERT_EQ(out.open(dir_.string(), true, at), "");
+  EvaluationReport r;
+  r.robot_id = 7;
+  out.write_evaluation(r);
+  out.close();
+  const auto ev = slurp(dir_ / "evaluations.csv");
+  EXPECT_NE(ev.find("\n1,"), std::string::npos);
+  EXPECT_EQ(ev.find("\n2,"), std::string::npos) << ev;
+  EXPECT_NE(ev.find("\n7,"), std::string::npos);
+}
+
+TEST_F(RunOutputsTest, ResumeRefusesFileShorterThanCheckpoint) {
+  RunOutputs out;
+  ASSERT_EQ(out.open(dir_.string(), false, {}), "");
+  out.close();
+  EXPECT_NE(out.open(dir_.string(), true, {1000000, 1000000}), "");
+}
+
+TEST_F(RunOutputsTest, AtomicWriteReplacesWhole) {
+  fs::create_directories(dir_);
+  ASSERT_EQ(write_file_atomically(dir_.string(), "s.json", "{\"a\": 1}"), "");
+  ASSERT_EQ(write_file_atomically(dir_.string(), "s.json", "{}"), "");
+  EXPECT_EQ(slurp(dir_ / "s.json"), "{}");
+  EXPECT_FALSE(fs::exists(dir_ / "s.json.tmp"));
+}
+
+}  // namespace
+}  // namespace swarm::monitor

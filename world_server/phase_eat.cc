@@ -1,0 +1,43 @@
+// Phase 3: eat and respawn (paper §3.1). In index order, each robot eats
+// every plant its body overlaps (centre distance < body radius + plant
+// radius); each eaten plant is at once replaced by a fresh draw from the
+// current season, so the count stays constant. A plant under two bodies goes
+// to the lower index. A robot's plants are respawned in plant-index order
+// (not grid-list order) so the plant stream is consumed the same way after a
+// restore, whatever order the grid lists were rebuilt in.
+
+#include <algorithm>
+
+#include "world_server/core.h"
+
+namespace swarm::world::detail {
+
+void eat_and_respawn(Core& c) {
+  const int n = static_cast<int>(c.poses.size());
+  const double reach = c.k.radius + c.def.plants.radius;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 p{c.poses[i].x, c.poses[i].y};
+    c.scratch.clear();
+    const CellRange cr = c.grid.range(p, reach);
+    for (int cy = cr.cy0; cy <= cr.cy1; ++cy) {
+      const uint64_t* mask = c.grid.plant_row_mask(cy);
+      for (int cx = cr.cx0; cx <= cr.cx1; ++cx) {
+        if (!((mask[cx >> 6] >> (cx & 63)) & 1u)) continue;
+        for (int32_t k = c.grid.plant_head(cy * c.grid.cols() + cx); k >= 0; k = c.grid.plant_next(k)) {
+          if (geom::norm2(c.plants[k] - p) < c.k.eat_dist2) c.scratch.push_back(k);
+        }
+      }
+    }
+    c.eaten_last[i] = static_cast<int>(c.scratch.size());
+    if (c.scratch.empty()) continue;
+    std::sort(c.scratch.begin(), c.scratch.end());
+    for (int32_t k : c.scratch) {
+      c.plants[k] = draw_plant(c, c.season);
+      c.grid.plant_place(k, c.grid.cell_of(c.plants[k]));
+    }
+    c.eaten_total[i] += c.scratch.size();
+    c.total_eaten += c.scratch.size();
+  }
+}
+
+}  // namespace swarm::world::detail

@@ -1,0 +1,175 @@
+// Phase 4: sense (paper §3.2). Each robot's 11 values, all in [0, 1]
+// (0 = touching, 1 = nothing within range):
+//
+//   proximity rays 0..4 (-90, -45, 0, +45, +90 deg): distance from the
+//     body's surface along the ray to the first wall or other body, / range;
+//   plant rays 5..9, same geometry: first plant disc (radius plant.radius)
+//     the ray enters; walls and bodies do not hide plants;
+//   smell 10: distance from the body's surface to the nearest plant centre,
+//     in any direction, / smell_range.
+//
+// Rays start at the centre; nothing lies inside the body, so the first hit
+// is at or beyond the surface.
+
+#include <bit>
+#include <cmath>
+
+#include "world_server/core.h"
+
+namespace swarm::world::detail {
+
+namespace {
+
+// (distance from the surface) / range, clamped to [0, 1].
+inline float normalise(double along_from_centre, double radius, double inv_range) {
+  const double v = (along_from_centre - radius) * inv_range;
+  return static_cast<float>(v <= 0.0 ? 0.0 : (v >= 1.0 ? 1.0 : v));
+}
+
+// Squared distance from p to the nearest plant centre within `reach`
+// (reach^2 if none). *hint is the plant found last tick: its current
+// distance bounds the answer from above whatever happened since, so the
+// search starts small and prunes hard. The hint changes only the work done,
+// never the result (a minimum is a minimum), so it is not part of the state.
+//
+// Rows are visited from the robot's own row outwards and stop once farther
+// than the best so far; within a row only cells flagged in the plant bitmask
+// are opened, and only if they could hold something nearer.
+double nearest_plant2(const Core& c, Vec2 p, double reach, int32_t* hint) {
+  const Grid& g = c.grid;
+  const double cs = g.cell_size();
+  const CellRange cr = g.range(p, reach);
+  const int home = g.row_of(p.y);
+  const int wlo = cr.cx0 >> 6, whi = cr.cx1 >> 6;
+  double best2 = reach * reach;
+  int32_t best_k = -1;
+  if (*hint >= 0 && *hint < static_cast<int32_t>(c.plants.size())) {
+    const double d2 = geom::norm2(c.plants[*hint] - p);
+    if (d2 < best2) {
+      best2 = d2;
+      best_k = *hint;
+    }
+  }
+  // Column masks of the search square, once per robot (usually one word).
+  const uint64_t lo_mask = ~uint64_t{0} << (cr.cx0 & 63);
+  const uint64_t hi_mask = (cr.cx1 & 63) == 63 ? ~uint64_t{0} : (uint64_t{1} << ((cr.cx1 & 63) + 1)) - 1;
+  auto scan_word = [&](int row, int w, uint64_t m, double dy2) {
+    while (m) {
+      const int cx = w * 64 + std::countr_zero(m);
+      m &= m - 1;
+      const double x0 = cx * cs;
+      const double dx = p.x < x0 ? x0 - p.x : (p.x > x0 + cs ? p.x - x0 - cs : 0.0);
+      if (dx * dx + dy2 >= best2) continue;
+      for (int32_t k = g.plant_head(row * g.cols() + cx); k >= 0; k = g.plant_next(k)) {
+        const double d2 = geom::norm2(c.plants[k] - p);
+        if (d2 < best2) {
+          best2 = d2;
+          best_k = k;
+        }
+      }
+    }
+  };
+  auto scan_row = [&](int row, double dy2) {
+    const uint64_t* mask = g.plant_row_mask(row);
+    if (wlo == whi) {
+      if (const uint64_t m = mask[wlo] & lo_mask & hi_mask) scan_word(row, wlo, m, dy2);
+      return;
+    }
+    for (int w = wlo; w <= whi; ++w) {
+      uint64_t m = mask[w];
+      if (w == wlo) m &= lo_mask;
+      if (w == whi) m &= hi_mask;
+      if (m) scan_word(row, w, m, dy2);
+    }
+  };
+  scan_row(home, 0.0);
+  for (int step = 1;; ++step) {
+    const int up = home + step, down = home - step;
+    const double dy_up = up * cs - p.y;            // from p to row `up`
+    const double dy_down = p.y - (down + 1) * cs;  // from p to row `down`
+    const bool do_up = up <= cr.cy1 && dy_up * dy_up < best2;
+    const bool do_down = down >= cr.cy0 && dy_down * dy_down < best2;
+    if (!do_up && !do_down) break;  // farther rows are farther still
+    if (do_up) scan_row(up, dy_up * dy_up);
+    if (do_down) scan_row(down, dy_down * dy_down);
+  }
+  *hint = best_k;
+  return best2;
+}
+
+}  // namespace
+
+void sense(Core& c) {
+  const Derived& k = c.k;
+  const BodyDef& body = c.def.body;
+  const Grid& g = c.grid;
+  const int n = static_cast<int>(c.poses.size());
+  const double r = k.radius;
+  const double pr = c.def.plants.radius;
+  const double inv_prox = 1.0 / body.proximity_range;
+  const double inv_plant = 1.0 / body.plant_ray_range;
+  const double inv_smell = 1.0 / body.smell_range;
+  const double prox_reach2 = k.prox_reach * k.prox_reach;
+  c.sensors.resize(n);
+  c.smell_hint.resize(n, -1);
+  for (int i = 0; i < n; ++i) {
+    const Vec2 p{c.poses[i].x, c.poses[i].y};
+    const Vec2 h = c.dirs[i];
+    Vec2 u[kRayCount];
+    for (int j = 0; j < kRayCount; ++j) {
+      u[j] = {h.x * k.ray_cos[j] - h.y * k.ray_sin[j], h.x * k.ray_sin[j] + h.y * k.ray_cos[j]};
+    }
+    Sensors& out = c.sensors[i];
+
+    // Proximity: walls, then other bodies.
+    double best[kRayCount];
+    for (double& b : best) b = k.prox_reach;
+    for (int32_t s : g.segs_near(g.cell_of(p))) {
+      const geom::Seg& seg = c.segs[s];
+      if (geom::dist2_point_seg(p, seg) >= prox_reach2) continue;  // out of every ray's reach
+      for (int j = 0; j < kRayCount; ++j) best[j] = geom::ray_seg(p, u[j], seg, best[j]);
+    }
+    {
+      const double reach = k.prox_reach + r;
+      const double reach2 = reach * reach;
+      const CellRange cr = g.range(p, reach);
+      for (int cy = cr.cy0; cy <= cr.cy1; ++cy) {
+        for (int cx = cr.cx0; cx <= cr.cx1; ++cx) {
+          for (int32_t j2 = g.robot_head(cy * g.cols() + cx); j2 >= 0; j2 = g.robot_next(j2)) {
+            if (j2 == i) continue;
+            const Vec2 q{c.poses[j2].x, c.poses[j2].y};
+            if (geom::norm2(q - p) >= reach2) continue;
+            for (int j = 0; j < kRayCount; ++j) best[j] = geom::ray_circle(p, u[j], q, r, best[j]);
+          }
+        }
+      }
+    }
+    for (int j = 0; j < kRayCount; ++j) out[kProximityFirst + j] = normalise(best[j], r, inv_prox);
+
+    // Smell, first: its nearest plant tells whether any plant ray can hit.
+    const double d2 = nearest_plant2(c, p, k.smell_reach, &c.smell_hint[i]);
+    out[kSmell] = d2 >= k.smell_reach * k.smell_reach ? 1.0f : normalise(std::sqrt(d2), r, inv_smell);
+
+    // Plant rays.
+    for (double& b : best) b = k.plant_reach;
+    const double reach = k.plant_reach + pr;
+    const double reach2 = reach * reach;
+    if (d2 < reach2) {
+      const CellRange cr = g.range(p, reach);
+      for (int cy = cr.cy0; cy <= cr.cy1; ++cy) {
+        const uint64_t* mask = g.plant_row_mask(cy);
+        for (int cx = cr.cx0; cx <= cr.cx1; ++cx) {
+          if (!((mask[cx >> 6] >> (cx & 63)) & 1u)) continue;
+          for (int32_t q = g.plant_head(cy * g.cols() + cx); q >= 0; q = g.plant_next(q)) {
+            const Vec2 pl = c.plants[q];
+            if (geom::norm2(pl - p) >= reach2) continue;
+            for (int j = 0; j < kRayCount; ++j) best[j] = geom::ray_circle(p, u[j], pl, pr, best[j]);
+          }
+        }
+      }
+    }
+    for (int j = 0; j < kRayCount; ++j) out[kPlantRayFirst + j] = normalise(best[j], r, inv_plant);
+  }
+}
+
+}  // namespace swarm::world::detail

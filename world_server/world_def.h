@@ -1,0 +1,118 @@
+#pragma once
+// Every number of the world in one place (Box2D's b2WorldDef habit): the step
+// code reads these fields and nothing else. Defaults are DESIGN.md §7.
+//
+// Units: one world unit is about a ninth of a robot diameter; time is in
+// ticks. Coordinates: x to the right in [0, width], y in [0, height], angles
+// in radians counter-clockwise from +x (degrees only in the Def fields).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace swarm::world {
+
+struct Vec2 {
+  double x = 0.0;
+  double y = 0.0;
+  friend bool operator==(const Vec2&, const Vec2&) = default;
+};
+
+// Where a robot is: centre and heading (radians, counter-clockwise from +x,
+// kept in [-pi, pi)).
+struct Pose {
+  double x = 0.0;
+  double y = 0.0;
+  double heading = 0.0;
+  friend bool operator==(const Pose&, const Pose&) = default;
+};
+
+// A solid axis-aligned box (a building, a rock): robots and plants stay out
+// of its inside, rays stop at its edges. REQUIRES: x0 < x1, y0 < y1.
+struct Box {
+  double x0 = 0.0;
+  double y0 = 0.0;
+  double x1 = 0.0;
+  double y1 = 0.0;
+};
+
+// A thin wall between two points (zero thickness; bodies keep their radius
+// from it). REQUIRES: a != b.
+struct WallSegment {
+  Vec2 a;
+  Vec2 b;
+};
+
+// The foraging field (paper §3.1): a rectangle with a virtual boundary wall
+// plus interior obstacles given as data.
+struct ArenaDef {
+  double width = 1024.0;
+  double height = 536.0;
+  std::vector<Box> boxes;
+  std::vector<WallSegment> walls;
+};
+
+// A layout in the spirit of the paper's Fig. 1: buildings and rock walls
+// spread over the field, free corridors (>= 40 units) between them, and
+// every obstacle at least 40 units from the boundary.
+ArenaDef default_arena();
+
+// The robot body (paper §3.2, DESIGN.md §7).
+struct BodyDef {
+  double diameter = 9.0;
+  double max_speed = 2.0;        // per wheel and for the body, units/tick
+  double max_turn_deg = 8.0;     // heading change per tick, clamped
+  double proximity_range = 14.0; // from the body's surface (1.5 diameters)
+  double plant_ray_range = 14.0; // from the body's surface
+  double smell_range = 128.0;    // from the body's surface (~14 diameters)
+  // Moves are cut this far short of contact so that rounding can never make
+  // two bodies (or a body and a wall) overlap.
+  double contact_skin = 1e-6;
+  // Initial placement draws at most this many positions per robot.
+  int max_draws = 100000;
+};
+
+// Plants and the three seasons' distributions (paper §3.1, Fig. 2).
+struct PlantDef {
+  double radius = 4.0;
+  int count_season1 = 50;   // uniform over free space
+  int count_season2 = 150;  // dense patches
+  int count_season3 = 150;  // near interior walls
+  int patch_count = 6;       // season 2: patch centres drawn once per run
+  double patch_radius = 32.0;// season 2: uniform over a disc of this radius
+  double band_width = 18.0;  // season 3: centre within this of an interior wall
+  // Rejection sampling gives up after this many draws for one plant (then
+  // the plant is placed ignoring robots; walls are always respected).
+  int max_draws = 100000;
+};
+
+struct SeasonPhase {
+  uint64_t start_tick = 0;
+  int season = 1;  // 1, 2 or 3
+};
+
+struct WorldDef {
+  uint64_t seed = 1;
+  int robot_count = 50;
+  ArenaDef arena = default_arena();
+  BodyDef body;
+  PlantDef plants;
+  // Sorted by start_tick, the first at tick 0. A scenario of three seasons in
+  // succession is three phases (DESIGN.md §3).
+  std::vector<SeasonPhase> schedule = {{0, 1}};
+  // Side of the uniform grid that spatial queries use. Performance only:
+  // results do not depend on it.
+  double grid_cell = 32.0;
+};
+
+// "" if the def can be built, else a reason a person can act on.
+std::string validate(const WorldDef& def);
+
+// How many plants season s holds. REQUIRES: s in {1, 2, 3}.
+int plant_count(const PlantDef& plants, int season);
+
+// FNV-1a over every number of the def: a saved state remembers the def it
+// came from so that restoring it into another world is refused.
+uint64_t def_hash(const WorldDef& def);
+
+}  // namespace swarm::world

@@ -1,0 +1,58 @@
+#pragma once
+// The world as a bus participant (DESIGN.md §1, lockstep tick): publish
+// Frame(t), collect Motor(t) from every present robot, step to t+1, publish
+// WorldStatus(t). How long to wait for motors is the transport's business:
+// in one process every answer is in before publish() returns; over DDS the
+// world server waits on a deadline and then calls finish_tick() regardless.
+// A robot that misses the deadline is marked absent and its body stands
+// still; any valid Motor from it later marks it present again.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/bus.h"
+#include "world_server/world.h"
+
+namespace swarm::world {
+
+// Why a Motor sample was dropped; counted, so a person can see it happen.
+enum class MotorReject : int { kUnknownRobot = 0, kWrongTick, kNotFinite, kDuplicate, kCount };
+const char* to_string(MotorReject r);
+
+class WorldNode : public MotorHandler {
+ public:
+  // `all_present`: every robot counts as present from the start (one
+  // process); otherwise robots become present by answering.
+  WorldNode(World* world, Bus* bus, bool all_present);
+
+  void publish_frame();
+  void on_motor(const MotorCommand& m) override;
+  // Every present robot has answered Frame(t).
+  bool all_answered() const { return answered_present_ == present_count_; }
+  uint32_t answered() const { return answered_count_; }
+  // Applies the motors (silent robots stand still and become absent), steps,
+  // publishes WorldStatus(t).
+  void finish_tick();
+
+  void set_present(uint32_t robot, bool present);
+  bool present(uint32_t robot) const { return present_[robot] != 0; }
+  uint32_t present_count() const { return present_count_; }
+  uint64_t rejected(MotorReject r) const { return rejected_[static_cast<int>(r)]; }
+  const World& world() const { return *world_; }
+  const Frame& frame() const { return frame_; }
+
+ private:
+  World* world_;
+  Bus* bus_;
+  Frame frame_;
+  std::vector<Motor> motors_;
+  std::vector<uint8_t> present_;
+  std::vector<uint8_t> answered_;
+  uint32_t present_count_ = 0;
+  uint32_t answered_count_ = 0;
+  uint32_t answered_present_ = 0;
+  uint64_t rejected_[static_cast<int>(MotorReject::kCount)] = {};
+};
+
+}  // namespace swarm::world
