@@ -15,6 +15,25 @@ void FaultyRadio::set_down(uint32_t node, bool down) {
   }
 }
 
+FaultyRadio::State FaultyRadio::state() const {
+  State s;
+  s.rng = rng_.state();
+  s.bad = bad_;
+  s.down = down_;
+  for (const auto& [node, q] : held_) s.held.insert(s.held.end(), q.begin(), q.end());
+  s.counters = counters_;
+  return s;
+}
+
+void FaultyRadio::restore(State s) {
+  rng_.set_state(s.rng);
+  bad_ = s.bad;
+  down_ = std::move(s.down);
+  held_.clear();
+  for (Held& h : s.held) held_[h.msg.destination].push_back(std::move(h));
+  counters_ = s.counters;
+}
+
 bool FaultyRadio::lose_one() {
   bool lost = false;
   if (def_.gilbert_elliott) {

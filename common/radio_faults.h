@@ -61,11 +61,23 @@ class FaultyRadio : public Radio {
   const FaultDef& def() const { return def_; }
   bool channel_bad() const { return bad_; }  // Gilbert-Elliott state
 
- private:
   struct Held {
     uint64_t release;
     GossipMessage msg;
   };
+  // Everything the wrapper holds, for checkpoints: restore(state()) changes
+  // nothing. `held` is by destination, then arrival order.
+  struct State {
+    Rng::State rng{};
+    bool bad = false;
+    std::set<uint32_t> down;
+    std::vector<Held> held;
+    FaultCounters counters;
+  };
+  State state() const;
+  void restore(State s);
+
+ private:
   bool lose_one();
 
   Radio& inner_;

@@ -34,6 +34,21 @@ void InMemoryRadio::receive(uint32_t node, uint64_t now, std::vector<GossipMessa
   ready_.clear();
 }
 
+InMemoryRadio::State InMemoryRadio::state() const {
+  State s;
+  for (const auto& [node, q] : queues_) s.pending.insert(s.pending.end(), q.begin(), q.end());
+  s.seq = seq_;
+  s.sent = sent_;
+  return s;
+}
+
+void InMemoryRadio::restore(State s) {
+  queues_.clear();
+  for (Entry& e : s.pending) queues_[e.msg.destination].push_back(std::move(e));
+  seq_ = s.seq;
+  sent_ = s.sent;
+}
+
 size_t InMemoryRadio::in_flight() const {
   size_t n = 0;
   for (const auto& [node, q] : queues_) n += q.size();

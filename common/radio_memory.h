@@ -28,12 +28,21 @@ class InMemoryRadio : public Radio {
   size_t in_flight() const;
   uint64_t sent_count() const { return sent_; }
 
- private:
   struct Entry {
     uint64_t sent_tick;
     uint64_t seq;  // global send order; ties within one sender and tick
     GossipMessage msg;
   };
+  // What is in flight, for checkpoints: restore(state()) changes nothing.
+  struct State {
+    std::vector<Entry> pending;  // by destination, then queue order
+    uint64_t seq = 0;
+    uint64_t sent = 0;
+  };
+  State state() const;
+  void restore(State s);
+
+ private:
   std::map<uint32_t, std::vector<Entry>> queues_;  // by destination
   std::vector<Entry> ready_;                       // scratch for receive()
   uint64_t seq_ = 0;

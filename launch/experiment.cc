@@ -153,7 +153,8 @@ std::vector<ConfigError> make_setup(const ExperimentFile& f, Setup* out) {
     errors.push_back(f.error_at(why.find("tau") != std::string::npos ? "tau" : "evolution", why));
   }
   auto& nc = s.robot.newscast;
-  nc.max_robot_id = std::max<uint32_t>(nc.max_robot_id, static_cast<uint32_t>(w.robot_count));
+  // Gossip from ids outside the swarm is refused (robot ids are 0..N-1).
+  nc.max_robot_id = static_cast<uint32_t>(std::max(w.robot_count, 1) - 1);
   if (e.has_newscast()) {
     const auto& n = e.newscast();
     if (n.has_enabled()) s.gossip = n.enabled();

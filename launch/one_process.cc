@@ -142,9 +142,10 @@ std::string load_monitor(const proto::MonitorState& in, size_t robots,
   return "";
 }
 
-std::vector<uint32_t> all_but(uint32_t self, uint32_t n) {
+// Every robot starts knowing every other one's id, as DDS discovery would
+// tell it; newscast contacts them while its cache is not full.
+std::vector<uint32_t> seed_peers(uint32_t self, uint32_t n) {
   std::vector<uint32_t> peers;
-  peers.reserve(n);
   for (uint32_t i = 0; i < n; ++i) {
     if (i != self) peers.push_back(i);
   }
@@ -167,10 +168,8 @@ OneProcessSwarm::OneProcessSwarm(const Setup& setup, monitor::RunOutputs* out)
   const auto n = static_cast<uint32_t>(setup.world.robot_count);
   bus_.add(static_cast<MotorHandler*>(&world_node_));
   for (uint32_t i = 0; i < n; ++i) {
-    // Every robot starts knowing every other one's id, as DDS discovery
-    // would tell it; newscast then keeps only c of them.
     robots_.push_back(
-        std::make_unique<robot::Robot>(i, setup.robot, setup.seed, radio, all_but(i, n)));
+        std::make_unique<robot::Robot>(i, setup.robot, setup.seed, radio, seed_peers(i, n)));
     robot_nodes_.push_back(std::make_unique<robot::RobotNode>(robots_.back().get(), &bus_));
     bus_.add(static_cast<FrameHandler*>(robot_nodes_.back().get()));
   }

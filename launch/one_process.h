@@ -35,6 +35,8 @@ class OneProcessSwarm {
   // One lockstep tick: Frame(t) to every robot, their Motor(t) back, step.
   void step();
   uint64_t tick() const { return world_.tick(); }
+  // Call once when the run has reached its last tick: takes the final sample.
+  void finish() { monitor_.finish(world_.tick()); }
 
   const Setup& setup() const { return setup_; }
   const world::World& world() const { return world_; }

@@ -204,6 +204,7 @@ RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::ato
   const double elapsed = seconds_since(t0);
   if (opt.progress) print_progress(true);
   const bool complete = swarm->tick() >= setup.ticks;
+  if (complete) swarm->finish();
   if (auto why = write_checkpoint(*swarm, out, wall_before + elapsed, dir); !why.empty()) {
     log << why << "\n";
     return kRunFailed;

@@ -42,9 +42,11 @@ and the same command resumes the sweep later.
   --jobs J            concurrent runs (default: number of online CPUs)
   --runner PATH       the swarm_run executable (default: swarm_run next to
                       this executable)
-  --scenario-dir DIR  where <scenario>.txtpb files are (default:
-                      ./launch/scenarios if it exists, else
-                      <this executable's dir>/../../launch/scenarios)
+  --scenario-dir DIR  where <scenario>.txtpb files are (default: the first
+                      that exists of ./launch/scenarios,
+                      <this executable's dir>/../../launch/scenarios and
+                      <source dir>/launch/scenarios, the source dir read
+                      from the build folder's CMakeCache.txt)
   --print-commands    print one shell command per pending run (for GNU
                       parallel) and run nothing
   --slurm             print a SLURM array job script for the pending runs
@@ -61,11 +63,14 @@ fs::path exe_dir() {
   return ec ? fs::current_path() : exe.parent_path();
 }
 
-fs::path default_scenario_dir() {
-  const fs::path here = fs::absolute("launch/scenarios");
-  if (fs::is_directory(here)) return here;
-  const fs::path beside = (exe_dir() / ".." / ".." / "launch" / "scenarios").lexically_normal();
-  return fs::is_directory(beside) ? beside : here;
+// The first candidate that is a folder; "" (and the list in `tried`) if none.
+std::string default_scenario_dir(std::string* tried) {
+  for (const auto& c : swarm::sweep::scenario_dir_candidates(exe_dir().string())) {
+    if (fs::is_directory(c)) return c;
+    if (!tried->empty()) *tried += ", ";
+    *tried += c;
+  }
+  return "";
 }
 
 int refuse(const std::string& why) {
@@ -129,10 +134,15 @@ int main(int argc, char** argv) {
                                                  : exe_dir() / "swarm_run")
                    .lexically_normal()
                    .string();
-  def.scenario_dir = (flags.has("scenario-dir") ? fs::absolute(flags.get("scenario-dir"))
-                                                : default_scenario_dir())
-                         .lexically_normal()
-                         .string();
+  if (flags.has("scenario-dir")) {
+    def.scenario_dir = fs::absolute(flags.get("scenario-dir")).lexically_normal().string();
+  } else {
+    std::string tried;
+    def.scenario_dir = default_scenario_dir(&tried);
+    if (def.scenario_dir.empty()) {
+      return refuse("no scenario folder found (tried " + tried + "); give --scenario-dir");
+    }
+  }
   if (auto e = check_scenarios(def); !e.empty()) return refuse(e);
   const bool dry = flags.has("print-commands") || flags.has("slurm");
   if (::access(def.runner.c_str(), X_OK) != 0) {

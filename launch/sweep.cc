@@ -160,6 +160,25 @@ std::string check_scenarios(const SweepDef& def) {
          " (expected <name>.txtpb; see --scenario-dir)";
 }
 
+std::vector<std::string> scenario_dir_candidates(const std::string& exe_dir) {
+  const fs::path exe = fs::absolute(exe_dir);
+  std::vector<std::string> c = {
+      fs::absolute("launch/scenarios").lexically_normal().string(),
+      (exe / ".." / ".." / "launch" / "scenarios").lexically_normal().string(),
+  };
+  std::ifstream cache(exe / ".." / "CMakeCache.txt");
+  const std::string key = "CMAKE_HOME_DIRECTORY:INTERNAL=";
+  for (std::string line; std::getline(cache, line);) {
+    if (line.rfind(key, 0) == 0) {
+      c.push_back((fs::path(line.substr(key.size())) / "launch" / "scenarios")
+                      .lexically_normal()
+                      .string());
+      break;
+    }
+  }
+  return c;
+}
+
 std::vector<RunSpec> expand_grid(const SweepDef& def) {
   std::vector<RunSpec> runs;
   for (const auto& scenario : def.scenarios) {

@@ -56,6 +56,13 @@ struct SweepDef {
 // message naming the missing ones and the directory looked in.
 std::string check_scenarios(const SweepDef& def);
 
+// Where to look for scenario files when --scenario-dir is not given, in
+// order: ./launch/scenarios, <exe_dir>/../../launch/scenarios (a build folder
+// inside the source tree), and <source>/launch/scenarios where <source> is
+// the CMAKE_HOME_DIRECTORY recorded in <exe_dir>/../CMakeCache.txt (any build
+// folder). Absolute, normalised paths; the last only if the cache says.
+std::vector<std::string> scenario_dir_candidates(const std::string& exe_dir);
+
 struct RunSpec {
   std::string scenario;
   std::string tau;    // as given to --tau

@@ -19,6 +19,11 @@ void MonitorNode::on_status(const WorldStatus& s) {
   write_new_samples();
 }
 
+void MonitorNode::finish(uint64_t ticks) {
+  metrics_.advance_to(ticks);
+  write_new_samples();
+}
+
 void MonitorNode::write_new_samples() {
   const auto& samples = metrics_.samples();
   for (; written_ < samples.size(); ++written_) {

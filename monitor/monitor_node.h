@@ -19,6 +19,9 @@ class MonitorNode : public ReportHandler, public StatusHandler {
 
   void on_report(const EvaluationReport& r) override;
   void on_status(const WorldStatus& s) override;
+  // The run is over after `ticks` world steps: no report with a later tick
+  // can come, so the sample due at `ticks` (if any) is taken now.
+  void finish(uint64_t ticks);
 
   const SwarmMetrics& metrics() const { return metrics_; }
   const WorldStatus& last_status() const { return last_status_; }

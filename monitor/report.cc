@@ -386,9 +386,14 @@ Grouped group_runs(const std::vector<Run>& runs) {
   return g;
 }
 
-// A phase counts for a run if the run got into it.
-bool phase_reached(const Run& r, int k) {
-  if (k >= r.summary.phases_size()) return false;
+// The runner marks a phase (or the whole run) with no counted sample by
+// convergence -1 (monitor/swarm_metrics.h): with any sample, the first one at
+// or above 90% of the maximum exists. Its plateau of 0 is then no measurement.
+bool measured(const proto::PhaseSummary& p) { return p.convergence_ticks() >= 0; }
+
+// A phase counts for a run if the run got into it and it holds a sample.
+bool phase_counts(const Run& r, int k) {
+  if (k >= r.summary.phases_size() || !measured(r.summary.phases(k))) return false;
   return r.complete || r.summary.phases(k).start_tick() < r.summary.ticks_done();
 }
 
@@ -442,10 +447,12 @@ Results summarise(const std::vector<Run>& runs) {
           ++row.incomplete;
           ++res.incomplete;
         }
-        plateau.push_back(r->summary.overall().plateau());
-        if (r->summary.overall().convergence_ticks() >= 0) {
-          conv.push_back(static_cast<double>(r->summary.overall().convergence_ticks()));
+        if (!measured(r->summary.overall())) {
+          ++row.unmeasured;
+          continue;
         }
+        plateau.push_back(r->summary.overall().plateau());
+        conv.push_back(static_cast<double>(r->summary.overall().convergence_ticks()));
       }
       row.plateau = mean_ci(plateau);
       row.convergence = mean_ci(conv);
@@ -472,7 +479,7 @@ Results summarise(const std::vector<Run>& runs) {
         }
         std::vector<double> v;
         for (const Run* r : members[i][j]) {
-          if (phase_reached(*r, static_cast<int>(k)) &&
+          if (phase_counts(*r, static_cast<int>(k)) &&
               r->summary.phases(static_cast<int>(k)).season() == t.phase_seasons[k]) {
             v.push_back(r->summary.phases(static_cast<int>(k)).plateau() / sp->second.value);
           }
@@ -520,8 +527,8 @@ std::string render_markdown(const Results& r, const std::vector<std::string>& fi
   if (r.incomplete > 0) o << " (" << r.incomplete << " incomplete, counted as far as they got)";
   o << ".\n\n"
     << "Plateau = the maximum of F_W, the swarm fitness smoothed over the window W; convergence = "
-       "ticks until F_W first reaches 90% of the plateau, over the runs that reached it (paper "
-       "§4). Each cell is the mean over seeds ± the half-width of its 95% confidence interval, "
+       "ticks until F_W first reaches 90% of the plateau (paper §4); runs without a sample "
+       "(convergence -1 in summary.json) are counted in *runs* but not in the means. Each cell is the mean over seeds ± the half-width of its 95% confidence interval, "
        "t_{0.975,n-1} · sd / √n. In dynamic scenarios each season phase's plateau is divided by "
        "the static plateau of that season: the best mean plateau over the tau settings of "
        "scenario `season<s>` (paper Fig. 4). See docs/tools.md.\n\n";
@@ -559,12 +566,15 @@ std::string render_markdown(const Results& r, const std::vector<std::string>& fi
     o << "\n";
     for (const TauRow& row : t.rows) {
       o << "| " << row.tau_label << " | " << row.runs;
-      if (row.incomplete > 0) o << " (" << row.incomplete << " incomplete)";
-      o << " | " << fmt_ci(row.plateau, "%.3f") << " | " << fmt_ci(row.convergence, "%.0f");
-      if (row.convergence.n > 0 && row.convergence.n < row.runs) {
-        o << " (" << row.convergence.n << " of " << row.runs << " converged)";
+      if (row.incomplete > 0 || row.unmeasured > 0) {
+        o << " (";
+        if (row.incomplete > 0) o << row.incomplete << " incomplete";
+        if (row.incomplete > 0 && row.unmeasured > 0) o << ", ";
+        if (row.unmeasured > 0) o << row.unmeasured << " without a sample";
+        o << ")";
       }
-      o << " |";
+      o << " | " << fmt_ci(row.plateau, "%.3f") << " | " << fmt_ci(row.convergence, "%.0f")
+        << " |";
       for (size_t k = 0; k < t.phase_seasons.size(); ++k) {
         o << " " << (k < row.normalised.size() ? fmt_ci(row.normalised[k], "%.3f") : "n/a")
           << " |";
@@ -585,7 +595,7 @@ std::string render_csv(const Results& r) {
   size_t phases = 0;
   for (const auto& t : r.scenarios) phases = std::max(phases, t.phase_seasons.size());
   std::ostringstream o;
-  o << "scenario,tau,runs,incomplete,plateau_mean,plateau_ci95,convergence_runs,"
+  o << "scenario,tau,runs,incomplete,plateau_runs,plateau_mean,plateau_ci95,convergence_runs,"
        "convergence_mean,convergence_ci95";
   for (size_t k = 1; k <= phases; ++k) {
     o << ",phase" << k << "_season,phase" << k << "_norm_mean,phase" << k << "_norm_ci95";
@@ -598,7 +608,7 @@ std::string render_csv(const Results& r) {
   for (const auto& t : r.scenarios) {
     for (const auto& row : t.rows) {
       o << t.scenario << "," << row.tau_label << "," << row.runs << "," << row.incomplete << ","
-        << cell(row.plateau, false) << "," << cell(row.plateau, true) << ","
+        << row.plateau.n << "," << cell(row.plateau, false) << "," << cell(row.plateau, true) << ","
         << row.convergence.n << "," << cell(row.convergence, false) << ","
         << cell(row.convergence, true);
       for (size_t k = 0; k < phases; ++k) {

@@ -118,9 +118,12 @@ struct TauRow {
   std::string tau_label;
   int runs = 0;
   int incomplete = 0;
+  int unmeasured = 0;              // no counted sample (convergence -1): not in the means
   MeanCi plateau;                  // overall plateau (max F_W)
-  MeanCi convergence;              // ticks; over the runs that converged
-  std::vector<MeanCi> normalised;  // per phase: phase plateau / static plateau
+  MeanCi convergence;              // ticks
+  // Per phase: phase plateau / static plateau, over the runs that reached the
+  // phase and have a sample in it.
+  std::vector<MeanCi> normalised;
 };
 
 struct ScenarioTable {

@@ -215,11 +215,21 @@ void Newscast::tick(uint64_t now, const std::vector<GenomeRecord>& own,
     stats_.items_aged_out += before - cache_.size();
   }
 
+  // While the cache is not full, contact a seed peer (from the seed list or
+  // discovery) with probability 1 - fill/c instead of a cached one. Using
+  // seeds only while the cache is empty made the first contacts alone decide
+  // connectivity: 10 robots seeded with all others settled into closed groups
+  // of 2-4 that never learnt of each other.
   uint32_t peer;
-  if (!cache_.empty()) {
-    peer = cache_[rng_.below(static_cast<uint32_t>(cache_.size()))].robot_id;
-  } else if (!seed_peers_.empty()) {
+  const bool use_seed =
+      !seed_peers_.empty() &&
+      (cache_.empty() ||
+       (cache_.size() < def_.cache_size &&
+        rng_.uniform() >= static_cast<double>(cache_.size()) / def_.cache_size));
+  if (use_seed) {
     peer = seed_peers_[rng_.below(static_cast<uint32_t>(seed_peers_.size()))];
+  } else if (!cache_.empty()) {
+    peer = cache_[rng_.below(static_cast<uint32_t>(cache_.size()))].robot_id;
   } else {
     return;  // nobody known yet: wait to be contacted
   }

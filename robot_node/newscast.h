@@ -78,7 +78,8 @@ struct NewscastStats {
 
 class Newscast {
  public:
-  // `seed_peers` are used only while the cache is empty; self is ignored.
+  // `seed_peers` are contacted while the cache is not full (always while it
+  // is empty, else with probability 1 - fill/c); self is ignored.
   Newscast(uint32_t self, const NewscastDef& def, uint64_t seed, std::vector<uint32_t> seed_peers);
 
   // Handles one received (untrusted) message at tick `now`. A valid request

@@ -26,7 +26,6 @@ struct Derived {
   double smell_reach = 0;
   double eat_dist2 = 0;       // (radius + plant radius)^2
   double wall_margin = 0;     // how far from a cell its wall list reaches
-  std::array<double, kRayCount> ray_cos{}, ray_sin{};
 };
 
 // Walls and bodies that one move could touch, gathered once and used twice

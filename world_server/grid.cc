@@ -93,6 +93,8 @@ void Grid::list_push(int i, int32_t cell, std::vector<int32_t>& head, std::vecto
 
 void Grid::clear_robots(int robot_count) {
   robot_head_.assign(cols_ * rows_, -1);
+  robot_count_.assign(cols_ * rows_, 0);
+  robot_mask_.assign(static_cast<size_t>(rows_) * words_per_row_, 0);
   robot_next_.assign(robot_count, -1);
   robot_prev_.assign(robot_count, -1);
   robot_cell_.assign(robot_count, -1);
@@ -101,8 +103,12 @@ void Grid::clear_robots(int robot_count) {
 void Grid::robot_place(int i, int cell) {
   const int32_t old = robot_cell_[i];
   if (old == cell) return;
-  if (old >= 0) list_remove(i, old, robot_head_, robot_next_, robot_prev_);
+  if (old >= 0) {
+    list_remove(i, old, robot_head_, robot_next_, robot_prev_);
+    if (--robot_count_[old] == 0) set_mask_bit(robot_mask_, old, cols_, words_per_row_, false);
+  }
   list_push(i, cell, robot_head_, robot_next_, robot_prev_);
+  if (robot_count_[cell]++ == 0) set_mask_bit(robot_mask_, cell, cols_, words_per_row_, true);
   robot_cell_[i] = cell;
 }
 
@@ -115,9 +121,9 @@ void Grid::clear_plants(int plant_count) {
   plant_mask_.assign(static_cast<size_t>(rows_) * words_per_row_, 0);
 }
 
-void Grid::set_mask_bit(int cell, bool on) {
-  const int row = cell / cols_, col = cell % cols_;
-  uint64_t& w = plant_mask_[row * words_per_row_ + col / 64];
+void Grid::set_mask_bit(std::vector<uint64_t>& mask, int cell, int cols, int words_per_row, bool on) {
+  const int row = cell / cols, col = cell % cols;
+  uint64_t& w = mask[row * words_per_row + col / 64];
   const uint64_t bit = uint64_t{1} << (col % 64);
   w = on ? (w | bit) : (w & ~bit);
 }
@@ -127,10 +133,10 @@ void Grid::plant_place(int i, int cell) {
   if (old == cell) return;
   if (old >= 0) {
     list_remove(i, old, plant_head_, plant_next_, plant_prev_);
-    if (--plant_count_[old] == 0) set_mask_bit(old, false);
+    if (--plant_count_[old] == 0) set_mask_bit(plant_mask_, old, cols_, words_per_row_, false);
   }
   list_push(i, cell, plant_head_, plant_next_, plant_prev_);
-  if (plant_count_[cell]++ == 0) set_mask_bit(cell, true);
+  if (plant_count_[cell]++ == 0) set_mask_bit(plant_mask_, cell, cols_, words_per_row_, true);
   plant_cell_[i] = cell;
 }
 

@@ -14,6 +14,7 @@
 // List order depends on history, so nothing observable may depend on it:
 // queries take minima, and the eat phase sorts what it eats.
 
+#include <bit>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -56,6 +57,17 @@ class Grid {
   void robot_place(int i, int cell);  // insert, or move if already placed
   void clear_robots(int robot_count);
 
+  // Calls f(cell) for each cell of cr that holds a robot (resp. a plant),
+  // found a word of the per-row bitmask at a time.
+  template <typename F>
+  void for_robot_cells(const CellRange& cr, F&& f) const {
+    for_flagged(robot_mask_, cr, f);
+  }
+  template <typename F>
+  void for_plant_cells(const CellRange& cr, F&& f) const {
+    for_flagged(plant_mask_, cr, f);
+  }
+
   // Plants. -1 ends a list.
   int32_t plant_head(int cell) const { return plant_head_[cell]; }
   int32_t plant_next(int i) const { return plant_next_[i]; }
@@ -75,12 +87,31 @@ class Grid {
                           std::vector<int32_t>& next, std::vector<int32_t>& prev);
   static void list_push(int i, int32_t cell, std::vector<int32_t>& head,
                         std::vector<int32_t>& next, std::vector<int32_t>& prev);
-  void set_mask_bit(int cell, bool on);
+  static void set_mask_bit(std::vector<uint64_t>& mask, int cell, int cols, int words_per_row, bool on);
+  template <typename F>
+  void for_flagged(const std::vector<uint64_t>& mask, const CellRange& cr, F& f) const {
+    const int wlo = cr.cx0 >> 6, whi = cr.cx1 >> 6;
+    const uint64_t lo = ~uint64_t{0} << (cr.cx0 & 63);
+    const uint64_t hi = (cr.cx1 & 63) == 63 ? ~uint64_t{0} : (uint64_t{1} << ((cr.cx1 & 63) + 1)) - 1;
+    for (int cy = cr.cy0; cy <= cr.cy1; ++cy) {
+      const uint64_t* row = mask.data() + cy * words_per_row_;
+      for (int w = wlo; w <= whi; ++w) {
+        uint64_t m = row[w];
+        if (w == wlo) m &= lo;
+        if (w == whi) m &= hi;
+        while (m) {
+          f(cy * cols_ + w * 64 + std::countr_zero(m));
+          m &= m - 1;
+        }
+      }
+    }
+  }
 
   int cols_ = 0, rows_ = 0;
   double cell_ = 1.0, inv_cell_ = 1.0;
   std::vector<int32_t> seg_start_, seg_ids_, box_start_, box_ids_;
-  std::vector<int32_t> robot_head_, robot_next_, robot_prev_, robot_cell_;
+  std::vector<int32_t> robot_head_, robot_next_, robot_prev_, robot_cell_, robot_count_;
+  std::vector<uint64_t> robot_mask_;
   std::vector<int32_t> plant_head_, plant_next_, plant_prev_, plant_cell_, plant_count_;
   int words_per_row_ = 1;
   std::vector<uint64_t> plant_mask_;

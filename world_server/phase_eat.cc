@@ -19,15 +19,11 @@ void eat_and_respawn(Core& c) {
     const Vec2 p{c.poses[i].x, c.poses[i].y};
     c.scratch.clear();
     const CellRange cr = c.grid.range(p, reach);
-    for (int cy = cr.cy0; cy <= cr.cy1; ++cy) {
-      const uint64_t* mask = c.grid.plant_row_mask(cy);
-      for (int cx = cr.cx0; cx <= cr.cx1; ++cx) {
-        if (!((mask[cx >> 6] >> (cx & 63)) & 1u)) continue;
-        for (int32_t k = c.grid.plant_head(cy * c.grid.cols() + cx); k >= 0; k = c.grid.plant_next(k)) {
-          if (geom::norm2(c.plants[k] - p) < c.k.eat_dist2) c.scratch.push_back(k);
-        }
+    c.grid.for_plant_cells(cr, [&](int cell) {
+      for (int32_t k = c.grid.plant_head(cell); k >= 0; k = c.grid.plant_next(k)) {
+        if (geom::norm2(c.plants[k] - p) < c.k.eat_dist2) c.scratch.push_back(k);
       }
-    }
+    });
     c.eaten_last[i] = static_cast<int>(c.scratch.size());
     if (c.scratch.empty()) continue;
     std::sort(c.scratch.begin(), c.scratch.end());

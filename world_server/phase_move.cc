@@ -43,17 +43,15 @@ double first_contact(const Core& c, int i, Vec2 p, Vec2 d, double wall_reach, do
   const double body_rho = 2.0 * r + c.k.skin;
   const double body_reach2 = body_reach * body_reach;
   const CellRange cr = c.grid.range(p, body_reach);
-  for (int cy = cr.cy0; cy <= cr.cy1; ++cy) {
-    for (int cx = cr.cx0; cx <= cr.cx1; ++cx) {
-      for (int32_t j = c.grid.robot_head(cy * c.grid.cols() + cx); j >= 0; j = c.grid.robot_next(j)) {
-        if (j == i) continue;
-        const Vec2 q{c.poses[j].x, c.poses[j].y};
-        if (geom::norm2(q - p) >= body_reach2) continue;
-        near->bodies.push_back(q);
-        t = std::min(t, geom::sweep_point_circle(p, d, q, body_rho));
-      }
+  c.grid.for_robot_cells(cr, [&](int cell_id) {
+    for (int32_t j = c.grid.robot_head(cell_id); j >= 0; j = c.grid.robot_next(j)) {
+      if (j == i) continue;
+      const Vec2 q{c.poses[j].x, c.poses[j].y};
+      if (geom::norm2(q - p) >= body_reach2) continue;
+      near->bodies.push_back(q);
+      t = std::min(t, geom::sweep_point_circle(p, d, q, body_rho));
     }
-  }
+  });
   return t;
 }
 

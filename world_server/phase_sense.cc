@@ -11,6 +11,7 @@
 // Rays start at the centre; nothing lies inside the body, so the first hit
 // is at or beyond the surface.
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 
@@ -23,7 +24,7 @@ namespace {
 // (distance from the surface) / range, clamped to [0, 1].
 inline float normalise(double along_from_centre, double radius, double inv_range) {
   const double v = (along_from_centre - radius) * inv_range;
-  return static_cast<float>(v <= 0.0 ? 0.0 : (v >= 1.0 ? 1.0 : v));
+  return static_cast<float>(std::min(std::max(v, 0.0), 1.0));  // branch-free min/max
 }
 
 // Squared distance from p to the nearest plant centre within `reach`
@@ -32,9 +33,8 @@ inline float normalise(double along_from_centre, double radius, double inv_range
 // search starts small and prunes hard. The hint changes only the work done,
 // never the result (a minimum is a minimum), so it is not part of the state.
 //
-// Rows are visited from the robot's own row outwards and stop once farther
-// than the best so far; within a row only cells flagged in the plant bitmask
-// are opened, and only if they could hold something nearer.
+// Within a row only cells flagged in the plant bitmask are opened, and only
+// if they could hold something nearer than the best so far.
 double nearest_plant2(const Core& c, Vec2 p, double reach, int32_t* hint) {
   const Grid& g = c.grid;
   const double cs = g.cell_size();
@@ -82,22 +82,35 @@ double nearest_plant2(const Core& c, Vec2 p, double reach, int32_t* hint) {
       if (m) scan_word(row, w, m, dy2);
     }
   };
+  // Outwards from the robot's row, alternating up and down so that each side
+  // prunes with the nearest hit of both; a side stops at its first row
+  // farther than the best so far (farther rows are farther still).
   scan_row(home, 0.0);
-  for (int step = 1;; ++step) {
-    const int up = home + step, down = home - step;
-    const double dy_up = up * cs - p.y;            // from p to row `up`
-    const double dy_down = p.y - (down + 1) * cs;  // from p to row `down`
-    const bool do_up = up <= cr.cy1 && dy_up * dy_up < best2;
-    const bool do_down = down >= cr.cy0 && dy_down * dy_down < best2;
-    if (!do_up && !do_down) break;  // farther rows are farther still
-    if (do_up) scan_row(up, dy_up * dy_up);
-    if (do_down) scan_row(down, dy_down * dy_down);
+  bool up_open = true, down_open = true;
+  for (int step = 1; up_open || down_open; ++step) {
+    if (up_open) {
+      const int row = home + step;
+      const double dy = row * cs - p.y;
+      up_open = row <= cr.cy1 && dy * dy < best2;
+      if (up_open) scan_row(row, dy * dy);
+    }
+    if (down_open) {
+      const int row = home - step;
+      const double dy = p.y - (row + 1) * cs;
+      down_open = row >= cr.cy0 && dy * dy < best2;
+      if (down_open) scan_row(row, dy * dy);
+    }
   }
   *hint = best_k;
   return best2;
 }
 
 }  // namespace
+
+static_assert(kRayCount == 5 && kRayAnglesDeg[0] == -90.0 && kRayAnglesDeg[1] == -45.0 &&
+                  kRayAnglesDeg[2] == 0.0 && kRayAnglesDeg[3] == 45.0 && kRayAnglesDeg[4] == 90.0,
+              "sense() spells out the ray directions for these angles");
+constexpr double kSqrtHalf = 0.70710678118654752440;  // cos 45 = sin 45
 
 void sense(Core& c) {
   const Derived& k = c.k;
@@ -115,10 +128,10 @@ void sense(Core& c) {
   for (int i = 0; i < n; ++i) {
     const Vec2 p{c.poses[i].x, c.poses[i].y};
     const Vec2 h = c.dirs[i];
-    Vec2 u[kRayCount];
-    for (int j = 0; j < kRayCount; ++j) {
-      u[j] = {h.x * k.ray_cos[j] - h.y * k.ray_sin[j], h.x * k.ray_sin[j] + h.y * k.ray_cos[j]};
-    }
+    // Ray directions: the heading rotated by -90, -45, 0, +45, +90 degrees
+    // (exact for the right angles).
+    const double hx = kSqrtHalf * h.x, hy = kSqrtHalf * h.y;
+    const Vec2 u[kRayCount] = {{h.y, -h.x}, {hx + hy, hy - hx}, h, {hx - hy, hx + hy}, {-h.y, h.x}};
     Sensors& out = c.sensors[i];
 
     // Proximity: walls, then other bodies.
@@ -133,16 +146,14 @@ void sense(Core& c) {
       const double reach = k.prox_reach + r;
       const double reach2 = reach * reach;
       const CellRange cr = g.range(p, reach);
-      for (int cy = cr.cy0; cy <= cr.cy1; ++cy) {
-        for (int cx = cr.cx0; cx <= cr.cx1; ++cx) {
-          for (int32_t j2 = g.robot_head(cy * g.cols() + cx); j2 >= 0; j2 = g.robot_next(j2)) {
-            if (j2 == i) continue;
-            const Vec2 q{c.poses[j2].x, c.poses[j2].y};
-            if (geom::norm2(q - p) >= reach2) continue;
-            for (int j = 0; j < kRayCount; ++j) best[j] = geom::ray_circle(p, u[j], q, r, best[j]);
-          }
+      g.for_robot_cells(cr, [&](int cell) {
+        for (int32_t j2 = g.robot_head(cell); j2 >= 0; j2 = g.robot_next(j2)) {
+          if (j2 == i) continue;
+          const Vec2 q{c.poses[j2].x, c.poses[j2].y};
+          if (geom::norm2(q - p) >= reach2) continue;
+          for (int j = 0; j < kRayCount; ++j) best[j] = geom::ray_circle(p, u[j], q, r, best[j]);
         }
-      }
+      });
     }
     for (int j = 0; j < kRayCount; ++j) out[kProximityFirst + j] = normalise(best[j], r, inv_prox);
 
@@ -156,17 +167,13 @@ void sense(Core& c) {
     const double reach2 = reach * reach;
     if (d2 < reach2) {
       const CellRange cr = g.range(p, reach);
-      for (int cy = cr.cy0; cy <= cr.cy1; ++cy) {
-        const uint64_t* mask = g.plant_row_mask(cy);
-        for (int cx = cr.cx0; cx <= cr.cx1; ++cx) {
-          if (!((mask[cx >> 6] >> (cx & 63)) & 1u)) continue;
-          for (int32_t q = g.plant_head(cy * g.cols() + cx); q >= 0; q = g.plant_next(q)) {
-            const Vec2 pl = c.plants[q];
-            if (geom::norm2(pl - p) >= reach2) continue;
-            for (int j = 0; j < kRayCount; ++j) best[j] = geom::ray_circle(p, u[j], pl, pr, best[j]);
-          }
+      g.for_plant_cells(cr, [&](int cell) {
+        for (int32_t q = g.plant_head(cell); q >= 0; q = g.plant_next(q)) {
+          const Vec2 pl = c.plants[q];
+          if (geom::norm2(pl - p) >= reach2) continue;
+          for (int j = 0; j < kRayCount; ++j) best[j] = geom::ray_circle(p, u[j], pl, pr, best[j]);
         }
-      }
+      });
     }
     for (int j = 0; j < kRayCount; ++j) out[kPlantRayFirst + j] = normalise(best[j], r, inv_plant);
   }

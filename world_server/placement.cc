@@ -97,12 +97,6 @@ Derived derive(const WorldDef& def) {
   // sweep of one move, a proximity ray, and the plant/body placement tests.
   k.wall_margin = std::max({k.radius + b.max_speed + 2.0 * k.skin, k.prox_reach, def.plants.radius,
                             def.plants.band_width, k.radius + k.skin});
-  for (int j = 0; j < kRayCount; ++j) {
-    const double a = kRayAnglesDeg[j] * std::numbers::pi / 180.0;
-    const Vec2 cs = geom::cos_sin(a);
-    k.ray_cos[j] = cs.x;
-    k.ray_sin[j] = cs.y;
-  }
   return k;
 }
 
@@ -191,14 +185,18 @@ void init_core(Core& c, const WorldDef& def) {
   // Patch centres: drawn once per run, before any plant, from the plant
   // stream (so they do not depend on the schedule).
   c.patch_centres.assign(def.plants.patch_count, c.fallback_spot[1]);
-  for (Vec2& centre : c.patch_centres) {
-    for (int draw = 0; draw < def.plants.max_draws; ++draw) {
+  const double sep2 = def.plants.patch_separation * def.plants.patch_separation;
+  for (size_t k = 0; k < c.patch_centres.size(); ++k) {
+    Vec2 last_free = c.fallback_spot[1];
+    bool placed = false;
+    for (int draw = 0; draw < def.plants.max_draws && !placed; ++draw) {
       const Vec2 p{c.plant_rng.uniform(0.0, def.arena.width), c.plant_rng.uniform(0.0, def.arena.height)};
-      if (disc_clear_of_walls(c, p, def.plants.radius)) {
-        centre = p;
-        break;
-      }
+      if (!disc_clear_of_walls(c, p, def.plants.radius)) continue;
+      last_free = p;
+      placed = true;
+      for (size_t j = 0; j < k && placed; ++j) placed = geom::norm2(p - c.patch_centres[j]) >= sep2;
     }
+    c.patch_centres[k] = last_free;  // separated if placed, else merely free
   }
   c.fallback_spot[2] = c.patch_centres.front();
   redraw_plants(c, c.season);

@@ -89,6 +89,7 @@ std::string validate(const WorldDef& def) {
   if (p.count_season1 < 0 || p.count_season2 < 0 || p.count_season3 < 0) return "plant counts must be >= 0";
   if (p.patch_count < 1) return "plants.patch_count must be >= 1";
   if (!finite_positive(p.patch_radius)) return "plants.patch_radius must be finite and > 0";
+  if (!std::isfinite(p.patch_separation) || p.patch_separation < 0.0) return "plants.patch_separation must be finite and >= 0";
   if (!std::isfinite(p.band_width) || p.band_width <= p.radius) return "plants.band_width must be > plants.radius";
   if (p.max_draws < 1) return "plants.max_draws must be >= 1";
   if (!finite_positive(def.grid_cell)) return "grid_cell must be finite and > 0";
@@ -154,6 +155,7 @@ uint64_t def_hash(const WorldDef& def) {
   h.add(p.count_season3);
   h.add(p.patch_count);
   h.add(p.patch_radius);
+  h.add(p.patch_separation);
   h.add(p.band_width);
   h.add(p.max_draws);
   for (const SeasonPhase& s : def.schedule) {

@@ -80,6 +80,9 @@ struct PlantDef {
   int count_season3 = 150;  // near interior walls
   int patch_count = 6;       // season 2: patch centres drawn once per run
   double patch_radius = 32.0;// season 2: uniform over a disc of this radius
+  // Season 2: centres at least this far apart, so the patches spread over the
+  // field (given up for a centre that finds no such spot in max_draws draws).
+  double patch_separation = 128.0;
   double band_width = 18.0;  // season 3: centre within this of an interior wall
   // Rejection sampling gives up after this many draws for one plant (then
   // the plant is placed ignoring robots; walls are always respected).

@@ -56,7 +56,7 @@ TEST(BadConfigTest, EachFileGivesItsSpecificError) {
     ExperimentFile f;
     auto errors = f.load(path.string());
     if (errors.empty()) {
-      Setup s;
+      launch::Setup s;
       errors = make_setup(f, &s);
     }
     ASSERT_FALSE(errors.empty()) << "accepted";
@@ -74,7 +74,7 @@ TEST(BadConfigTest, EveryShippedScenarioIsValid) {
     SCOPED_TRACE(e.path().string());
     ExperimentFile f;
     auto errors = f.load(e.path().string());
-    Setup s;
+    launch::Setup s;
     if (errors.empty()) errors = make_setup(f, &s);
     EXPECT_TRUE(errors.empty()) << to_string(errors);
     ++n;
@@ -97,7 +97,7 @@ TEST(BadConfigTest, BadOverridesNameTheFlag) {
 TEST(BadConfigTest, DynamicScenarioSplitsRunInThirds) {
   ExperimentFile f;
   ASSERT_TRUE(f.parse("ticks: 900\nseasons: [2, 1, 3]\n", "x").empty());
-  Setup s;
+  launch::Setup s;
   ASSERT_TRUE(make_setup(f, &s).empty());
   ASSERT_EQ(s.world.schedule.size(), 3u);
   EXPECT_EQ(s.world.schedule[1].start_tick, 300u);

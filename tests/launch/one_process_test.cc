@@ -7,13 +7,13 @@
 namespace swarm::launch {
 namespace {
 
-Setup small_setup(uint64_t seed, const std::string& extra = "") {
+launch::Setup small_setup(uint64_t seed, const std::string& extra = "") {
   ExperimentFile f;
   const std::string text = "robots: 10\nticks: 20000\nseasons: [2]\nseed: " +
                            std::to_string(seed) +
                            "\noutput { sample_step: 1000 window: 5000 }\n" + extra;
   EXPECT_TRUE(f.parse(text, "test").empty());
-  Setup s;
+  launch::Setup s;
   EXPECT_TRUE(make_setup(f, &s).empty());
   return s;
 }
@@ -29,6 +29,8 @@ TEST(OneProcessSwarmTest, SameSeedIsBitIdenticalAndAnotherSeedDiffers) {
   run(a, 20000);
   run(b, 20000);
   run(c, 20000);
+  a.finish();
+  b.finish();
   EXPECT_EQ(a.state_hash(), b.state_hash());
   EXPECT_NE(a.state_hash(), c.state_hash());
   ASSERT_EQ(a.monitor().metrics().samples().size(), 20u);

@@ -30,19 +30,19 @@ class RunLoopTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(root_); }
 
-  Setup setup(const std::string& dir, uint64_t ticks = 12000) {
+  launch::Setup setup(const std::string& dir, uint64_t ticks = 12000) {
     ExperimentFile f;
     const std::string text = "robots: 8\nseasons: [2, 3]\nseed: 4\nticks: " +
                              std::to_string(ticks) +
                              "\noutput { sample_step: 500 window: 2000 checkpoint_every: 2500 dir: \"" +
                              (root_ / dir).string() + "\" }\n";
     EXPECT_TRUE(f.parse(text, "test").empty());
-    Setup s;
+    launch::Setup s;
     EXPECT_TRUE(make_setup(f, &s).empty());
     return s;
   }
 
-  RunExit run(const Setup& s, RunOptions opt = {}) {
+  RunExit run(const launch::Setup& s, RunOptions opt = {}) {
     opt.progress = false;
     std::ostringstream log;
     const auto rc = run_experiment(s, opt, stop_, log);

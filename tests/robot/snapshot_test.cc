@@ -131,25 +131,25 @@ TEST(SnapshotTest, RestoredRobotsContinueBitIdentically) {
 
 TEST(SnapshotTest, SaveRestoreSaveRoundTrips) {
   MiniSwarm s;
-  for (int round = 0; round < 40; ++round) {
-  s.run(97, nullptr);
-  for (uint32_t i = 0; i < kRobots; ++i) {
-    proto::RobotState first;
-    s.robot(i).save(&first);
-    RobotDef def = s.robot(i).def();
-    Robot copy(i, def, 1, nullptr, {});
-    ASSERT_EQ(copy.restore(first), "");
-    proto::RobotState second;
-    copy.save(&second);
-    ASSERT_TRUE(first.SerializeAsString() == second.SerializeAsString())
-        << "round " << round << " robot " << i;
-    EXPECT_EQ(copy.population(), s.robot(i).population());
-    EXPECT_EQ(copy.cache(), s.robot(i).cache());
-    EXPECT_EQ(copy.current_genome(), s.robot(i).current_genome());
-    EXPECT_EQ(copy.tau(), s.robot(i).tau());
-    EXPECT_EQ(copy.last_fitness(), s.robot(i).last_fitness());
-    EXPECT_EQ(copy.newscast_stats().requests_sent, s.robot(i).newscast_stats().requests_sent);
-  }
+  for (int round = 0; round < 40; ++round) {  // checkpoints at many phases
+    s.run(97, nullptr);
+    for (uint32_t i = 0; i < kRobots; ++i) {
+      proto::RobotState first;
+      s.robot(i).save(&first);
+      RobotDef def = s.robot(i).def();
+      Robot copy(i, def, 1, nullptr, {});
+      ASSERT_EQ(copy.restore(first), "");
+      proto::RobotState second;
+      copy.save(&second);
+      ASSERT_TRUE(first.SerializeAsString() == second.SerializeAsString())
+          << "round " << round << " robot " << i;
+      EXPECT_EQ(copy.population(), s.robot(i).population());
+      EXPECT_EQ(copy.cache(), s.robot(i).cache());
+      EXPECT_EQ(copy.current_genome(), s.robot(i).current_genome());
+      EXPECT_EQ(copy.tau(), s.robot(i).tau());
+      EXPECT_EQ(copy.last_fitness(), s.robot(i).last_fitness());
+      EXPECT_EQ(copy.newscast_stats().requests_sent, s.robot(i).newscast_stats().requests_sent);
+    }
   }
 }
 

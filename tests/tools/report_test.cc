@@ -109,6 +109,7 @@ struct PhaseSpec {
   int season;
   uint64_t start;
   double plateau;
+  int64_t convergence = 0;  // -1: the runner counted no sample in the phase
 };
 
 // A run folder as swarm_run writes it: summary.json and timeseries.csv with
@@ -134,6 +135,7 @@ void write_run(const fs::path& root, const std::string& scenario, const std::str
     p->set_start_tick(phases[k].start);
     p->set_end_tick(k + 1 < phases.size() ? phases[k + 1].start : 100000);
     p->set_plateau(phases[k].plateau);
+    p->set_convergence_ticks(phases[k].convergence);
   }
   spit(dir / "summary.json", monitor::to_json(s));
   std::string csv = monitor::RunOutputs::timeseries_header();
@@ -276,6 +278,18 @@ TEST_F(ReportTest, DynamicPhasesAreNormalisedByTheStaticPlateau) {
   EXPECT_NE(normalised_series(set.runs[8], sp, &s).find("season 2"), std::string::npos);
 }
 
+TEST_F(ReportTest, PhaseWithoutASampleIsLeftOutOfTheNormalisedMean) {
+  write_run(runs_, "season1", "adaptive", 1, 4.0, 1);
+  write_run(runs_, "season2", "adaptive", 1, 10.0, 1);
+  write_run(runs_, "dynamic12", "adaptive", 1, 6.0, 1, {{1, 0, 2.0}, {2, 50000, 5.0}});
+  write_run(runs_, "dynamic12", "adaptive", 2, 6.0, 1, {{1, 0, 3.0}, {2, 50000, 0.0, -1}});
+  const Results res = summarise(load_runs(runs_.string()).runs);
+  const TauRow& row = res.scenarios[2].rows[0];
+  EXPECT_EQ(row.normalised[0].n, 2);
+  EXPECT_EQ(row.normalised[1].n, 1);
+  EXPECT_DOUBLE_EQ(row.normalised[1].mean, 0.5);
+}
+
 TEST_F(ReportTest, MarkdownTableHoldsTheExpectedNumbers) {
   write_grid();
   Results res = summarise(load_runs(runs_.string()).runs);
@@ -285,8 +299,9 @@ TEST_F(ReportTest, MarkdownTableHoldsTheExpectedNumbers) {
   // 10000,20000,30000 -> 20000 +- 4.303 * 10000 / sqrt(3) = 24843.
   EXPECT_NE(md.find("| fixed-64 | 3 | 2.000 ± 2.484 | 20000 ± 24843 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| adaptive | 3 | 4.000 ± 0.000 | 20000 ± 0 |"), std::string::npos) << md;
-  // season2: one of two runs converged.
-  EXPECT_NE(md.find("| fixed-64 | 2 | 10.000 ± 0.000 | 30000 (n=1, no CI) (1 of 2 converged) |"),
+  // season2: one of two runs has no sample (convergence -1): not in the means.
+  EXPECT_NE(md.find("| fixed-64 | 2 (1 without a sample) | 10.000 (n=1, no CI) | 30000 (n=1, "
+                    "no CI) |"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("| tau | runs (n) | plateau | convergence (ticks) | season 1 normalised | "
@@ -302,14 +317,14 @@ TEST_F(ReportTest, MarkdownTableHoldsTheExpectedNumbers) {
   EXPECT_NE(md.find("season 1 = 4.000 (tau-adaptive)"), std::string::npos);
 
   const std::string csv = render_csv(res);
-  EXPECT_NE(csv.find("scenario,tau,runs,incomplete,plateau_mean,plateau_ci95,convergence_runs,"
+  EXPECT_NE(csv.find("scenario,tau,runs,incomplete,plateau_runs,plateau_mean,plateau_ci95,convergence_runs,"
                      "convergence_mean,convergence_ci95,phase1_season,phase1_norm_mean,"
                      "phase1_norm_ci95,phase2_season,phase2_norm_mean,phase2_norm_ci95\n"),
             std::string::npos);
-  EXPECT_NE(csv.find("season1,fixed-64,3,0,2,2.48434,3,20000,24843.4,,,,,,\n"),
+  EXPECT_NE(csv.find("season1,fixed-64,3,0,3,2,2.48434,3,20000,24843.4,,,,,,\n"),
             std::string::npos)
       << csv;
-  EXPECT_NE(csv.find("dynamic12,adaptive,2,0,7,12.706,2,40000,0,1,0.625,1.58825,2,0.6,1.2706\n"),
+  EXPECT_NE(csv.find("dynamic12,adaptive,2,0,2,7,12.706,2,40000,0,1,0.625,1.58825,2,0.6,1.2706\n"),
             std::string::npos)
       << csv;
 }

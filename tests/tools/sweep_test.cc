@@ -168,6 +168,20 @@ TEST_F(SweepTest, MissingScenarioFileIsNamed) {
   EXPECT_NE(e.find(def_.scenario_dir), std::string::npos);
 }
 
+TEST_F(SweepTest, ScenarioDirIsFoundBesideOrThroughTheBuildCache) {
+  const fs::path exe = dir_ / "build" / "launch";
+  fs::create_directories(exe);
+  auto c = scenario_dir_candidates(exe.string());
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0], (fs::current_path() / "launch" / "scenarios").string());
+  EXPECT_EQ(c[1], (dir_ / "launch" / "scenarios").string());
+  spit(dir_ / "build" / "CMakeCache.txt",
+       "# cache\nCMAKE_HOME_DIRECTORY:INTERNAL=/src/swarm\nOTHER:STRING=x\n");
+  c = scenario_dir_candidates(exe.string());
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[2], "/src/swarm/launch/scenarios");
+}
+
 TEST_F(SweepTest, FolderClassificationFollowsSummaryAndCheckpoint) {
   const fs::path f = dir_ / "run";
   EXPECT_EQ(classify_folder(f.string()).state, FolderState::kEmpty);  // missing

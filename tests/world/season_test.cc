@@ -112,9 +112,15 @@ TEST(WorldSeasonTest, Season2PlantsAreClusteredInPatches) {
   }
 }
 
-TEST(WorldSeasonTest, PatchCentresDifferBetweenRunsButNotWithinOne) {
+TEST(WorldSeasonTest, PatchCentresAreSpreadAndDifferBetweenRunsButNotWithinOne) {
   World a(season_def(2, 150, 1)), b(season_def(2, 150, 2));
   EXPECT_NE(a.patch_centres(), b.patch_centres());
+  const std::vector<Vec2>& pc = a.patch_centres();
+  for (size_t i = 0; i < pc.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      EXPECT_GE(std::hypot(pc[i].x - pc[j].x, pc[i].y - pc[j].y), a.def().plants.patch_separation);
+    }
+  }
   const std::vector<Vec2> before = a.patch_centres();
   Rng rng(1, 1);
   for (int t = 0; t < 200; ++t) a.step(testing::random_motors(rng, 1, 2.0));
