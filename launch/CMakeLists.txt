@@ -34,6 +34,3 @@ target_link_libraries(swarm_sweep PRIVATE swarm::tools)
 add_executable(swarm_report swarm_report.cpp)
 target_link_libraries(swarm_report PRIVATE swarm::tools)
 
-# TEMPORARY until the world and robot folders settle: their bus wrappers.
-target_sources(swarm_world PRIVATE ${PROJECT_SOURCE_DIR}/world_server/world_node.cc)
-target_sources(swarm_robot PRIVATE ${PROJECT_SOURCE_DIR}/robot_node/robot_node.cc)

@@ -6,6 +6,7 @@ add_library(swarm_robot STATIC
   controller.cc
   newscast.cc
   robot.cc
+  robot_node.cc
 )
 add_library(swarm::robot ALIAS swarm_robot)
 target_link_libraries(swarm_robot PUBLIC swarm::common swarm::proto Eigen3::Eigen spdlog::spdlog)

@@ -11,6 +11,7 @@ add_library(swarm_world STATIC
   phase_move.cc
   phase_eat.cc
   phase_sense.cc
+  world_node.cc
 )
 add_library(swarm::world ALIAS swarm_world)
 target_include_directories(swarm_world PUBLIC ${PROJECT_SOURCE_DIR})

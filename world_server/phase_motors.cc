@@ -9,6 +9,7 @@
 // clamp to max_turn (8 degrees) is the body's turn limit of DESIGN.md §7.
 // A robot without a command (motors shorter than the swarm) stands still.
 
+#include <algorithm>
 #include <cmath>
 
 #include "world_server/core.h"

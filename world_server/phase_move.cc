@@ -71,6 +71,9 @@ bool clear_at(const Core& c, Vec2 np, const Nearby& near) {
 
 }  // namespace
 
+// Query radii get this much slack over the exact reach, for rounding.
+constexpr double kReachSlack = 1e-9;
+
 void move_and_collide(Core& c) {
   constexpr double kPi = std::numbers::pi;
   const int n = static_cast<int>(c.poses.size());
@@ -89,10 +92,9 @@ void move_and_collide(Core& c) {
     const Vec2 p{ps.x, ps.y};
     const Vec2 d = v * c.dirs[i];
     const int cell = c.grid.cell_of(p);
-    // Anything this move could touch lies within these of p (a little slack
-    // for the skin and rounding).
-    const double wall_reach = r + std::abs(v) + 2.0 * c.k.skin + 1e-9;
-    const double body_reach = 2.0 * r + std::abs(v) + 2.0 * c.k.skin + 1e-9;
+    // Anything this move could touch lies within these of p.
+    const double wall_reach = r + std::abs(v) + 2.0 * c.k.skin + kReachSlack;
+    const double body_reach = 2.0 * r + std::abs(v) + 2.0 * c.k.skin + kReachSlack;
     const double t = first_contact(c, i, p, d, wall_reach, body_reach, cell, &c.near);
     if (t < 1.0) {
       ++c.collisions[i];

@@ -1,4 +1,4 @@
-// Phase 4: sense (paper §3.2). Each robot's 11 values, all in [0, 1]
+// Phase 5: sense (paper §3.2). Each robot's 11 values, all in [0, 1]
 // (0 = touching, 1 = nothing within range):
 //
 //   proximity rays 0..4 (-90, -45, 0, +45, +90 deg): distance from the

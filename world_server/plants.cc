@@ -61,6 +61,8 @@ void redraw_plants(Core& c, int season) {
   }
 }
 
+// Phase 4: the season schedule, applied by tick after the eat phase, so a
+// switch redraws the plants before the sense phase sees them.
 void apply_season(Core& c) {
   const std::vector<SeasonPhase>& sched = c.def.schedule;
   while (c.phase + 1 < sched.size() && sched[c.phase + 1].start_tick <= c.tick) ++c.phase;

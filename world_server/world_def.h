@@ -78,14 +78,18 @@ struct PlantDef {
   int count_season1 = 50;   // uniform over free space
   int count_season2 = 150;  // dense patches
   int count_season3 = 150;  // near interior walls
-  int patch_count = 6;       // season 2: patch centres drawn once per run
-  double patch_radius = 32.0;// season 2: uniform over a disc of this radius
-  // Season 2: centres at least this far apart, so the patches spread over the
-  // field (given up for a centre that finds no such spot in max_draws draws).
+  // Season 2: patch_count centres drawn once per run, each plant uniform
+  // over the disc of patch_radius around a uniformly chosen centre. Centres
+  // are at least patch_separation apart so that the patches spread over the
+  // field (a centre that finds no such spot in max_draws draws gives it up).
+  int patch_count = 6;
+  double patch_radius = 32.0;
   double patch_separation = 128.0;
-  double band_width = 18.0;  // season 3: centre within this of an interior wall
-  // Rejection sampling gives up after this many draws for one plant (then
-  // the plant is placed ignoring robots; walls are always respected).
+  // Season 3: plant centres within band_width of an interior wall or box.
+  double band_width = 18.0;
+  // Rejection sampling of one plant tries max_draws draws off robots, then
+  // max_draws more ignoring robots (walls are always respected), then falls
+  // back to a free spot found by a lattice scan at construction.
   int max_draws = 100000;
 };
 

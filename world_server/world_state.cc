@@ -1,6 +1,7 @@
 // The world's state at rest: hash, save, restore (idl/world_state.proto).
 
 #include <cmath>
+#include <numbers>
 
 #include "world_server/core.h"
 #include "world_server/hash.h"

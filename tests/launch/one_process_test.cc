@@ -7,9 +7,10 @@
 namespace swarm::launch {
 namespace {
 
-launch::Setup small_setup(uint64_t seed, const std::string& extra = "") {
+launch::Setup small_setup(uint64_t seed, const std::string& extra = "", int robots = 10) {
   ExperimentFile f;
-  const std::string text = "robots: 10\nticks: 20000\nseasons: [2]\nseed: " +
+  const std::string text = "robots: " + std::to_string(robots) +
+                           "\nticks: 20000\nseasons: [2]\nseed: " +
                            std::to_string(seed) +
                            "\noutput { sample_step: 1000 window: 5000 }\n" + extra;
   EXPECT_TRUE(f.parse(text, "test").empty());
@@ -91,9 +92,7 @@ TEST(OneProcessSwarmTest, RestoreRefusesAnotherRobotCount) {
   OneProcessSwarm a(small_setup(1), nullptr);
   proto::Checkpoint cp;
   a.save(&cp);
-  auto other = small_setup(1);
-  other.world.robot_count = 12;
-  OneProcessSwarm b(other, nullptr);
+  OneProcessSwarm b(small_setup(1, "", 12), nullptr);
   EXPECT_NE(b.restore(cp), "");
 }
 

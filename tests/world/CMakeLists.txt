@@ -2,6 +2,7 @@
 # collisions, invariants over random runs, season statistics, determinism.
 swarm_add_test(world_tests
   SOURCES
+    geometry_test.cc
     sensor_test.cc
     motion_test.cc
     property_test.cc
