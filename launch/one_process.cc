@@ -50,6 +50,7 @@ GossipMessage load_message(const proto::GossipMessageState& in) {
     CacheItem item;
     item.robot_id = pi.robot_id();
     item.timestamp = pi.timestamp();
+    std::vector<GenomeRecord> genomes;
     for (const auto& pg : pi.population()) {
       GenomeRecord g;
       g.id = pg.id();
@@ -58,8 +59,9 @@ GossipMessage load_message(const proto::GossipMessageState& in) {
       g.genes.assign(pg.genes().begin(), pg.genes().end());
       g.fitness = pg.fitness();
       g.evaluations = pg.evaluations();
-      item.population.push_back(std::move(g));
+      genomes.push_back(std::move(g));
     }
+    item.population = Population(std::move(genomes));
     m.items.push_back(std::move(item));
   }
   return m;

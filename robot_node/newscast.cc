@@ -63,9 +63,28 @@ uint64_t NewscastStats::items_dropped() const {
 
 // The cache in gossip.h terms is a vector; we keep it at most c long and never
 // reallocate it past c + max_message_items.
+namespace {
+// FNV-1a over the limits check_population applies, forced non-zero.
+uint64_t limits_fingerprint(const NewscastDef& d) {
+  uint64_t h = 0xCBF29CE484222325ull;
+  auto mix = [&h](const void* p, size_t n) {
+    for (size_t i = 0; i < n; ++i) {
+      h ^= static_cast<const unsigned char*>(p)[i];
+      h *= 0x100000001B3ull;
+    }
+  };
+  const int genes = kGeneCount;
+  mix(&genes, sizeof genes);
+  mix(&d.max_population, sizeof d.max_population);
+  mix(&d.max_abs_gene, sizeof d.max_abs_gene);
+  mix(&d.max_fitness, sizeof d.max_fitness);
+  return h | 1;
+}
+}  // namespace
+
 Newscast::Newscast(uint32_t self, const NewscastDef& def, uint64_t seed,
                    std::vector<uint32_t> seed_peers)
-    : self_(self), def_(def), rng_(seed, 0) {
+    : self_(self), def_(def), limits_(limits_fingerprint(def)), rng_(seed, 0) {
   for (uint32_t p : seed_peers) {
     if (p != self_ && std::find(seed_peers_.begin(), seed_peers_.end(), p) == seed_peers_.end()) {
       seed_peers_.push_back(p);
@@ -105,6 +124,15 @@ Reject Newscast::check_envelope(const GossipMessage& m, uint64_t now) {
 }
 
 Reject Newscast::check_population(const CacheItem& item) const {
+  // A population already found valid under the same limits (by this robot or
+  // another one in this process) is not checked again.
+  if (item.population.validated_for(limits_)) return kOk;
+  const Reject r = check_population_genes(item);
+  if (r == kOk) item.population.mark_validated(limits_);
+  return r;
+}
+
+Reject Newscast::check_population_genes(const CacheItem& item) const {
   if (item.population.size() > def_.max_population) return Reject::kPopulationTooLarge;
   const double lim = def_.max_abs_gene;
   for (const GenomeRecord& g : item.population) {
@@ -161,7 +189,7 @@ void Newscast::merge(std::vector<CacheItem>& items, uint64_t now) {
 }
 
 void Newscast::build(GossipKind kind, uint32_t to, uint64_t exchange_id, uint64_t now,
-                     const std::vector<GenomeRecord>& own, std::vector<GossipMessage>& out) const {
+                     const Population& own, std::vector<GossipMessage>& out) const {
   GossipMessage& m = out.emplace_back();
   m.kind = kind;
   m.sender = self_;
@@ -175,7 +203,7 @@ void Newscast::build(GossipKind kind, uint32_t to, uint64_t exchange_id, uint64_
   m.items.push_back(CacheItem{self_, now, own});
 }
 
-void Newscast::on_message(GossipMessage&& msg, uint64_t now, const std::vector<GenomeRecord>& own,
+void Newscast::on_message(GossipMessage&& msg, uint64_t now, const Population& own,
                           std::vector<GossipMessage>& out) {
   ++stats_.received;
   if (Reject r = check_envelope(msg, now); r != kOk) {
@@ -194,8 +222,7 @@ void Newscast::on_message(GossipMessage&& msg, uint64_t now, const std::vector<G
   merge(msg.items, now);
 }
 
-void Newscast::tick(uint64_t now, const std::vector<GenomeRecord>& own,
-                    std::vector<GossipMessage>& out) {
+void Newscast::tick(uint64_t now, const Population& own, std::vector<GossipMessage>& out) {
   if (!scheduled_) {
     // Stagger: first exchange at a random phase within the first period.
     next_exchange_tick_ = now + rng_.below(def_.period);
@@ -284,7 +311,9 @@ std::string Newscast::restore(const proto::NewscastState& in) {
     CacheItem c;
     c.robot_id = s.robot_id();
     c.timestamp = s.timestamp();
-    for (const proto::GenomeState& g : s.population()) c.population.push_back(load_genome(g));
+    std::vector<GenomeRecord> pop;
+    for (const proto::GenomeState& g : s.population()) pop.push_back(load_genome(g));
+    c.population = Population(std::move(pop));
     if (c.robot_id == self_) return "newscast: cache holds an item about this robot";
     if (c.robot_id > def_.max_robot_id) return "newscast: cache item robot id out of range";
     if (check_population(c) != kOk) {

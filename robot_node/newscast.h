@@ -85,11 +85,11 @@ class Newscast {
   // Handles one received (untrusted) message at tick `now`. A valid request
   // is answered by appending a reply to `out`. `own` is our population, for
   // the fresh item about ourselves.
-  void on_message(GossipMessage&& msg, uint64_t now, const std::vector<GenomeRecord>& own,
+  void on_message(GossipMessage&& msg, uint64_t now, const Population& own,
                   std::vector<GossipMessage>& out);
   // Periodic work for tick `now`: expire a pending exchange, and when due age
   // out old items and start an exchange (appending a request to `out`).
-  void tick(uint64_t now, const std::vector<GenomeRecord>& own, std::vector<GossipMessage>& out);
+  void tick(uint64_t now, const Population& own, std::vector<GossipMessage>& out);
 
   const std::vector<CacheItem>& cache() const { return cache_; }
   size_t cache_fill() const { return cache_.size(); }
@@ -107,15 +107,17 @@ class Newscast {
  private:
   Reject check_envelope(const GossipMessage& m, uint64_t now);
   Reject check_population(const CacheItem& item) const;
+  Reject check_population_genes(const CacheItem& item) const;
   void merge(std::vector<CacheItem>& items, uint64_t now);
   void build(GossipKind kind, uint32_t to, uint64_t exchange_id, uint64_t now,
-             const std::vector<GenomeRecord>& own, std::vector<GossipMessage>& out) const;
+             const Population& own, std::vector<GossipMessage>& out) const;
   void count_reject(Reject r, uint32_t from);
 
   static constexpr Reject kOk = Reject::kCount;
 
   uint32_t self_;
   NewscastDef def_;
+  uint64_t limits_;  // fingerprint of the validation limits in def_ (never 0)
   Rng rng_;
   std::vector<uint32_t> seed_peers_;
   std::vector<CacheItem> cache_;

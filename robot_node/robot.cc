@@ -62,8 +62,16 @@ Motor Robot::step(uint64_t now, const Sensors& sensors, int plants_eaten,
   if (radio_ != nullptr) {
     inbox_.clear();
     radio_->receive(id_, now, inbox_);
-    for (GossipMessage& m : inbox_) newscast_.on_message(std::move(m), now, population_, outbox_);
-    newscast_.tick(now, population_, outbox_);
+    // The population as shared with peers: rebuilt only when it changed (an
+    // evaluation ended), so every message about us shares one copy.
+    if (shared_dirty_) {
+      shared_population_ = Population(population_);
+      shared_dirty_ = false;
+    }
+    for (GossipMessage& m : inbox_) {
+      newscast_.on_message(std::move(m), now, shared_population_, outbox_);
+    }
+    newscast_.tick(now, shared_population_, outbox_);
     for (const GossipMessage& m : outbox_) radio_->send(m, now);
     outbox_.clear();
   }
@@ -71,6 +79,7 @@ Motor Robot::step(uint64_t now, const Sensors& sensors, int plants_eaten,
     plants_ += static_cast<uint32_t>(std::max(0, plants_eaten));
     if (++ticks_ >= tau_) {
       finish_evaluation(now, report.emplace());
+      shared_dirty_ = true;
       start_evaluation();
     }
   } else {
@@ -243,6 +252,7 @@ std::string Robot::restore(const proto::RobotState& in) {
 
   population_.clear();
   for (const proto::GenomeState& g : in.population()) population_.push_back(load_genome(g));
+  shared_dirty_ = true;
   rng_.set_state(st);
   started_ = e.started();
   is_child_ = e.is_child();

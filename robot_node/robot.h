@@ -106,6 +106,8 @@ class Robot {
   Newscast newscast_;
   Controller controller_;
   std::vector<GenomeRecord> population_;
+  Population shared_population_;  // population_ as last shared with peers
+  bool shared_dirty_ = true;
   uint64_t next_serial_ = 1;
   uint32_t initial_next_ = 0;  // initial genomes are evaluated first, in turn
 

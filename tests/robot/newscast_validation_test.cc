@@ -75,9 +75,20 @@ std::vector<Case> message_cases() {
   };
 }
 
+// Populations are immutable once built: corrupt a copy of the first item's
+// genomes and put it back. A genome already corrupted (by an earlier
+// corruption of the random-garbage test) is left alone.
+using Genomes = std::vector<GenomeRecord>;
+void edit(GossipMessage& m, const std::function<void(Genomes&)>& f) {
+  if (m.items.empty()) return;
+  Genomes genomes = m.items[0].population.genomes();
+  if (genomes.size() < 2 || genomes[1].genes.size() != static_cast<size_t>(kGeneCount)) return;
+  f(genomes);
+  m.items[0].population = Population(std::move(genomes));
+}
+
 std::vector<Case> item_cases() {
   // Each corrupts the item about robot 8; the sender's own item stays valid.
-  auto g = [](GossipMessage& m) -> GenomeRecord& { return m.items[0].population[1]; };
   return {
       {"item about the receiver", [](GossipMessage& m) { m.items[0].robot_id = kMe; },
        Reject::kItemAboutSelf},
@@ -87,27 +98,29 @@ std::vector<Case> item_cases() {
        Reject::kItemFromFuture},
       {"population too large",
        [](GossipMessage& m) {
-         for (int i = 0; i < 20; ++i) m.items[0].population.push_back(testing::valid_genome(i, 1));
+         edit(m, [](Genomes& p) {
+           for (int i = 0; i < 20; ++i) p.push_back(testing::valid_genome(i, 1));
+         });
        },
        Reject::kPopulationTooLarge},
-      {"too few genes", [g](GossipMessage& m) { g(m).genes.pop_back(); }, Reject::kWrongGeneCount},
-      {"no genes", [g](GossipMessage& m) { g(m).genes.clear(); }, Reject::kWrongGeneCount},
-      {"too many genes", [g](GossipMessage& m) { g(m).genes.resize(1000000, 0.5); },
+      {"too few genes", [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].genes.pop_back(); }); }, Reject::kWrongGeneCount},
+      {"no genes", [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].genes.clear(); }); }, Reject::kWrongGeneCount},
+      {"too many genes", [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].genes.resize(1000000, 0.5); }); },
        Reject::kWrongGeneCount},
-      {"NaN gene", [g](GossipMessage& m) { g(m).genes[3] = std::nan(""); }, Reject::kNonFinite},
+      {"NaN gene", [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].genes[3] = std::nan(""); }); }, Reject::kNonFinite},
       {"infinite sigma",
-       [g](GossipMessage& m) { g(m).genes[kSigmaFirst] = std::numeric_limits<double>::infinity(); },
+       [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].genes[kSigmaFirst] = std::numeric_limits<double>::infinity(); }); },
        Reject::kNonFinite},
-      {"NaN fitness", [g](GossipMessage& m) { g(m).fitness = std::nan(""); }, Reject::kNonFinite},
+      {"NaN fitness", [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].fitness = std::nan(""); }); }, Reject::kNonFinite},
       {"infinite fitness",
-       [g](GossipMessage& m) { g(m).fitness = -std::numeric_limits<double>::infinity(); },
+       [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].fitness = -std::numeric_limits<double>::infinity(); }); },
        Reject::kNonFinite},
-      {"huge gene", [g](GossipMessage& m) { g(m).genes[0] = 1e300; }, Reject::kOutOfRange},
-      {"negative sigma", [g](GossipMessage& m) { g(m).genes[kSigmaFirst + 2] = -0.1; },
+      {"huge gene", [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].genes[0] = 1e300; }); }, Reject::kOutOfRange},
+      {"negative sigma", [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].genes[kSigmaFirst + 2] = -0.1; }); },
        Reject::kOutOfRange},
-      {"x_tau above 1", [g](GossipMessage& m) { g(m).genes[kTauGene] = 1.5; }, Reject::kOutOfRange},
-      {"negative fitness", [g](GossipMessage& m) { g(m).fitness = -1; }, Reject::kOutOfRange},
-      {"absurd fitness", [g](GossipMessage& m) { g(m).fitness = 1e12; }, Reject::kOutOfRange},
+      {"x_tau above 1", [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].genes[kTauGene] = 1.5; }); }, Reject::kOutOfRange},
+      {"negative fitness", [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].fitness = -1; }); }, Reject::kOutOfRange},
+      {"absurd fitness", [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].fitness = 1e12; }); }, Reject::kOutOfRange},
   };
 }
 
