@@ -23,6 +23,9 @@ struct MotorCommand {
   uint32_t robot_id = 0;
   uint64_t tick = 0;
   Motor motor;
+  // The robot published an evaluation report for this tick before this
+  // command; the world counts them so the monitor knows how many to expect.
+  bool reported = false;
 };
 
 // Sent by a robot when one of its evaluations ends (paper §3.3).
@@ -56,6 +59,11 @@ struct WorldStatus {
   uint32_t robots_present = 0;
   uint64_t plants_eaten_total = 0;
   uint64_t collisions_total = 0;
+  // Evaluation reports published by robots for ticks <= tick (from the
+  // `reported` flags of their motor commands): the monitor takes tick as
+  // complete once it holds at least this many.
+  uint64_t reports_total = 0;
+  bool finished = false;  // the run is over
 };
 
 }  // namespace swarm

@@ -1,25 +1,88 @@
 #include "monitor/monitor_node.h"
 
+#include <algorithm>
+#include <tuple>
+
 namespace swarm::monitor {
 
 MonitorNode::MonitorNode(uint32_t robots, const MetricsDef& def, std::vector<SeasonPhase> phases,
                          RunOutputs* out)
-    : metrics_(robots, def, std::move(phases)), out_(out) {}
+    : metrics_(robots, def, std::move(phases)), out_(out), next_tick_(robots, 0) {}
 
 void MonitorNode::on_report(const EvaluationReport& r) {
-  metrics_.on_report(r);
-  if (out_) out_->write_evaluation(r);
-  write_new_samples();
+  if (r.robot_id >= next_tick_.size()) {
+    ++counters_.unknown_robot;
+    return;
+  }
+  // A robot's report ticks strictly increase; anything else is a copy.
+  if (r.tick < next_tick_[r.robot_id]) {
+    ++counters_.duplicates;
+    return;
+  }
+  next_tick_[r.robot_id] = r.tick + 1;
+  ++counters_.reports;
+  ++received_;
+  if (any_taken_ && r.tick <= taken_tick_) {
+    // Its tick was already taken (a forced status): apply it now, late.
+    ++counters_.late;
+    pending_.push_back(r);
+    release_reports_up_to(taken_tick_);
+    write_new_samples();
+    return;
+  }
+  pending_.push_back(r);
+  drain();
 }
 
 void MonitorNode::on_status(const WorldStatus& s) {
+  statuses_.push_back(s);
+  drain();
+}
+
+void MonitorNode::drain() {
+  while (!statuses_.empty() && received_ >= statuses_.front().reports_total) {
+    const WorldStatus s = statuses_.front();
+    statuses_.pop_front();
+    take(s);
+  }
+}
+
+void MonitorNode::force_pending() {
+  while (!statuses_.empty()) {
+    const WorldStatus s = statuses_.front();
+    statuses_.pop_front();
+    if (received_ < s.reports_total) ++counters_.statuses_forced;
+    take(s);
+  }
+}
+
+void MonitorNode::take(const WorldStatus& s) {
+  release_reports_up_to(s.tick);
   last_status_ = s;
   metrics_.on_status(s);
   metrics_.advance_to(s.tick);
+  taken_tick_ = std::max(taken_tick_, s.tick);
+  any_taken_ = true;
   write_new_samples();
 }
 
+void MonitorNode::release_reports_up_to(uint64_t tick) {
+  if (pending_.empty()) return;
+  // (tick, robot) order: the order the one-process swarm produces them in.
+  std::sort(pending_.begin(), pending_.end(), [](const EvaluationReport& a, const EvaluationReport& b) {
+    return std::tie(a.tick, a.robot_id) < std::tie(b.tick, b.robot_id);
+  });
+  size_t n = 0;
+  for (; n < pending_.size() && pending_[n].tick <= tick; ++n) {
+    metrics_.on_report(pending_[n]);
+    if (out_) out_->write_evaluation(pending_[n]);
+  }
+  pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
+}
+
 void MonitorNode::finish(uint64_t ticks) {
+  force_pending();
+  release_reports_up_to(ticks);
   metrics_.advance_to(ticks);
   write_new_samples();
 }
@@ -34,6 +97,12 @@ void MonitorNode::write_new_samples() {
 void MonitorNode::restore(const SwarmMetrics::State& s) {
   metrics_.restore(s);
   written_ = metrics_.samples().size();
+  pending_.clear();
+  statuses_.clear();
+  std::fill(next_tick_.begin(), next_tick_.end(), 0);
+  received_ = 0;
+  any_taken_ = false;
+  taken_tick_ = 0;
 }
 
 }  // namespace swarm::monitor

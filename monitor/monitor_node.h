@@ -1,8 +1,17 @@
 #pragma once
 // The monitor as a bus participant: evaluation reports and world status in,
 // metrics and run files out. Same class in one process and over DDS.
+//
+// Over DDS, reports (from 50 robots) and status (from the world) arrive in
+// any order. So reports are held back and released in (tick, robot) order
+// when the world's status for their tick is taken, and a status is taken
+// only once as many reports have arrived as the world counted for it
+// (WorldStatus::reports_total). In one process that condition always holds
+// at once, so both transports give the same order and the same bits.
+// Duplicates (a restarted robot republishes its last report) are dropped.
 
 #include <cstdint>
+#include <deque>
 #include <vector>
 
 #include "common/bus.h"
@@ -10,6 +19,14 @@
 #include "monitor/swarm_metrics.h"
 
 namespace swarm::monitor {
+
+struct MonitorCounters {
+  uint64_t reports = 0;           // taken in
+  uint64_t duplicates = 0;        // dropped: not newer than that robot's last report
+  uint64_t unknown_robot = 0;     // dropped: robot id out of range
+  uint64_t late = 0;              // arrived after their tick was sampled (applied late)
+  uint64_t statuses_forced = 0;   // taken without all their reports (see force_pending)
+};
 
 class MonitorNode : public ReportHandler, public StatusHandler {
  public:
@@ -19,23 +36,40 @@ class MonitorNode : public ReportHandler, public StatusHandler {
 
   void on_report(const EvaluationReport& r) override;
   void on_status(const WorldStatus& s) override;
+  // Takes every queued status even though some of their reports are missing
+  // (a robot died with a report in flight); the DDS monitor calls this when
+  // a status has waited too long.
+  void force_pending();
+  size_t statuses_waiting() const { return statuses_.size(); }
   // The run is over after `ticks` world steps: no report with a later tick
   // can come, so the sample due at `ticks` (if any) is taken now.
   void finish(uint64_t ticks);
 
   const SwarmMetrics& metrics() const { return metrics_; }
   const WorldStatus& last_status() const { return last_status_; }
+  const MonitorCounters& counters() const { return counters_; }
 
   SwarmMetrics::State state() const { return metrics_.state(); }
+  // REQUIRES: nothing pending (in one process: between ticks).
   void restore(const SwarmMetrics::State& s);
 
  private:
+  void drain();
+  void take(const WorldStatus& s);
+  void release_reports_up_to(uint64_t tick);
   void write_new_samples();
 
   SwarmMetrics metrics_;
   RunOutputs* out_;
   WorldStatus last_status_;
-  size_t written_ = 0;  // samples already written to timeseries.csv
+  std::vector<EvaluationReport> pending_;  // reports not yet released
+  std::deque<WorldStatus> statuses_;       // statuses waiting for their reports
+  std::vector<uint64_t> next_tick_;        // per robot: a report must be at or after this
+  uint64_t received_ = 0;                  // reports taken in (not duplicates)
+  uint64_t taken_tick_ = 0;                // highest status tick taken
+  bool any_taken_ = false;
+  size_t written_ = 0;                     // samples already written
+  MonitorCounters counters_;
 };
 
 }  // namespace swarm::monitor

@@ -14,14 +14,19 @@ void RobotNode::on_frame(const Frame& f) {
   // gets the same answer again; the robot never steps twice for one tick.
   if (f.tick == last_tick_) {
     ++frames_repeated_;
-    bus_->publish(MotorCommand{id, f.tick, last_motor_});
+    bus_->publish(MotorCommand{id, f.tick, last_motor_, false});
     return;
   }
   last_tick_ = f.tick;
   std::optional<EvaluationReport> report;
   last_motor_ = robot_->step(f.tick, f.sensors[id], f.plants_eaten[id], report);
-  bus_->publish(MotorCommand{id, f.tick, last_motor_});
-  if (report) bus_->publish(*report);
+  // The report goes first: when the world has our motor, the monitor can
+  // count on the report being on its way (reliable, same participant).
+  if (report) {
+    bus_->publish(*report);
+    last_report_ = *report;
+  }
+  bus_->publish(MotorCommand{id, f.tick, last_motor_, report.has_value()});
 }
 
 }  // namespace swarm::robot

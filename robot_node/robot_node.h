@@ -5,6 +5,7 @@
 // radio, not the bus.
 
 #include <cstdint>
+#include <optional>
 
 #include "common/bus.h"
 #include "robot_node/robot.h"
@@ -20,12 +21,18 @@ class RobotNode : public FrameHandler {
   const Robot& robot() const { return *robot_; }
   uint64_t frames_ignored() const { return frames_ignored_; }
   uint64_t frames_repeated() const { return frames_repeated_; }
+  // The last report published (for a checkpoint: republished on restart, the
+  // monitor drops duplicates).
+  const std::optional<EvaluationReport>& last_report() const { return last_report_; }
+  void set_last_report(const std::optional<EvaluationReport>& r) { last_report_ = r; }
+  uint64_t last_tick() const { return last_tick_; }
 
  private:
   Robot* robot_;
   Bus* bus_;
   uint64_t last_tick_ = UINT64_MAX;  // the frame last answered
   Motor last_motor_;
+  std::optional<EvaluationReport> last_report_;
   uint64_t frames_ignored_ = 0;
   uint64_t frames_repeated_ = 0;
 };

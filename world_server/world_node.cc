@@ -47,6 +47,7 @@ void WorldNode::on_motor(const MotorCommand& m) {
   if (answered_[m.robot_id]) return reject(MotorReject::kDuplicate);
   if (!present_[m.robot_id]) set_present(m.robot_id, true);
   answered_[m.robot_id] = 1;
+  if (m.reported) ++reports_total_;
   ++answered_count_;
   ++answered_present_;
   motors_[m.robot_id] = m.motor;
@@ -81,6 +82,7 @@ void WorldNode::finish_tick() {
   s.robots_present = present_count_;
   s.plants_eaten_total = world_->total_plants_eaten();
   s.collisions_total = world_->total_collisions();
+  s.reports_total = reports_total_;
   std::fill(answered_.begin(), answered_.end(), 0);
   answered_count_ = 0;
   answered_present_ = 0;

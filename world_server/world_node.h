@@ -41,6 +41,9 @@ class WorldNode : public MotorHandler {
   uint64_t rejected(MotorReject r) const { return rejected_[static_cast<int>(r)]; }
   const World& world() const { return *world_; }
   const Frame& frame() const { return frame_; }
+  uint64_t reports_total() const { return reports_total_; }
+  // For a checkpointed world server: the count survives a restart.
+  void set_reports_total(uint64_t n) { reports_total_ = n; }
 
  private:
   World* world_;
@@ -52,6 +55,7 @@ class WorldNode : public MotorHandler {
   uint32_t present_count_ = 0;
   uint32_t answered_count_ = 0;
   uint32_t answered_present_ = 0;
+  uint64_t reports_total_ = 0;
   uint64_t rejected_[static_cast<int>(MotorReject::kCount)] = {};
 };
 

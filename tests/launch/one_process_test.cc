@@ -98,3 +98,38 @@ TEST(OneProcessSwarmTest, RestoreRefusesAnotherRobotCount) {
 
 }  // namespace
 }  // namespace swarm::launch
+
+namespace swarm::launch {
+namespace {
+
+// Evolution works end to end: under the self-adaptive setting the swarm's
+// smoothed fitness rises well above its early level. Measured (20 robots,
+// season 2, W = 100k): F_W at 50k ticks was 0.053 / 0.045 / 0.014 for seeds
+// 1 / 2 / 3 and the plateau by 300k ticks 0.275 / 0.117 / 0.126, a ratio of
+// the means of 4.6. The test asks for 2.5, and for every seed to rise.
+TEST(OneProcessEvolutionTest, SelfAdaptiveFitnessRisesAboveItsStartingLevel) {
+  double early_sum = 0.0, plateau_sum = 0.0;
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    ExperimentFile f;
+    ASSERT_TRUE(f.parse("robots: 20\nticks: 300000\nseasons: [2]\nseed: " + std::to_string(seed) +
+                            "\ntau { self_adaptive {} }\n",
+                        "test")
+                    .empty());
+    launch::Setup s;
+    ASSERT_TRUE(make_setup(f, &s).empty());
+    OneProcessSwarm swarm(s, nullptr);
+    for (uint64_t t = 0; t < s.ticks; ++t) swarm.step();
+    swarm.finish();
+    const auto& samples = swarm.monitor().metrics().samples();
+    ASSERT_EQ(samples.size(), 30u);
+    const double early = samples[4].fitness_w;  // T = 50,000
+    const double plateau = swarm.monitor().metrics().overall(s.ticks).plateau;
+    EXPECT_GT(plateau, early) << "seed " << seed;
+    early_sum += early;
+    plateau_sum += plateau;
+  }
+  EXPECT_GT(plateau_sum, 2.5 * early_sum);
+}
+
+}  // namespace
+}  // namespace swarm::launch

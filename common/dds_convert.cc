@@ -1,0 +1,211 @@
+#include "common/dds_convert.h"
+
+#include <cmath>
+
+namespace swarm::dds {
+namespace {
+
+template <class Seq, class T>
+void point(Seq& seq, std::vector<T>& v) {
+  seq._maximum = static_cast<uint32_t>(v.size());
+  seq._length = static_cast<uint32_t>(v.size());
+  seq._buffer = v.data();
+  seq._release = false;
+}
+
+}  // namespace
+
+void to_wire(const Frame& f, const std::vector<uint8_t>& present, WireFrame* out) {
+  const size_t n = f.sensors.size();
+  out->sensors.resize(n * kSensorCount);
+  for (size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < kSensorCount; ++k) out->sensors[i * kSensorCount + k] = f.sensors[i][k];
+  }
+  out->plants.assign(f.plants_eaten.begin(), f.plants_eaten.end());
+  out->present = present;
+  out->msg.tick = f.tick;
+  out->msg.season = f.season;
+  out->msg.robots = static_cast<uint32_t>(n);
+  point(out->msg.sensors, out->sensors);
+  point(out->msg.plants_eaten, out->plants);
+  point(out->msg.present, out->present);
+}
+
+std::string from_wire(const swarm_dds_Frame& in, uint32_t expected_robots, Frame* out) {
+  if (in.robots != expected_robots) {
+    return "frame for " + std::to_string(in.robots) + " robots, expected " +
+           std::to_string(expected_robots);
+  }
+  if (in.sensors._length != in.robots * kSensorCount || in.plants_eaten._length != in.robots) {
+    return "frame arrays do not match its robot count";
+  }
+  if (in.season < 1 || in.season > 3) return "frame season " + std::to_string(in.season);
+  out->tick = in.tick;
+  out->season = in.season;
+  out->sensors.resize(in.robots);
+  out->plants_eaten.resize(in.robots);
+  for (uint32_t i = 0; i < in.robots; ++i) {
+    for (int k = 0; k < kSensorCount; ++k) {
+      const float v = in.sensors._buffer[i * kSensorCount + k];
+      if (!(v >= 0.0f && v <= 1.0f)) return "sensor value outside [0,1] or NaN";
+      out->sensors[i][k] = v;
+    }
+    const int32_t e = in.plants_eaten._buffer[i];
+    if (e < 0 || e > 1000) return "plants eaten out of range";
+    out->plants_eaten[i] = e;
+  }
+  return "";
+}
+
+void to_wire(const MotorCommand& m, swarm_dds_Motor* out) {
+  out->robot_id = m.robot_id;
+  out->tick = m.tick;
+  out->left = m.motor.left;
+  out->right = m.motor.right;
+}
+
+std::string from_wire(const swarm_dds_Motor& in, MotorCommand* out) {
+  // Robot id, tick and finiteness are judged by WorldNode (it knows now).
+  out->robot_id = in.robot_id;
+  out->tick = in.tick;
+  out->motor = Motor{in.left, in.right};
+  return "";
+}
+
+void to_wire(const EvaluationReport& r, swarm_dds_EvaluationReport* out) {
+  out->robot_id = r.robot_id;
+  out->tick = r.tick;
+  out->tau = r.tau;
+  out->fitness = r.fitness;
+  out->plants = r.plants;
+  out->is_child = r.is_child;
+  out->genome_id = r.genome_id;
+  out->parent_a = r.parent_a;
+  out->parent_b = r.parent_b;
+  out->genome_fitness = r.genome_fitness;
+  out->genome_evaluations = r.genome_evaluations;
+  out->cache_fill = r.cache_fill;
+  out->gossip_sent = r.gossip_sent;
+  out->gossip_received = r.gossip_received;
+  out->gossip_rejected = r.gossip_rejected;
+}
+
+std::string from_wire(const swarm_dds_EvaluationReport& in, uint32_t robots,
+                      EvaluationReport* out) {
+  if (in.robot_id >= robots) return "report from unknown robot " + std::to_string(in.robot_id);
+  if (!std::isfinite(in.fitness) || in.fitness < 0 || !std::isfinite(in.genome_fitness)) {
+    return "report fitness is not a finite non-negative number";
+  }
+  if (in.tau == 0) return "report with tau 0";
+  out->robot_id = in.robot_id;
+  out->tick = in.tick;
+  out->tau = in.tau;
+  out->fitness = in.fitness;
+  out->plants = in.plants;
+  out->is_child = in.is_child;
+  out->genome_id = in.genome_id;
+  out->parent_a = in.parent_a;
+  out->parent_b = in.parent_b;
+  out->genome_fitness = in.genome_fitness;
+  out->genome_evaluations = in.genome_evaluations;
+  out->cache_fill = in.cache_fill;
+  out->gossip_sent = in.gossip_sent;
+  out->gossip_received = in.gossip_received;
+  out->gossip_rejected = in.gossip_rejected;
+  return "";
+}
+
+void to_wire(const WorldStatus& s, bool finished, swarm_dds_WorldStatus* out) {
+  out->tick = s.tick;
+  out->season = s.season;
+  out->robots = s.robots;
+  out->robots_present = s.robots_present;
+  out->plants_eaten_total = s.plants_eaten_total;
+  out->collisions_total = s.collisions_total;
+  out->finished = finished;
+}
+
+std::string from_wire(const swarm_dds_WorldStatus& in, WorldStatus* out, bool* finished) {
+  if (in.robots_present > in.robots) return "status with more robots present than robots";
+  out->tick = in.tick;
+  out->season = in.season;
+  out->robots = in.robots;
+  out->robots_present = in.robots_present;
+  out->plants_eaten_total = in.plants_eaten_total;
+  out->collisions_total = in.collisions_total;
+  *finished = in.finished;
+  return "";
+}
+
+void to_wire(const GossipMessage& m, WireGossip* out) {
+  size_t genomes = 0;
+  for (const auto& it : m.items) genomes += it.population.size();
+  out->items.assign(m.items.size(), swarm_dds_CacheItem{});
+  out->genomes.assign(genomes, swarm_dds_Genome{});
+  size_t g = 0;
+  for (size_t i = 0; i < m.items.size(); ++i) {
+    const CacheItem& it = m.items[i];
+    swarm_dds_CacheItem& w = out->items[i];
+    w.robot_id = it.robot_id;
+    w.timestamp = it.timestamp;
+    w.population._buffer = out->genomes.data() + g;
+    w.population._length = w.population._maximum = static_cast<uint32_t>(it.population.size());
+    w.population._release = false;
+    for (const GenomeRecord& r : it.population) {
+      swarm_dds_Genome& wg = out->genomes[g++];
+      wg.id = r.id;
+      wg.parent_a = r.parent_a;
+      wg.parent_b = r.parent_b;
+      // The wire type is read-only for the writer: pointing at our genes
+      // avoids a copy (dds_write serialises before returning).
+      wg.genes._buffer = const_cast<double*>(r.genes.data());
+      wg.genes._length = wg.genes._maximum = static_cast<uint32_t>(r.genes.size());
+      wg.genes._release = false;
+      wg.fitness = r.fitness;
+      wg.evaluations = r.evaluations;
+    }
+  }
+  out->msg.kind = static_cast<uint8_t>(m.kind);
+  out->msg.sender = m.sender;
+  out->msg.destination = m.destination;
+  out->msg.exchange_id = m.exchange_id;
+  out->msg.sent_tick = m.sent_tick;
+  point(out->msg.items, out->items);
+}
+
+std::string from_wire(const swarm_dds_Gossip& in, const GossipLimits& lim, GossipMessage* out) {
+  if (in.kind > 1) return "gossip kind " + std::to_string(in.kind);
+  if (in.items._length > lim.max_items) {
+    return "gossip with " + std::to_string(in.items._length) + " items (limit " +
+           std::to_string(lim.max_items) + ")";
+  }
+  out->kind = in.kind == 0 ? GossipKind::kRequest : GossipKind::kReply;
+  out->sender = in.sender;
+  out->destination = in.destination;
+  out->exchange_id = in.exchange_id;
+  out->sent_tick = in.sent_tick;
+  out->items.clear();
+  out->items.reserve(in.items._length);
+  for (uint32_t i = 0; i < in.items._length; ++i) {
+    const swarm_dds_CacheItem& w = in.items._buffer[i];
+    if (w.population._length > lim.max_population) return "gossip item population too large";
+    std::vector<GenomeRecord> pop;
+    pop.reserve(w.population._length);
+    for (uint32_t k = 0; k < w.population._length; ++k) {
+      const swarm_dds_Genome& wg = w.population._buffer[k];
+      if (wg.genes._length > lim.max_genes) return "gossip genome with too many genes";
+      GenomeRecord r;
+      r.id = wg.id;
+      r.parent_a = wg.parent_a;
+      r.parent_b = wg.parent_b;
+      r.genes.assign(wg.genes._buffer, wg.genes._buffer + wg.genes._length);
+      r.fitness = wg.fitness;
+      r.evaluations = wg.evaluations;
+      pop.push_back(std::move(r));
+    }
+    out->items.push_back(CacheItem{w.robot_id, w.timestamp, Population(std::move(pop))});
+  }
+  return "";
+}
+
+}  // namespace swarm::dds
