@@ -35,7 +35,9 @@ TEST(MonitorNodeTest, OutOfOrderArrivalGivesTheSameMetricsAsLockstep) {
     }
     a.on_status(status(t, total));
   }
-  // Shuffled: statuses first, reports late and in reverse.
+  // As DDS may deliver: statuses first, reports late, robots interleaved
+  // arbitrarily (here: robot 2's, then 1's, then 0's); one robot's reports
+  // keep their order (one reliable writer).
   total = 0;
   std::vector<EvaluationReport> reports;
   for (uint64_t t = 0; t < 60; ++t) {
@@ -46,7 +48,11 @@ TEST(MonitorNodeTest, OutOfOrderArrivalGivesTheSameMetricsAsLockstep) {
     b.on_status(status(t, total));
   }
   EXPECT_GT(b.statuses_waiting(), 0u);
-  for (auto it = reports.rbegin(); it != reports.rend(); ++it) b.on_report(*it);
+  for (int robot = 2; robot >= 0; --robot) {
+    for (const auto& r : reports) {
+      if (r.robot_id == static_cast<uint32_t>(robot)) b.on_report(r);
+    }
+  }
   EXPECT_EQ(b.statuses_waiting(), 0u);
   ASSERT_EQ(a.metrics().samples().size(), b.metrics().samples().size());
   for (size_t i = 0; i < a.metrics().samples().size(); ++i) {
