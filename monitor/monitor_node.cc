@@ -21,7 +21,6 @@ void MonitorNode::on_report(const EvaluationReport& r) {
   }
   next_tick_[r.robot_id] = r.tick + 1;
   ++counters_.reports;
-  ++received_;
   if (any_taken_ && r.tick <= taken_tick_) {
     // Its tick was already taken (a forced status): apply it now, late.
     ++counters_.late;
@@ -39,8 +38,17 @@ void MonitorNode::on_status(const WorldStatus& s) {
   drain();
 }
 
+// A status is complete when we hold as many reports with ticks up to its
+// tick as the world counted; counting all received reports would be wrong,
+// since another robot's later reports may already be here.
+bool MonitorNode::complete(const WorldStatus& s) const {
+  uint64_t have = released_;
+  for (const auto& r : pending_) have += r.tick <= s.tick;
+  return have >= s.reports_total;
+}
+
 void MonitorNode::drain() {
-  while (!statuses_.empty() && received_ >= statuses_.front().reports_total) {
+  while (!statuses_.empty() && complete(statuses_.front())) {
     const WorldStatus s = statuses_.front();
     statuses_.pop_front();
     take(s);
@@ -51,7 +59,7 @@ void MonitorNode::force_pending() {
   while (!statuses_.empty()) {
     const WorldStatus s = statuses_.front();
     statuses_.pop_front();
-    if (received_ < s.reports_total) ++counters_.statuses_forced;
+    if (!complete(s)) ++counters_.statuses_forced;
     take(s);
   }
 }
@@ -75,6 +83,7 @@ void MonitorNode::release_reports_up_to(uint64_t tick) {
   size_t n = 0;
   for (; n < pending_.size() && pending_[n].tick <= tick; ++n) {
     metrics_.on_report(pending_[n]);
+    ++released_;
     if (out_) out_->write_evaluation(pending_[n]);
   }
   pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
@@ -100,7 +109,7 @@ void MonitorNode::restore(const SwarmMetrics::State& s) {
   pending_.clear();
   statuses_.clear();
   std::fill(next_tick_.begin(), next_tick_.end(), 0);
-  received_ = 0;
+  released_ = 0;
   any_taken_ = false;
   taken_tick_ = 0;
 }

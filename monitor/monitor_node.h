@@ -54,6 +54,7 @@ class MonitorNode : public ReportHandler, public StatusHandler {
   void restore(const SwarmMetrics::State& s);
 
  private:
+  bool complete(const WorldStatus& s) const;
   void drain();
   void take(const WorldStatus& s);
   void release_reports_up_to(uint64_t tick);
@@ -65,7 +66,7 @@ class MonitorNode : public ReportHandler, public StatusHandler {
   std::vector<EvaluationReport> pending_;  // reports not yet released
   std::deque<WorldStatus> statuses_;       // statuses waiting for their reports
   std::vector<uint64_t> next_tick_;        // per robot: a report must be at or after this
-  uint64_t received_ = 0;                  // reports taken in (not duplicates)
+  uint64_t released_ = 0;                  // reports handed to the metrics
   uint64_t taken_tick_ = 0;                // highest status tick taken
   bool any_taken_ = false;
   size_t written_ = 0;                     // samples already written
