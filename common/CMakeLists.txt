@@ -12,3 +12,13 @@ target_link_libraries(swarm_common PUBLIC spdlog::spdlog)
 target_sources(swarm_common PRIVATE config.cc)
 target_link_libraries(swarm_common PUBLIC swarm::proto)
 target_sources(swarm_common PRIVATE flags.cc)
+
+# The DDS edge: the only library that touches Cyclone (with the three mains).
+add_library(swarm_dds STATIC
+  dds_config.cc
+  dds_convert.cc
+  dds_bus.cc
+  dds_radio.cc
+)
+add_library(swarm::dds ALIAS swarm_dds)
+target_link_libraries(swarm_dds PUBLIC swarm::common swarm_dds_idl CycloneDDS::ddsc Threads::Threads)

@@ -15,20 +15,18 @@ void point(Seq& seq, std::vector<T>& v) {
 
 }  // namespace
 
-void to_wire(const Frame& f, const std::vector<uint8_t>& present, WireFrame* out) {
+void to_wire(const Frame& f, WireFrame* out) {
   const size_t n = f.sensors.size();
   out->sensors.resize(n * kSensorCount);
   for (size_t i = 0; i < n; ++i) {
     for (int k = 0; k < kSensorCount; ++k) out->sensors[i * kSensorCount + k] = f.sensors[i][k];
   }
   out->plants.assign(f.plants_eaten.begin(), f.plants_eaten.end());
-  out->present = present;
   out->msg.tick = f.tick;
   out->msg.season = f.season;
   out->msg.robots = static_cast<uint32_t>(n);
   point(out->msg.sensors, out->sensors);
   point(out->msg.plants_eaten, out->plants);
-  point(out->msg.present, out->present);
 }
 
 std::string from_wire(const swarm_dds_Frame& in, uint32_t expected_robots, Frame* out) {
@@ -62,6 +60,7 @@ void to_wire(const MotorCommand& m, swarm_dds_Motor* out) {
   out->tick = m.tick;
   out->left = m.motor.left;
   out->right = m.motor.right;
+  out->reported = m.reported;
 }
 
 std::string from_wire(const swarm_dds_Motor& in, MotorCommand* out) {
@@ -69,6 +68,7 @@ std::string from_wire(const swarm_dds_Motor& in, MotorCommand* out) {
   out->robot_id = in.robot_id;
   out->tick = in.tick;
   out->motor = Motor{in.left, in.right};
+  out->reported = in.reported;
   return "";
 }
 
@@ -115,17 +115,18 @@ std::string from_wire(const swarm_dds_EvaluationReport& in, uint32_t robots,
   return "";
 }
 
-void to_wire(const WorldStatus& s, bool finished, swarm_dds_WorldStatus* out) {
+void to_wire(const WorldStatus& s, swarm_dds_WorldStatus* out) {
   out->tick = s.tick;
   out->season = s.season;
   out->robots = s.robots;
   out->robots_present = s.robots_present;
   out->plants_eaten_total = s.plants_eaten_total;
   out->collisions_total = s.collisions_total;
-  out->finished = finished;
+  out->reports_total = s.reports_total;
+  out->finished = s.finished;
 }
 
-std::string from_wire(const swarm_dds_WorldStatus& in, WorldStatus* out, bool* finished) {
+std::string from_wire(const swarm_dds_WorldStatus& in, WorldStatus* out) {
   if (in.robots_present > in.robots) return "status with more robots present than robots";
   out->tick = in.tick;
   out->season = in.season;
@@ -133,7 +134,8 @@ std::string from_wire(const swarm_dds_WorldStatus& in, WorldStatus* out, bool* f
   out->robots_present = in.robots_present;
   out->plants_eaten_total = in.plants_eaten_total;
   out->collisions_total = in.collisions_total;
-  *finished = in.finished;
+  out->reports_total = in.reports_total;
+  out->finished = in.finished;
   return "";
 }
 

@@ -18,9 +18,8 @@ struct WireFrame {
   swarm_dds_Frame msg{};
   std::vector<float> sensors;
   std::vector<int32_t> plants;
-  std::vector<uint8_t> present;
 };
-void to_wire(const Frame& f, const std::vector<uint8_t>& present, WireFrame* out);
+void to_wire(const Frame& f, WireFrame* out);
 std::string from_wire(const swarm_dds_Frame& in, uint32_t expected_robots, Frame* out);
 
 void to_wire(const MotorCommand& m, swarm_dds_Motor* out);
@@ -29,8 +28,8 @@ std::string from_wire(const swarm_dds_Motor& in, MotorCommand* out);
 void to_wire(const EvaluationReport& r, swarm_dds_EvaluationReport* out);
 std::string from_wire(const swarm_dds_EvaluationReport& in, uint32_t robots, EvaluationReport* out);
 
-void to_wire(const WorldStatus& s, bool finished, swarm_dds_WorldStatus* out);
-std::string from_wire(const swarm_dds_WorldStatus& in, WorldStatus* out, bool* finished);
+void to_wire(const WorldStatus& s, swarm_dds_WorldStatus* out);
+std::string from_wire(const swarm_dds_WorldStatus& in, WorldStatus* out);
 
 struct WireGossip {
   swarm_dds_Gossip msg{};

@@ -1,0 +1,200 @@
+#include "common/dds_bus.h"
+
+#include <spdlog/spdlog.h>
+
+#include <map>
+#include <mutex>
+
+namespace swarm::dds {
+namespace {
+
+const char* drop_name(Drop d) {
+  switch (d) {
+    case Drop::kFrame: return "frame";
+    case Drop::kMotor: return "motor";
+    case Drop::kReport: return "evaluation report";
+    case Drop::kStatus: return "world status";
+    case Drop::kJoin: return "join";
+    case Drop::kCount: break;
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::shared_ptr<Entity> acquire_domain(uint32_t id, const std::string& config_xml) {
+  static std::mutex mu;
+  static std::map<uint32_t, std::weak_ptr<Entity>> domains;
+  std::lock_guard<std::mutex> lock(mu);
+  if (auto d = domains[id].lock()) return d;
+  auto d = std::make_shared<Entity>(create_domain(id, config_xml));
+  domains[id] = d;
+  return d;
+}
+
+DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
+  domain_ = acquire_domain(def.domain, domain_config(def.domain, def.net));
+  participant_ = create_participant(def.domain);
+  waitset_ = std::make_unique<WaitSet>(participant_);
+
+  Qos topic_qos;
+  topic_qos.reliable().volatile_durability();
+  t_frame_ = create_topic(participant_, &swarm_dds_Frame_desc, "swarm_frame", &topic_qos);
+  t_motor_ = create_topic(participant_, &swarm_dds_Motor_desc, "swarm_motor", &topic_qos);
+  t_report_ = create_topic(participant_, &swarm_dds_EvaluationReport_desc, "swarm_report", &topic_qos);
+  t_status_ = create_topic(participant_, &swarm_dds_WorldStatus_desc, "swarm_status", &topic_qos);
+  t_join_ = create_topic(participant_, &swarm_dds_Join_desc, "swarm_join", &topic_qos);
+  t_join_reply_ = create_topic(participant_, &swarm_dds_JoinReply_desc, "swarm_join_reply", &topic_qos);
+
+  // Frame: the latest matters, one sample per tick for the whole swarm.
+  Qos frame_qos;
+  frame_qos.reliable().keep_last(2);
+  // Motor: keyed per robot; the world takes them as they come.
+  Qos motor_qos;
+  motor_qos.reliable().keep_last(4);
+  // Reports: none may be lost (the monitor's files are the experiment).
+  Qos report_qos;
+  report_qos.reliable(DDS_SECS(1)).keep_all();
+  Qos status_qos;
+  status_qos.reliable().keep_last(64);
+  Qos join_qos;
+  join_qos.reliable().keep_last(1);
+
+  auto attach = [this](const Entity& r) { waitset_->attach_reader(r); };
+  switch (role) {
+    case Role::kWorld:
+      w_frame_ = create_writer(participant_, t_frame_, frame_qos);
+      w_status_ = create_writer(participant_, t_status_, status_qos);
+      w_join_reply_ = create_writer(participant_, t_join_reply_, join_qos);
+      r_motor_ = create_reader(participant_, t_motor_, motor_qos);
+      r_join_ = create_reader(participant_, t_join_, join_qos);
+      attach(r_motor_);
+      attach(r_join_);
+      break;
+    case Role::kRobot:
+      w_motor_ = create_writer(participant_, t_motor_, motor_qos);
+      w_report_ = create_writer(participant_, t_report_, report_qos);
+      w_join_ = create_writer(participant_, t_join_, join_qos);
+      r_frame_ = create_reader(participant_, t_frame_, frame_qos);
+      r_status_ = create_reader(participant_, t_status_, status_qos);
+      r_join_reply_ = create_reader(participant_, t_join_reply_, join_qos);
+      attach(r_frame_);
+      attach(r_status_);
+      attach(r_join_reply_);
+      break;
+    case Role::kMonitor:
+      r_report_ = create_reader(participant_, t_report_, report_qos);
+      r_status_ = create_reader(participant_, t_status_, status_qos);
+      attach(r_report_);
+      attach(r_status_);
+      break;
+  }
+}
+
+DdsBus::~DdsBus() = default;
+
+void DdsBus::drop(Drop d, const std::string& why) {
+  const uint64_t n = ++dropped_[static_cast<int>(d)];
+  if (n == 1 || n % 1000 == 0) {
+    spdlog::warn("dropped {} sample #{}: {}", drop_name(d), n, why);
+  }
+}
+
+uint64_t DdsBus::dropped_total() const {
+  uint64_t n = 0;
+  for (uint64_t d : dropped_) n += d;
+  return n;
+}
+
+void DdsBus::publish(const Frame& f) {
+  to_wire(f, &wire_frame_);
+  check(dds_write(w_frame_.get(), &wire_frame_.msg), "dds_write(frame)");
+}
+
+void DdsBus::publish(const MotorCommand& m) {
+  swarm_dds_Motor w{};
+  to_wire(m, &w);
+  check(dds_write(w_motor_.get(), &w), "dds_write(motor)");
+}
+
+void DdsBus::publish(const EvaluationReport& r) {
+  swarm_dds_EvaluationReport w{};
+  to_wire(r, &w);
+  check(dds_write(w_report_.get(), &w), "dds_write(report)");
+}
+
+void DdsBus::publish(const WorldStatus& s) {
+  swarm_dds_WorldStatus w{};
+  to_wire(s, &w);
+  check(dds_write(w_status_.get(), &w), "dds_write(status)");
+}
+
+void DdsBus::publish_join(uint64_t nonce, uint32_t robot_id) {
+  swarm_dds_Join w{nonce, robot_id};
+  check(dds_write(w_join_.get(), &w), "dds_write(join)");
+}
+
+void DdsBus::publish_join_reply(uint64_t nonce, uint32_t robot_id) {
+  swarm_dds_JoinReply w{nonce, robot_id};
+  check(dds_write(w_join_reply_.get(), &w), "dds_write(join reply)");
+}
+
+uint32_t DdsBus::matched_readers() const {
+  dds_publication_matched_status_t st{};
+  const Entity& w = role_ == Role::kWorld ? w_frame_ : w_motor_;
+  if (!w) return 0;
+  if (dds_get_publication_matched_status(w.get(), &st) < 0) return 0;
+  return st.current_count;
+}
+
+int DdsBus::poll(int64_t timeout_ns) {
+  waitset_->wait(timeout_ns);
+  int n = 0;
+  if (r_frame_) {
+    n += take_all<swarm_dds_Frame>(r_frame_, [&](const swarm_dds_Frame& w, const dds_sample_info_t&) {
+      if (auto why = from_wire(w, def_.robots, &frame_in_); !why.empty()) return drop(Drop::kFrame, why);
+      for (auto* h : frames_) h->on_frame(frame_in_);
+    });
+  }
+  if (r_motor_) {
+    n += take_all<swarm_dds_Motor>(r_motor_, [&](const swarm_dds_Motor& w, const dds_sample_info_t&) {
+      MotorCommand m;
+      if (auto why = from_wire(w, &m); !why.empty()) return drop(Drop::kMotor, why);
+      for (auto* h : motors_) h->on_motor(m);
+    });
+  }
+  if (r_report_) {
+    n += take_all<swarm_dds_EvaluationReport>(
+        r_report_, [&](const swarm_dds_EvaluationReport& w, const dds_sample_info_t&) {
+          EvaluationReport r;
+          if (auto why = from_wire(w, def_.robots, &r); !why.empty()) return drop(Drop::kReport, why);
+          for (auto* h : reports_) h->on_report(r);
+        });
+  }
+  if (r_status_) {
+    n += take_all<swarm_dds_WorldStatus>(
+        r_status_, [&](const swarm_dds_WorldStatus& w, const dds_sample_info_t&) {
+          WorldStatus s;
+          if (auto why = from_wire(w, &s); !why.empty()) return drop(Drop::kStatus, why);
+          for (auto* h : statuses_) h->on_status(s);
+        });
+  }
+  if (r_join_) {
+    n += take_all<swarm_dds_Join>(r_join_, [&](const swarm_dds_Join& w, const dds_sample_info_t&) {
+      if (w.robot_id != kAnyId && w.robot_id >= def_.robots) {
+        return drop(Drop::kJoin, "join as robot " + std::to_string(w.robot_id) + " of " +
+                                     std::to_string(def_.robots));
+      }
+      if (on_join) on_join(w.nonce, w.robot_id);
+    });
+  }
+  if (r_join_reply_) {
+    n += take_all<swarm_dds_JoinReply>(
+        r_join_reply_, [&](const swarm_dds_JoinReply& w, const dds_sample_info_t&) {
+          if (on_join_reply) on_join_reply(w.nonce, w.robot_id);
+        });
+  }
+  return n;
+}
+
+}  // namespace swarm::dds

@@ -1,0 +1,93 @@
+#pragma once
+// The bus over Cyclone DDS (DESIGN.md §1, transport (a)): the "body" domain,
+// reliable. The same world, robot and monitor classes publish and handle
+// the same plain messages as on InMemoryBus; this class converts at the edge,
+// drops samples that decode to nonsense (counted, logged once per reason and
+// then every 1000th time), and dispatches in poll(), on the caller's thread.
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/bus.h"
+#include "common/dds_config.h"
+#include "common/dds_convert.h"
+#include "common/dds_entities.h"
+
+namespace swarm::dds {
+
+enum class Role { kWorld, kRobot, kMonitor };
+
+struct BusDef {
+  uint32_t domain = 0;      // the body domain id
+  NetworkDef net;
+  uint32_t robots = 50;     // robot ids are 0..robots-1
+};
+
+// Why a received sample was dropped.
+enum class Drop : int { kFrame = 0, kMotor, kReport, kStatus, kJoin, kCount };
+
+class DdsBus : public Bus {
+ public:
+  static constexpr uint32_t kAnyId = 0xFFFFFFFFu;
+
+  DdsBus(Role role, const BusDef& def);
+  ~DdsBus() override;
+
+  void add(FrameHandler* h) { frames_.push_back(h); }
+  void add(MotorHandler* h) { motors_.push_back(h); }
+  void add(ReportHandler* h) { reports_.push_back(h); }
+  void add(StatusHandler* h) { statuses_.push_back(h); }
+  // World: a robot asks to join (robot_id = kAnyId asks for a free id).
+  std::function<void(uint64_t nonce, uint32_t robot_id)> on_join;
+  // Robot: the world's answer.
+  std::function<void(uint64_t nonce, uint32_t robot_id)> on_join_reply;
+
+  void publish(const Frame& f) override;
+  void publish(const MotorCommand& m) override;
+  void publish(const EvaluationReport& r) override;
+  void publish(const WorldStatus& s) override;
+  void publish_join(uint64_t nonce, uint32_t robot_id);
+  void publish_join_reply(uint64_t nonce, uint32_t robot_id);
+
+  // Waits up to `timeout_ns` for samples, then dispatches every one that is
+  // available. Returns how many were dispatched.
+  int poll(int64_t timeout_ns);
+  // Wakes a poll() in progress (e.g. from a signal-watching thread).
+  void wake() { waitset_->wake(); }
+
+  // Readers of the other side matched by our writers of that topic (for
+  // waiting on discovery): frames for the world, motors for a robot.
+  uint32_t matched_readers() const;
+
+  uint64_t dropped(Drop d) const { return dropped_[static_cast<int>(d)]; }
+  uint64_t dropped_total() const;
+
+ private:
+  void drop(Drop d, const std::string& why);
+
+  Role role_;
+  BusDef def_;
+  std::shared_ptr<Entity> domain_;  // declared first: destroyed last
+  Entity participant_;
+  Entity t_frame_, t_motor_, t_report_, t_status_, t_join_, t_join_reply_;
+  Entity w_frame_, w_motor_, w_report_, w_status_, w_join_, w_join_reply_;
+  Entity r_frame_, r_motor_, r_report_, r_status_, r_join_, r_join_reply_;
+  std::unique_ptr<WaitSet> waitset_;
+  std::vector<FrameHandler*> frames_;
+  std::vector<MotorHandler*> motors_;
+  std::vector<ReportHandler*> reports_;
+  std::vector<StatusHandler*> statuses_;
+  WireFrame wire_frame_;
+  Frame frame_in_;
+  std::array<uint64_t, static_cast<int>(Drop::kCount)> dropped_{};
+};
+
+// One Cyclone domain per id per process: DdsBus and DdsRadio of the same
+// swarm in one process share it. Created with the given XML on first use.
+std::shared_ptr<Entity> acquire_domain(uint32_t id, const std::string& config_xml);
+
+}  // namespace swarm::dds

@@ -1,0 +1,128 @@
+#include "common/dds_radio.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+
+#include "common/dds_bus.h"
+
+namespace swarm::dds {
+namespace {
+
+std::string partition_of(uint32_t robot) { return "robot." + std::to_string(robot); }
+
+}  // namespace
+
+DdsRadio::DdsRadio(uint32_t self, const RadioDef& def) : self_(self), def_(def) {
+  domain_ = acquire_domain(def.domain, domain_config(def.domain, def.net, def.xmit_loss_permille));
+  participant_ = create_participant(def.domain);
+  Qos tq;
+  tq.best_effort();
+  topic_ = create_topic(participant_, &swarm_dds_Gossip_desc, "swarm_gossip", &tq);
+  Qos sq;
+  sq.partition(partition_of(self));
+  subscriber_ = create_subscriber(participant_, &sq);
+  Qos rq;
+  rq.best_effort().keep_last(32);
+  reader_ = create_reader(subscriber_, topic_, rq);
+  waitset_ = std::make_unique<WaitSet>(participant_);
+  waitset_->attach_reader(reader_);
+  thread_ = std::thread([this] { run(); });
+}
+
+DdsRadio::~DdsRadio() {
+  stop_.store(true);
+  waitset_->wake();
+  if (thread_.joinable()) thread_.join();
+}
+
+void DdsRadio::send(const GossipMessage& msg, uint64_t) {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (outbox_.size() >= def_.max_queue) {
+      ++counters_.dropped_queue;
+      return;
+    }
+    outbox_.push_back(msg);
+  }
+  waitset_->wake();
+}
+
+void DdsRadio::receive(uint32_t node, uint64_t, std::vector<GossipMessage>& out) {
+  if (node != self_) return;
+  std::lock_guard<std::mutex> lock(mu_);
+  for (auto& m : inbox_) out.push_back(std::move(m));
+  inbox_.clear();
+}
+
+RadioCounters DdsRadio::counters() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return counters_;
+}
+
+Entity& DdsRadio::writer_for(uint32_t dest) {
+  auto it = writers_.find(dest);
+  if (it != writers_.end()) {
+    lru_.remove(dest);
+    lru_.push_front(dest);
+    return it->second.second;
+  }
+  if (writers_.size() >= def_.max_writers && !lru_.empty()) {
+    writers_.erase(lru_.back());
+    lru_.pop_back();
+  }
+  Qos pq;
+  pq.partition(partition_of(dest));
+  Entity pub = create_publisher(participant_, &pq);
+  Qos wq;
+  wq.best_effort().keep_last(8);
+  Entity w = create_writer(pub, topic_, wq);
+  lru_.push_front(dest);
+  auto& slot = writers_[dest];
+  slot = {std::move(pub), std::move(w)};
+  return slot.second;
+}
+
+void DdsRadio::run() {
+  std::vector<GossipMessage> out;
+  WireGossip wire;
+  while (!stop_.load()) {
+    try {
+      waitset_->wait(DDS_MSECS(100));
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        out.swap(outbox_);
+      }
+      for (const GossipMessage& m : out) {
+        to_wire(m, &wire);
+        const dds_return_t rc = dds_write(writer_for(m.destination).get(), &wire.msg);
+        std::lock_guard<std::mutex> lock(mu_);
+        if (rc >= 0) ++counters_.sent;
+      }
+      out.clear();
+      take_all<swarm_dds_Gossip>(reader_, [&](const swarm_dds_Gossip& w, const dds_sample_info_t&) {
+        GossipMessage m;
+        const std::string why = from_wire(w, def_.limits, &m);
+        std::lock_guard<std::mutex> lock(mu_);
+        if (!why.empty()) {
+          if (++counters_.dropped_decode == 1) spdlog::warn("gossip sample dropped: {}", why);
+          return;
+        }
+        if (m.destination != self_) {
+          ++counters_.dropped_foreign;
+          return;
+        }
+        if (inbox_.size() >= def_.max_queue) {
+          ++counters_.dropped_queue;
+          return;
+        }
+        inbox_.push_back(std::move(m));
+        ++counters_.received;
+      });
+    } catch (const DdsError& e) {
+      spdlog::error("radio thread: {}", e.what());
+    }
+  }
+}
+
+}  // namespace swarm::dds

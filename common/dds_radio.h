@@ -1,0 +1,80 @@
+#pragma once
+// The robot-to-robot radio over Cyclone DDS (DESIGN.md §1, §5): the "radio"
+// domain, best-effort. Addressed, not broadcast: robot k reads only the
+// partition "robot.<k>" of the gossip topic, and a message to robot d is
+// written into partition "robot.<d>", so it travels to d's process only.
+//
+// Gossip never runs on the tick's thread: send() and receive() only move
+// messages through two locked queues; a thread of its own writes, takes,
+// decodes and checks sample shapes (the newscast then validates content).
+// Writers per destination are made on first use (at most max_writers, the
+// least recently used goes); a message to a peer not yet matched may be
+// lost, which newscast's fire-and-forget exchanges absorb.
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <list>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "common/dds_config.h"
+#include "common/dds_convert.h"
+#include "common/dds_entities.h"
+#include "common/radio.h"
+
+namespace swarm::dds {
+
+struct RadioDef {
+  uint32_t domain = 1;        // the radio domain id
+  NetworkDef net;
+  int xmit_loss_permille = 0; // Cyclone drops this share of outgoing packets
+  GossipLimits limits;
+  size_t max_queue = 256;     // per direction; beyond, messages are dropped (counted)
+  size_t max_writers = 64;
+};
+
+struct RadioCounters {
+  uint64_t sent = 0;             // written to DDS
+  uint64_t received = 0;         // taken from DDS and handed on
+  uint64_t dropped_queue = 0;    // a queue was full
+  uint64_t dropped_decode = 0;   // a sample did not decode (shape limits)
+  uint64_t dropped_foreign = 0;  // addressed to another robot (must not happen)
+};
+
+class DdsRadio : public Radio {
+ public:
+  DdsRadio(uint32_t self, const RadioDef& def);
+  ~DdsRadio() override;
+
+  void send(const GossipMessage& msg, uint64_t now) override;
+  void receive(uint32_t node, uint64_t now, std::vector<GossipMessage>& out) override;
+
+  RadioCounters counters() const;
+
+ private:
+  void run();
+  Entity& writer_for(uint32_t dest);
+
+  uint32_t self_;
+  RadioDef def_;
+  std::shared_ptr<Entity> domain_;
+  Entity participant_;
+  Entity topic_;
+  Entity subscriber_;
+  Entity reader_;
+  std::map<uint32_t, std::pair<Entity, Entity>> writers_;  // dest -> (publisher, writer)
+  std::list<uint32_t> lru_;                                // most recent first
+  std::unique_ptr<WaitSet> waitset_;
+
+  mutable std::mutex mu_;
+  std::vector<GossipMessage> outbox_, inbox_;
+  RadioCounters counters_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+}  // namespace swarm::dds

@@ -1,0 +1,167 @@
+#include "common/dds_bus.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "dds_test_util.h"
+
+namespace swarm::dds {
+namespace {
+
+using testing::eventually;
+
+// Each test has a domain of its own so that tests running at once cannot
+// hear each other.
+BusDef def_for(uint32_t domain, uint32_t robots = 3) {
+  BusDef d;
+  d.domain = domain;
+  d.robots = robots;
+  return d;
+}
+
+struct FrameSink : FrameHandler {
+  void on_frame(const Frame& f) override { frames.push_back(f); }
+  std::vector<Frame> frames;
+};
+struct MotorSink : MotorHandler {
+  void on_motor(const MotorCommand& m) override { motors.push_back(m); }
+  std::vector<MotorCommand> motors;
+};
+struct ReportSink : ReportHandler, StatusHandler {
+  void on_report(const EvaluationReport& r) override { reports.push_back(r); }
+  void on_status(const WorldStatus& s) override { statuses.push_back(s); }
+  std::vector<EvaluationReport> reports;
+  std::vector<WorldStatus> statuses;
+};
+
+Frame frame(uint64_t tick, uint32_t robots) {
+  Frame f;
+  f.tick = tick;
+  f.season = 2;
+  f.sensors.assign(robots, Sensors{});
+  for (uint32_t i = 0; i < robots; ++i) f.sensors[i][kSmell] = 0.25f * static_cast<float>(i);
+  f.plants_eaten.assign(robots, 0);
+  f.plants_eaten[1] = 2;
+  return f;
+}
+
+TEST(DdsBusTest, FrameMotorReportAndStatusTravelBetweenRoles) {
+  DdsBus world(Role::kWorld, def_for(150));
+  DdsBus robot(Role::kRobot, def_for(150));
+  DdsBus monitor(Role::kMonitor, def_for(150));
+  FrameSink frames;
+  MotorSink motors;
+  ReportSink mon;
+  robot.add(&frames);
+  world.add(&motors);
+  monitor.add(static_cast<ReportHandler*>(&mon));
+  monitor.add(static_cast<StatusHandler*>(&mon));
+  ASSERT_TRUE(eventually([&] { world.poll(DDS_MSECS(20)); }, [&] { return world.matched_readers() >= 1; }));
+
+  // The world republishes until the robot has it (discovery may lag).
+  ASSERT_TRUE(eventually(
+      [&] {
+        world.publish(frame(7, 3));
+        robot.poll(DDS_MSECS(20));
+      },
+      [&] { return !frames.frames.empty(); }));
+  const Frame& got = frames.frames.front();
+  EXPECT_EQ(got.tick, 7u);
+  EXPECT_EQ(got.season, 2);
+  EXPECT_FLOAT_EQ(got.sensors[2][kSmell], 0.5f);
+  EXPECT_EQ(got.plants_eaten[1], 2);
+
+  EvaluationReport r;
+  r.robot_id = 1;
+  r.tick = 7;
+  r.tau = 64;
+  r.fitness = 3.125;
+  r.genome_id = (1ull << 40) | 5;
+  robot.publish(r);
+  robot.publish(MotorCommand{1, 7, Motor{0.5f, -0.25f}, true});
+  ASSERT_TRUE(eventually([&] { world.poll(DDS_MSECS(20)); }, [&] { return !motors.motors.empty(); }));
+  EXPECT_EQ(motors.motors[0].robot_id, 1u);
+  EXPECT_EQ(motors.motors[0].tick, 7u);
+  EXPECT_FLOAT_EQ(motors.motors[0].motor.right, -0.25f);
+  EXPECT_TRUE(motors.motors[0].reported);
+
+  WorldStatus s;
+  s.tick = 7;
+  s.robots = 3;
+  s.robots_present = 3;
+  s.reports_total = 1;
+  world.publish(s);
+  ASSERT_TRUE(eventually([&] { monitor.poll(DDS_MSECS(20)); },
+                         [&] { return !mon.reports.empty() && !mon.statuses.empty(); }));
+  EXPECT_EQ(mon.reports[0], r);
+  EXPECT_EQ(mon.statuses[0].reports_total, 1u);
+}
+
+// Samples that decode to nonsense are dropped and counted; nothing crashes.
+TEST(DdsBusTest, NonsenseSamplesAreDroppedAndCounted) {
+  DdsBus world(Role::kWorld, def_for(152));
+  DdsBus robot(Role::kRobot, def_for(152));
+  DdsBus monitor(Role::kMonitor, def_for(152));
+  FrameSink frames;
+  ReportSink mon;
+  robot.add(&frames);
+  monitor.add(static_cast<ReportHandler*>(&mon));
+  ASSERT_TRUE(eventually([&] { world.poll(DDS_MSECS(20)); }, [&] { return world.matched_readers() >= 1; }));
+
+  Frame bad = frame(1, 3);
+  bad.sensors[0][0] = std::numeric_limits<float>::quiet_NaN();
+  Frame wrong_size = frame(1, 5);  // a frame for 5 robots in a swarm of 3
+  ASSERT_TRUE(eventually(
+      [&] {
+        world.publish(bad);
+        world.publish(wrong_size);
+        robot.poll(DDS_MSECS(20));
+      },
+      [&] { return robot.dropped(Drop::kFrame) >= 2; }));
+  EXPECT_TRUE(frames.frames.empty());
+
+  EvaluationReport r;
+  r.robot_id = 9;  // no such robot
+  r.tau = 10;
+  EvaluationReport nan_fitness;
+  nan_fitness.robot_id = 0;
+  nan_fitness.tau = 10;
+  nan_fitness.fitness = std::nan("");
+  ASSERT_TRUE(eventually(
+      [&] {
+        robot.publish(r);
+        robot.publish(nan_fitness);
+        monitor.poll(DDS_MSECS(20));
+      },
+      [&] { return monitor.dropped(Drop::kReport) >= 2; }));
+  EXPECT_TRUE(mon.reports.empty());
+}
+
+// No handle leaks: after many buses come and go, no participant is left in
+// the domain and a new bus still works.
+TEST(DdsEntitiesTest, CreatingAndDestroyingManyLeavesNothingBehind) {
+  for (int i = 0; i < 100; ++i) {
+    DdsBus w(Role::kWorld, def_for(154));
+    DdsBus r(Role::kRobot, def_for(154));
+    DdsBus m(Role::kMonitor, def_for(154));
+  }
+  dds_entity_t pps[8];
+  // The domain itself went with the last bus; looking it up finds nobody.
+  EXPECT_EQ(dds_lookup_participant(154, pps, 8), 0);
+  DdsBus w(Role::kWorld, def_for(154));
+  EXPECT_EQ(dds_lookup_participant(154, pps, 8), 1);
+}
+
+TEST(DdsConfigTest, LoopbackConfigHasUnicastDiscoveryAndEnoughParticipantIndices) {
+  const std::string xml = domain_config(7, NetworkDef{}, 300);
+  EXPECT_NE(xml.find("<Domain id=\"7\">"), std::string::npos);
+  EXPECT_NE(xml.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos);
+  EXPECT_NE(xml.find("<MaxAutoParticipantIndex>120</MaxAutoParticipantIndex>"), std::string::npos);
+  EXPECT_NE(xml.find("<XmitLossiness>300</XmitLossiness>"), std::string::npos);
+  EXPECT_EQ(domain_config(7, NetworkDef{}).find("XmitLossiness"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace swarm::dds

@@ -1,0 +1,20 @@
+#pragma once
+#include <chrono>
+#include <functional>
+
+namespace swarm::dds::testing {
+
+// Polls `step` until `done` holds or `seconds` pass; true if done. Each
+// step blocks in a DDS wait, so this is not a sleep standing in for
+// synchronisation: it waits for the condition, with a bound.
+inline bool eventually(const std::function<void()>& step, const std::function<bool()>& done,
+                       double seconds = 10.0) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    step();
+  }
+  return true;
+}
+
+}  // namespace swarm::dds::testing
