@@ -139,6 +139,12 @@ void DdsBus::publish_join_reply(uint64_t nonce, uint32_t robot_id) {
   check(dds_write(w_join_reply_.get(), &w), "dds_write(join reply)");
 }
 
+void DdsBus::wait_for_acks(int64_t timeout_ns) {
+  for (const Entity* w : {&w_frame_, &w_motor_, &w_report_, &w_status_, &w_join_, &w_join_reply_}) {
+    if (*w) dds_wait_for_acks(w->get(), timeout_ns);
+  }
+}
+
 uint32_t DdsBus::matched_readers() const {
   dds_publication_matched_status_t st{};
   const Entity& w = role_ == Role::kWorld ? w_frame_ : w_motor_;

@@ -56,6 +56,8 @@ class DdsBus : public Bus {
   // Waits up to `timeout_ns` for samples, then dispatches every one that is
   // available. Returns how many were dispatched.
   int poll(int64_t timeout_ns);
+  // Waits (bounded) until every reliable sample we wrote is acknowledged.
+  void wait_for_acks(int64_t timeout_ns);
   // Wakes a poll() in progress (e.g. from a signal-watching thread).
   void wake() { waitset_->wake(); }
 

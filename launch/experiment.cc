@@ -62,6 +62,20 @@ std::vector<ConfigError> apply_overrides(const Overrides& o, ExperimentFile* f) 
   return errors;
 }
 
+std::vector<std::string> experiment_flag_names() {
+  return {"config", "tau", "seed", "ticks", "robots", "seasons", "out"};
+}
+
+std::vector<ConfigError> load_setup(const std::string& config_path, const Overrides& o,
+                                    Setup* out) {
+  ExperimentFile file;
+  std::vector<ConfigError> errors;
+  if (!config_path.empty()) errors = file.load(config_path);
+  if (errors.empty()) errors = apply_overrides(o, &file);
+  if (errors.empty()) errors = make_setup(file, out);
+  return errors;
+}
+
 std::string tau_label(const robot::EvolutionDef& e) {
   return e.self_adaptive_tau ? "adaptive" : "fixed-" + std::to_string(e.fixed_tau);
 }

@@ -41,6 +41,12 @@ struct Overrides {
   std::string out;
 };
 
+// The experiment flags every program takes (--config and the overrides):
+// names, for swarm::Flags, and loading a Setup from them.
+std::vector<std::string> experiment_flag_names();
+std::vector<ConfigError> load_setup(const std::string& config_path, const Overrides& o,
+                                    Setup* out);
+
 // Applies `o` to f's experiment; errors name the flag.
 std::vector<ConfigError> apply_overrides(const Overrides& o, ExperimentFile* f);
 

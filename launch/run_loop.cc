@@ -30,16 +30,6 @@ namespace {
 constexpr const char* kCheckpoint = "checkpoint.pb";
 constexpr const char* kSummary = "summary.json";
 
-std::string format_duration(double seconds) {
-  if (!(seconds >= 0) || seconds > 1e8) return "?";
-  const auto s = static_cast<long long>(seconds + 0.5);
-  std::ostringstream os;
-  if (s >= 3600) os << s / 3600 << "h" << std::setw(2) << std::setfill('0') << (s / 60) % 60 << "m";
-  else if (s >= 60) os << s / 60 << "m" << std::setw(2) << std::setfill('0') << s % 60 << "s";
-  else os << s << "s";
-  return os.str();
-}
-
 bool read_file(const fs::path& p, std::string* out) {
   std::ifstream in(p, std::ios::binary);
   if (!in) return false;
@@ -63,33 +53,47 @@ std::string write_checkpoint(const OneProcessSwarm& swarm, monitor::RunOutputs& 
 }
 
 proto::RunSummary make_summary(const OneProcessSwarm& swarm, double wall, double tps) {
-  const auto& s = swarm.setup();
-  const auto& m = swarm.monitor().metrics();
-  proto::RunSummary sum;
-  sum.set_name(s.name);
-  sum.set_seed(s.seed);
-  sum.set_tau_mode(tau_label(s.robot.evolution));
-  sum.set_ticks_planned(s.ticks);
-  sum.set_ticks_done(swarm.tick());
-  sum.set_complete(swarm.tick() >= s.ticks);
-  sum.set_wall_seconds(wall);
-  sum.set_ticks_per_second(tps);
-  sum.set_evaluations(m.evaluations());
-  sum.set_final_fitness(m.current_fitness());
-  sum.set_final_mean_tau(m.current_mean_tau());
-  monitor::fill_phase(m.overall(swarm.tick()), sum.mutable_overall());
-  for (const auto& p : m.per_phase(swarm.tick())) monitor::fill_phase(p, sum.add_phases());
-  sum.set_git_revision(git_revision());
-  *sum.mutable_config() = effective_experiment(s);
-  sum.set_robots(static_cast<uint32_t>(s.world.robot_count));
-  sum.set_plants_eaten(swarm.world().total_plants_eaten());
-  sum.set_collisions(swarm.world().total_collisions());
-  return sum;
+  return make_summary(swarm.setup(), swarm.monitor().metrics(), swarm.tick(), wall, tps,
+                      swarm.world().total_plants_eaten(), swarm.world().total_collisions());
 }
 
 }  // namespace
 
 const char* git_revision() { return SWARM_GIT_REVISION; }
+
+proto::RunSummary make_summary(const Setup& s, const monitor::SwarmMetrics& m, uint64_t ticks_done,
+                               double wall, double tps, uint64_t plants, uint64_t collisions) {
+  proto::RunSummary sum;
+  sum.set_name(s.name);
+  sum.set_seed(s.seed);
+  sum.set_tau_mode(tau_label(s.robot.evolution));
+  sum.set_ticks_planned(s.ticks);
+  sum.set_ticks_done(ticks_done);
+  sum.set_complete(ticks_done >= s.ticks);
+  sum.set_wall_seconds(wall);
+  sum.set_ticks_per_second(tps);
+  sum.set_evaluations(m.evaluations());
+  sum.set_final_fitness(m.current_fitness());
+  sum.set_final_mean_tau(m.current_mean_tau());
+  monitor::fill_phase(m.overall(ticks_done), sum.mutable_overall());
+  for (const auto& p : m.per_phase(ticks_done)) monitor::fill_phase(p, sum.add_phases());
+  sum.set_git_revision(git_revision());
+  *sum.mutable_config() = effective_experiment(s);
+  sum.set_robots(static_cast<uint32_t>(s.world.robot_count));
+  sum.set_plants_eaten(plants);
+  sum.set_collisions(collisions);
+  return sum;
+}
+
+std::string format_duration(double seconds) {
+  if (!(seconds >= 0) || seconds > 1e8) return "?";
+  const auto s = static_cast<long long>(seconds + 0.5);
+  std::ostringstream os;
+  if (s >= 3600) os << s / 3600 << "h" << std::setw(2) << std::setfill('0') << (s / 60) % 60 << "m";
+  else if (s >= 60) os << s / 60 << "m" << std::setw(2) << std::setfill('0') << s % 60 << "s";
+  else os << s << "s";
+  return os.str();
+}
 
 RunFolder inspect_run_folder(const std::string& dir) {
   std::string json;

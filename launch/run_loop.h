@@ -9,6 +9,8 @@
 #include <string>
 
 #include "launch/experiment.h"
+#include "monitor/swarm_metrics.h"
+#include "summary.pb.h"
 
 namespace swarm::launch {
 
@@ -39,5 +41,12 @@ RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::ato
 
 // The revision this binary was built from ("unknown" outside git).
 const char* git_revision();
+
+// summary.json's content, for the one-process runner and the DDS monitor.
+proto::RunSummary make_summary(const Setup& s, const monitor::SwarmMetrics& m, uint64_t ticks_done,
+                               double wall, double tps, uint64_t plants, uint64_t collisions);
+
+// "1m05s", "3h02m", "12s".
+std::string format_duration(double seconds);
 
 }  // namespace swarm::launch

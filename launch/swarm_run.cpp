@@ -3,7 +3,6 @@
 #include <csignal>
 #include <iostream>
 
-#include "common/config.h"
 #include "common/flags.h"
 #include "launch/experiment.h"
 #include "launch/run_loop.h"
@@ -40,8 +39,7 @@ Exit status: 0 done, 1 failed, 2 refused (bad input; nothing written),
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags({"config", "tau", "seed", "ticks", "robots", "seasons", "out"},
-                     {"resume", "force", "quiet"});
+  swarm::Flags flags(swarm::launch::experiment_flag_names(), {"resume", "force", "quiet"});
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "swarm_run: " << err << "\n";
     return 2;
@@ -55,16 +53,10 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  swarm::ExperimentFile file;
-  std::vector<swarm::ConfigError> errors;
-  if (flags.has("config")) errors = file.load(flags.get("config"));
-  if (errors.empty()) {
-    swarm::launch::Overrides o{flags.get("tau"),     flags.get("seed"), flags.get("ticks"),
-                               flags.get("robots"),  flags.get("seasons"), flags.get("out")};
-    errors = swarm::launch::apply_overrides(o, &file);
-  }
+  const swarm::launch::Overrides o{flags.get("tau"),    flags.get("seed"),    flags.get("ticks"),
+                                   flags.get("robots"), flags.get("seasons"), flags.get("out")};
   swarm::launch::Setup setup;
-  if (errors.empty()) errors = swarm::launch::make_setup(file, &setup);
+  const auto errors = swarm::launch::load_setup(flags.get("config"), o, &setup);
   if (!errors.empty()) {
     std::cerr << swarm::to_string(errors);
     return 2;

@@ -8,3 +8,7 @@ add_library(swarm_monitor STATIC
 add_library(swarm::monitor ALIAS swarm_monitor)
 target_link_libraries(swarm_monitor PUBLIC swarm::common)
 target_link_libraries(swarm_monitor PUBLIC swarm::proto)
+
+# The monitor process of the distributed swarm (the DDS edge).
+add_executable(monitor main.cpp)
+target_link_libraries(monitor PRIVATE swarm::launch swarm::dds)

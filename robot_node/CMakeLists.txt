@@ -10,3 +10,7 @@ add_library(swarm_robot STATIC
 )
 add_library(swarm::robot ALIAS swarm_robot)
 target_link_libraries(swarm_robot PUBLIC swarm::common swarm::proto Eigen3::Eigen spdlog::spdlog)
+
+# The robot process of the distributed swarm (the DDS edge).
+add_executable(robot_node main.cpp)
+target_link_libraries(robot_node PRIVATE swarm::launch swarm::dds)

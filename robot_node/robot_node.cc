@@ -23,6 +23,7 @@ void RobotNode::on_frame(const Frame& f) {
   // The report goes first: when the world has our motor, the monitor can
   // count on the report being on its way (reliable, same participant).
   if (report) {
+    if (before_report) before_report(*report);
     bus_->publish(*report);
     last_report_ = *report;
   }

@@ -5,6 +5,7 @@
 // radio, not the bus.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 
 #include "common/bus.h"
@@ -17,6 +18,11 @@ class RobotNode : public FrameHandler {
   RobotNode(Robot* robot, Bus* bus) : robot_(robot), bus_(bus) {}
 
   void on_frame(const Frame& f) override;
+
+  // Called after an evaluation ended and before its report is published
+  // (the robot_node process checkpoints here, so a report is never
+  // published for a state that was not saved).
+  std::function<void(const EvaluationReport&)> before_report;
 
   const Robot& robot() const { return *robot_; }
   uint64_t frames_ignored() const { return frames_ignored_; }

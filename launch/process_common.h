@@ -1,0 +1,113 @@
+#pragma once
+// What the three processes of the distributed swarm (world_server,
+// robot_node, monitor) share on their command lines: the experiment flags
+// of swarm_run, the DDS domain, the Cyclone configuration, and logging into
+// the run folder. Header-only; used by the mains only.
+
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <charconv>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/dds_config.h"
+#include "common/flags.h"
+#include "launch/experiment.h"
+
+namespace swarm::launch {
+
+inline std::vector<std::string> process_flag_names(std::vector<std::string> extra) {
+  auto names = experiment_flag_names();
+  names.insert(names.end(), {"domain", "dds-config", "log"});
+  names.insert(names.end(), extra.begin(), extra.end());
+  return names;
+}
+
+inline constexpr const char* kProcessFlagsHelp = R"(  --config FILE     experiment file (as for swarm_run); overrides: --tau --seed
+                    --ticks --robots --seasons --out (the run folder)
+  --domain N        DDS domain id of the body; the radio uses N+1 (default 0,
+                    or $SWARM_DOMAIN); every process of one swarm needs the same
+  --dds-config FILE Cyclone XML to use instead of the built-in loopback one
+                    (launch/cyclonedds-lan.xml for a normal LAN)
+  --log FILE        log file (default: <run folder>/<process>.log)
+)";
+
+inline bool parse_uint(const std::string& s, uint64_t* v) {
+  if (s.empty()) return false;
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), *v);
+  return ec == std::errc() && p == s.data() + s.size();
+}
+
+struct ProcessSetup {
+  Setup setup;
+  uint32_t domain = 0;
+  dds::NetworkDef net;
+};
+
+// Parses the shared flags; on error prints it and returns false (exit 2).
+inline bool load_process_setup(const Flags& flags, const char* program, ProcessSetup* out) {
+  const Overrides o{flags.get("tau"),    flags.get("seed"),    flags.get("ticks"),
+                    flags.get("robots"), flags.get("seasons"), flags.get("out")};
+  const auto errors = load_setup(flags.get("config"), o, &out->setup);
+  if (!errors.empty()) {
+    std::cerr << to_string(errors);
+    return false;
+  }
+  const char* env = std::getenv("SWARM_DOMAIN");
+  const std::string domain = flags.get("domain", env ? env : "0");
+  uint64_t d = 0;
+  if (!parse_uint(domain, &d) || d > 229) {
+    std::cerr << program << ": --domain must be a whole number in [0, 229], got '" << domain
+              << "'\n";
+    return false;
+  }
+  out->domain = static_cast<uint32_t>(d);
+  if (flags.has("dds-config")) {
+    std::ifstream in(flags.get("dds-config"));
+    if (!in) {
+      std::cerr << program << ": cannot read --dds-config " << flags.get("dds-config") << "\n";
+      return false;
+    }
+    std::stringstream ss;
+    ss << in.rdbuf();
+    out->net.config_xml = ss.str();
+  }
+  return true;
+}
+
+// Logs to the run folder (and warnings to stderr).
+inline void setup_logging(const Flags& flags, const std::string& out_dir, const std::string& name) {
+  const std::string path = flags.get("log", out_dir + "/" + name + ".log");
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
+  try {
+    auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(path, false);
+    auto err = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+    err->set_level(spdlog::level::warn);
+    auto logger = std::make_shared<spdlog::logger>(name, spdlog::sinks_init_list{file, err});
+    logger->set_level(spdlog::level::info);
+    logger->flush_on(spdlog::level::info);
+    spdlog::set_default_logger(logger);
+  } catch (const spdlog::spdlog_ex& e) {
+    std::cerr << name << ": cannot log to " << path << ": " << e.what() << "\n";
+  }
+}
+
+// SIGINT and SIGTERM set the flag; the loops poll it between waits.
+inline volatile std::sig_atomic_t g_stop = 0;
+inline void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = [](int) { g_stop = 1; };
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+}  // namespace swarm::launch

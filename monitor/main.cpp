@@ -1,0 +1,160 @@
+// monitor: watches the distributed swarm (DESIGN.md §1). Subscribes to the
+// robots' evaluation reports and the world's status, writes the same
+// timeseries.csv, evaluations.csv and summary.json as the one-process run,
+// and shows a live line: tick, ticks/s, robots present, swarm fitness, mean
+// tau, gossip messages per second.
+#include <chrono>
+#include <cstdio>
+
+#include <unistd.h>
+
+#include "common/dds_bus.h"
+#include "launch/process_common.h"
+#include "launch/run_loop.h"
+#include "monitor/monitor_node.h"
+#include "monitor/run_outputs.h"
+#include "monitor/summary.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using swarm::launch::g_stop;
+
+constexpr const char* kUsage = R"(usage: monitor [options]
+
+The monitor of the distributed swarm: metrics and run files from the robots'
+evaluation reports and the world's status, and a live status line.
+
+)";
+constexpr const char* kUsageTail = R"(  --wait-reports-ms MS  how long a tick may wait for its reports before it is
+                    taken without them (a robot died with one in flight;
+                    default 2000)
+  --quiet           no live line
+  --help            this text
+Exit status: 0 the world finished, 1 failed, 2 bad input, 130 stopped first.
+)";
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+struct Watch : swarm::StatusHandler {
+  bool finished = false;
+  swarm::WorldStatus last;
+  void on_status(const swarm::WorldStatus& s) override {
+    last = s;
+    if (s.finished) finished = true;
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  swarm::Flags flags(swarm::launch::process_flag_names({"wait-reports-ms"}), {"quiet"});
+  if (auto err = flags.parse(argc, argv); !err.empty()) {
+    std::cerr << "monitor: " << err << "\n";
+    return 2;
+  }
+  if (flags.help()) {
+    std::cout << kUsage << swarm::launch::kProcessFlagsHelp << kUsageTail;
+    return 0;
+  }
+  swarm::launch::ProcessSetup ps;
+  if (!swarm::launch::load_process_setup(flags, "monitor", &ps)) return 2;
+  uint64_t wait_ms = 2000;
+  if (!swarm::launch::parse_uint(flags.get("wait-reports-ms", "2000"), &wait_ms)) {
+    std::cerr << "monitor: --wait-reports-ms takes a whole number\n";
+    return 2;
+  }
+  const auto& setup = ps.setup;
+  swarm::launch::setup_logging(flags, setup.out_dir, "monitor");
+  swarm::launch::install_stop_handlers();
+  const auto robots = static_cast<uint32_t>(setup.world.robot_count);
+
+  try {
+    swarm::monitor::RunOutputs out;
+    if (auto why = out.open(setup.out_dir, false, {}); !why.empty()) {
+      std::cerr << "monitor: " << why << "\n";
+      return 1;
+    }
+    swarm::monitor::MonitorNode node(robots, setup.metrics, setup.phases, &out);
+    swarm::dds::DdsBus bus(swarm::dds::Role::kMonitor,
+                           {swarm::dds::body_domain(ps.domain), ps.net, robots});
+    Watch watch;
+    bus.add(static_cast<swarm::ReportHandler*>(&node));
+    bus.add(static_cast<swarm::StatusHandler*>(&node));
+    bus.add(static_cast<swarm::StatusHandler*>(&watch));
+
+    const bool tty = isatty(STDERR_FILENO) && !flags.has("quiet");
+    const auto t0 = Clock::now();
+    auto last_line = t0;
+    auto waiting_since = Clock::now();
+    size_t last_waiting = 0;
+    uint64_t last_tick = 0, last_gossip = 0;
+    auto last_rate = t0;
+    double tps = 0, gps = 0;
+    while (!g_stop && !watch.finished) {
+      bus.poll(DDS_MSECS(100));
+      // A tick whose reports do not all come is taken without them, late.
+      const size_t waiting = node.statuses_waiting();
+      if (waiting == 0 || waiting < last_waiting) waiting_since = Clock::now();
+      last_waiting = waiting;
+      if (waiting > 0 && since(waiting_since) * 1000 > static_cast<double>(wait_ms)) {
+        spdlog::warn("took {} ticks without all their reports", waiting);
+        node.force_pending();
+      }
+      if (since(last_line) >= (tty ? 1.0 : 10.0)) {
+        const double dt = since(last_rate);
+        const auto& samples = node.metrics().samples();
+        const uint64_t gossip = samples.empty() ? 0 : samples.back().gossip_sent;
+        tps = (watch.last.tick - last_tick) / dt;
+        gps = gossip >= last_gossip ? (gossip - last_gossip) / dt : 0;
+        last_tick = watch.last.tick;
+        last_gossip = gossip;
+        last_rate = last_line = Clock::now();
+        char line[256];
+        std::snprintf(line, sizeof line,
+                      "tick %llu  %.0f ticks/s  robots present %u/%u  F=%.3f  mean tau=%.0f  "
+                      "gossip %.0f msg/s  reports %llu",
+                      static_cast<unsigned long long>(watch.last.tick), tps,
+                      watch.last.robots_present, robots, node.metrics().current_fitness(),
+                      node.metrics().current_mean_tau(), gps,
+                      static_cast<unsigned long long>(node.counters().reports));
+        if (!flags.has("quiet")) {
+          if (tty) std::fprintf(stderr, "\r%s\x1b[K", line);
+          else std::fprintf(stderr, "%s\n", line);
+        }
+        spdlog::info("{}", line);
+      }
+    }
+    // Whatever is still on its way (reports sent just before the end).
+    for (int i = 0; i < 5 && bus.poll(DDS_MSECS(50)) > 0;) {}
+    const uint64_t ticks_done = watch.finished ? watch.last.tick + 1 : watch.last.tick;
+    node.finish(ticks_done);
+    const double wall = since(t0);
+    const auto summary = swarm::launch::make_summary(
+        setup, node.metrics(), ticks_done, wall, wall > 0 ? ticks_done / wall : 0,
+        watch.last.plants_eaten_total, watch.last.collisions_total);
+    out.close();
+    if (auto why = swarm::monitor::write_file_atomically(setup.out_dir, "summary.json",
+                                                         swarm::monitor::to_json(summary));
+        !why.empty()) {
+      std::cerr << "monitor: " << why << "\n";
+      return 1;
+    }
+    const auto& c = node.counters();
+    if (tty) std::fprintf(stderr, "\n");
+    std::fprintf(stderr,
+                 "monitor: %llu ticks, %llu reports (%llu duplicates dropped, %llu late, %llu "
+                 "samples dropped), plateau F_W=%.4f -> %s\n",
+                 static_cast<unsigned long long>(ticks_done),
+                 static_cast<unsigned long long>(c.reports),
+                 static_cast<unsigned long long>(c.duplicates),
+                 static_cast<unsigned long long>(c.late),
+                 static_cast<unsigned long long>(bus.dropped_total()), summary.overall().plateau(),
+                 setup.out_dir.c_str());
+    return watch.finished ? 0 : 130;
+  } catch (const std::exception& e) {
+    spdlog::error("monitor: {}", e.what());
+    std::cerr << "monitor: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,239 @@
+// robot_node: one robot of the distributed swarm (DESIGN.md §1), hosting its
+// controller, its mu = 3 population and tau gene. Answers the world's frames
+// over the body domain, gossips over the radio domain (newscast), publishes
+// evaluation reports, checkpoints at every K-th evaluation end and on
+// SIGTERM, and resumes from its checkpoint when started again with its id.
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "checkpoint.pb.h"
+#include "common/dds_bus.h"
+#include "common/dds_radio.h"
+#include "launch/process_common.h"
+#include "monitor/run_outputs.h"
+#include "robot_node/robot.h"
+#include "robot_node/robot_node.h"
+#include "robot_state.pb.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using swarm::launch::g_stop;
+
+constexpr const char* kUsage = R"(usage: robot_node [--id N] [options]
+
+One robot of the distributed swarm. Without --id it asks the world server
+for a free id (so a container orchestrator can start N identical robots).
+
+  --id N            this robot's id, 0..robots-1
+)";
+constexpr const char* kUsageTail = R"(  --checkpoint-every K  checkpoint at every K-th evaluation end (default 1)
+                    and always on SIGTERM; <run folder>/robots/robot-<id>.pb
+  --radio-loss-permille P  Cyclone drops P per mille of this robot's outgoing
+                    gossip packets (Internal/Test/XmitLossiness; default 0)
+  --idle-timeout S  exit if no frame came for S seconds (default 30)
+  --help            this text
+Exit status: 0 done (the world said so) or stopped, 1 failed, 2 bad input.
+)";
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+void to_state(const swarm::EvaluationReport& r, swarm::proto::EvaluationReportState* s) {
+  s->set_robot_id(r.robot_id);
+  s->set_tick(r.tick);
+  s->set_tau(r.tau);
+  s->set_fitness(r.fitness);
+  s->set_plants(r.plants);
+  s->set_is_child(r.is_child);
+  s->set_genome_id(r.genome_id);
+  s->set_parent_a(r.parent_a);
+  s->set_parent_b(r.parent_b);
+  s->set_genome_fitness(r.genome_fitness);
+  s->set_genome_evaluations(r.genome_evaluations);
+  s->set_cache_fill(r.cache_fill);
+  s->set_gossip_sent(r.gossip_sent);
+  s->set_gossip_received(r.gossip_received);
+  s->set_gossip_rejected(r.gossip_rejected);
+}
+
+swarm::EvaluationReport from_state(const swarm::proto::EvaluationReportState& s) {
+  swarm::EvaluationReport r;
+  r.robot_id = s.robot_id();
+  r.tick = s.tick();
+  r.tau = s.tau();
+  r.fitness = s.fitness();
+  r.plants = s.plants();
+  r.is_child = s.is_child();
+  r.genome_id = s.genome_id();
+  r.parent_a = s.parent_a();
+  r.parent_b = s.parent_b();
+  r.genome_fitness = s.genome_fitness();
+  r.genome_evaluations = s.genome_evaluations();
+  r.cache_fill = s.cache_fill();
+  r.gossip_sent = s.gossip_sent();
+  r.gossip_received = s.gossip_received();
+  r.gossip_rejected = s.gossip_rejected();
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  swarm::Flags flags(swarm::launch::process_flag_names(
+                         {"id", "checkpoint-every", "radio-loss-permille", "idle-timeout"}),
+                     {});
+  if (auto err = flags.parse(argc, argv); !err.empty()) {
+    std::cerr << "robot_node: " << err << "\n";
+    return 2;
+  }
+  if (flags.help()) {
+    std::cout << kUsage << swarm::launch::kProcessFlagsHelp << kUsageTail;
+    return 0;
+  }
+  swarm::launch::ProcessSetup ps;
+  if (!swarm::launch::load_process_setup(flags, "robot_node", &ps)) return 2;
+  const auto& setup = ps.setup;
+  const auto robots = static_cast<uint32_t>(setup.world.robot_count);
+  uint64_t every = 1, loss = 0, idle = 30, id_flag = 0;
+  if (!swarm::launch::parse_uint(flags.get("checkpoint-every", "1"), &every) || every == 0 ||
+      !swarm::launch::parse_uint(flags.get("radio-loss-permille", "0"), &loss) || loss > 1000 ||
+      !swarm::launch::parse_uint(flags.get("idle-timeout", "30"), &idle)) {
+    std::cerr << "robot_node: --checkpoint-every >= 1, --radio-loss-permille in [0, 1000], "
+                 "--idle-timeout in seconds\n";
+    return 2;
+  }
+  const bool have_id = flags.has("id");
+  if (have_id && (!swarm::launch::parse_uint(flags.get("id"), &id_flag) || id_flag >= robots)) {
+    std::cerr << "robot_node: --id must be in [0, " << robots - 1 << "], got '" << flags.get("id")
+              << "'\n";
+    return 2;
+  }
+  swarm::launch::install_stop_handlers();
+
+  try {
+    swarm::dds::DdsBus bus(swarm::dds::Role::kRobot,
+                           {swarm::dds::body_domain(ps.domain), ps.net, robots});
+    // Our id: given, or granted by the world for a random nonce.
+    std::random_device rd;
+    const uint64_t nonce = (static_cast<uint64_t>(rd()) << 32) ^ rd() ^ static_cast<uint64_t>(getpid());
+    uint32_t id = have_id ? static_cast<uint32_t>(id_flag) : swarm::dds::DdsBus::kAnyId;
+    bool granted = false;
+    bus.on_join_reply = [&](uint64_t n, uint32_t got) {
+      if (n != nonce) return;
+      granted = true;
+      if (!have_id) id = got;
+    };
+    const auto t_join = Clock::now();
+    auto last_join = t_join - std::chrono::seconds(1);
+    while (!granted && !g_stop) {
+      if (since(last_join) >= 0.5) {
+        bus.publish_join(nonce, have_id ? id : swarm::dds::DdsBus::kAnyId);
+        last_join = Clock::now();
+      }
+      bus.poll(DDS_MSECS(50));
+      if (since(t_join) > static_cast<double>(idle)) {
+        std::cerr << "robot_node: no world server answered within " << idle << " s\n";
+        return 1;
+      }
+    }
+    if (g_stop) return 0;
+    if (id == swarm::dds::DdsBus::kAnyId) {
+      std::cerr << "robot_node: the world has no free robot id\n";
+      return 1;
+    }
+    const std::string name = "robot-" + std::to_string(id);
+    swarm::launch::setup_logging(flags, setup.out_dir + "/robots", name);
+
+    std::unique_ptr<swarm::dds::DdsRadio> radio;
+    if (setup.gossip) {
+      swarm::dds::RadioDef rdef;
+      rdef.domain = swarm::dds::radio_domain(ps.domain);
+      rdef.net = ps.net;
+      rdef.xmit_loss_permille = static_cast<int>(loss);
+      radio = std::make_unique<swarm::dds::DdsRadio>(id, rdef);
+    }
+    // Newscast learns its first peers as DDS discovery would: every id.
+    std::vector<uint32_t> peers;
+    for (uint32_t i = 0; i < robots; ++i) {
+      if (i != id) peers.push_back(i);
+    }
+    swarm::robot::Robot robot(id, setup.robot, setup.seed, radio.get(), peers);
+    swarm::robot::RobotNode node(&robot, &bus);
+
+    // Resume from our checkpoint, if there is one.
+    const std::string dir = setup.out_dir + "/robots";
+    const std::string ckpt = name + ".pb";
+    std::filesystem::create_directories(dir);
+    uint64_t published = 0;
+    {
+      std::ifstream in(dir + "/" + ckpt, std::ios::binary);
+      swarm::proto::RobotNodeCheckpoint cp;
+      if (in && cp.ParseFromIstream(&in)) {
+        if (auto why = robot.restore(cp.robot()); !why.empty()) {
+          std::cerr << "robot_node: " << dir << "/" << ckpt << ": " << why << "\n";
+          return 1;
+        }
+        published = cp.evaluations_published();
+        if (cp.with_last_report()) {
+          const auto last = from_state(cp.last_report());
+          node.set_last_report(last);
+          bus.publish(last);  // in case it never left before we died
+        }
+        spdlog::info("resumed from checkpoint after {} evaluations", published);
+      }
+    }
+    auto save = [&](const std::optional<swarm::EvaluationReport>& last) {
+      swarm::proto::RobotNodeCheckpoint cp;
+      robot.save(cp.mutable_robot());
+      cp.set_evaluations_published(published);
+      if (last) {
+        cp.set_with_last_report(true);
+        to_state(*last, cp.mutable_last_report());
+      }
+      std::string bytes;
+      cp.SerializeToString(&bytes);
+      if (auto why = swarm::monitor::write_file_atomically(dir, ckpt, bytes); !why.empty()) {
+        spdlog::error("checkpoint: {}", why);
+      }
+    };
+    node.before_report = [&](const swarm::EvaluationReport& r) {
+      ++published;
+      if (published % every == 0) save(r);
+    };
+    bool finished = false;
+    struct Finish : swarm::StatusHandler {
+      bool* flag;
+      void on_status(const swarm::WorldStatus& s) override {
+        if (s.finished) *flag = true;
+      }
+    } finish;
+    finish.flag = &finished;
+    bus.add(static_cast<swarm::FrameHandler*>(&node));
+    bus.add(static_cast<swarm::StatusHandler*>(&finish));
+
+    spdlog::info("robot {} running", id);
+    auto last_frame = Clock::now();
+    uint64_t frames = 0;
+    while (!g_stop && !finished) {
+      bus.poll(DDS_MSECS(100));
+      if (node.last_tick() != UINT64_MAX && node.last_tick() + 1 != frames) {
+        frames = node.last_tick() + 1;
+        last_frame = Clock::now();
+      }
+      if (since(last_frame) > static_cast<double>(idle)) {
+        spdlog::warn("no frame for {} s: the world is gone", idle);
+        break;
+      }
+    }
+    save(node.last_report());
+    bus.wait_for_acks(DDS_SECS(2));
+    spdlog::info("robot {} done: {} evaluations published", id, published);
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::error("robot_node: {}", e.what());
+    std::cerr << "robot_node: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,173 @@
+// world_server: the world of the distributed swarm (DESIGN.md §1). Steps
+// physics and sensors in lockstep: publish Frame(t), wait for every present
+// robot's Motor(t) or the deadline, step. A robot that misses the deadline is
+// marked absent and stands still; it rejoins by answering a later frame.
+#include <chrono>
+#include <cstdio>
+#include <map>
+
+#include <unistd.h>
+
+#include "common/dds_bus.h"
+#include "launch/process_common.h"
+#include "launch/run_loop.h"
+#include "world_server/world.h"
+#include "world_server/world_node.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using swarm::launch::g_stop;
+
+constexpr const char* kUsage = R"(usage: world_server [options]
+
+The world server of the distributed swarm: arena, bodies, sensors, plants and
+seasons, stepped in lockstep with the robot_node processes over DDS.
+
+)";
+constexpr const char* kUsageTail = R"(  --deadline-ms MS  how long a tick waits for motors before the silent robots
+                    are marked absent and stand still (default 200)
+  --start-timeout S seconds to wait for all robots to join before starting
+                    with those present (default 60)
+  --quiet           no progress line
+  --help            this text
+Exit status: 0 done or stopped by SIGINT/SIGTERM, 1 failed, 2 bad input.
+)";
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  swarm::Flags flags(swarm::launch::process_flag_names({"deadline-ms", "start-timeout"}), {"quiet"});
+  if (auto err = flags.parse(argc, argv); !err.empty()) {
+    std::cerr << "world_server: " << err << "\n";
+    return 2;
+  }
+  if (flags.help()) {
+    std::cout << kUsage << swarm::launch::kProcessFlagsHelp << kUsageTail;
+    return 0;
+  }
+  swarm::launch::ProcessSetup ps;
+  if (!swarm::launch::load_process_setup(flags, "world_server", &ps)) return 2;
+  uint64_t deadline_ms = 200, start_timeout = 60;
+  if (!swarm::launch::parse_uint(flags.get("deadline-ms", "200"), &deadline_ms) || deadline_ms == 0 ||
+      !swarm::launch::parse_uint(flags.get("start-timeout", "60"), &start_timeout)) {
+    std::cerr << "world_server: --deadline-ms and --start-timeout take whole numbers (ms >= 1)\n";
+    return 2;
+  }
+  const auto& setup = ps.setup;
+  swarm::launch::setup_logging(flags, setup.out_dir, "world_server");
+  swarm::launch::install_stop_handlers();
+  const auto robots = static_cast<uint32_t>(setup.world.robot_count);
+
+  try {
+    swarm::world::World world(setup.world);
+    swarm::dds::DdsBus bus(swarm::dds::Role::kWorld,
+                           {swarm::dds::body_domain(ps.domain), ps.net, robots});
+    swarm::world::WorldNode node(&world, &bus, /*all_present=*/false);
+    bus.add(static_cast<swarm::MotorHandler*>(&node));
+
+    // Joining: a robot announces itself with an id, or asks for a free one.
+    std::map<uint64_t, uint32_t> ids_by_nonce;
+    std::vector<bool> taken(robots, false);
+    bus.on_join = [&](uint64_t nonce, uint32_t id) {
+      auto it = ids_by_nonce.find(nonce);
+      if (it == ids_by_nonce.end()) {
+        if (id == swarm::dds::DdsBus::kAnyId) {
+          for (uint32_t i = 0; i < robots && id == swarm::dds::DdsBus::kAnyId; ++i) {
+            if (!taken[i]) id = i;
+          }
+        }
+        it = ids_by_nonce.emplace(nonce, id).first;
+        if (id != swarm::dds::DdsBus::kAnyId) {
+          taken[id] = true;
+          spdlog::info("robot {} joined", id);
+        }
+      }
+      bus.publish_join_reply(nonce, it->second);
+      if (it->second != swarm::dds::DdsBus::kAnyId) node.set_present(it->second, true);
+    };
+
+    spdlog::info("world_server: {} robots, {} ticks, domain {}, waiting for robots", robots,
+                 setup.ticks, ps.domain);
+    const auto t_join = Clock::now();
+    while (!g_stop && node.present_count() < robots && since(t_join) < start_timeout) {
+      bus.poll(DDS_MSECS(50));
+    }
+    if (g_stop) return 0;
+    spdlog::info("starting with {} of {} robots after {:.2f}s", node.present_count(), robots,
+                 since(t_join));
+
+    const bool tty = isatty(STDERR_FILENO) && !flags.has("quiet");
+    const auto t0 = Clock::now();
+    auto last_line = t0;
+    uint64_t republished = 0, deadlines_missed = 0;
+    while (!g_stop && world.tick() < setup.ticks) {
+      node.publish_frame();
+      const auto deadline = Clock::now() + std::chrono::milliseconds(deadline_ms);
+      auto last_publish = Clock::now();
+      while (!node.all_answered() && !g_stop) {
+        const auto now = Clock::now();
+        if (now >= deadline) break;
+        const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - now).count();
+        const int n = bus.poll(std::min<int64_t>(left, DDS_MSECS(20)));
+        // A robot may miss a frame sent before discovery matched it: send
+        // the current one again when the wait goes quiet.
+        if (n == 0 && since(last_publish) >= 0.02) {
+          bus.publish(node.frame());
+          last_publish = Clock::now();
+          ++republished;
+        }
+      }
+      if (!node.all_answered()) ++deadlines_missed;
+      node.finish_tick();
+      if (!flags.has("quiet") && since(last_line) >= (tty ? 1.0 : 10.0)) {
+        last_line = Clock::now();
+        const double el = since(t0);
+        char line[200];
+        std::snprintf(line, sizeof line, "tick %llu/%llu  %.0f ticks/s  robots present %u/%u  ETA %s",
+                      static_cast<unsigned long long>(world.tick()),
+                      static_cast<unsigned long long>(setup.ticks), world.tick() / el,
+                      node.present_count(), robots,
+                      swarm::launch::format_duration((setup.ticks - world.tick()) / (world.tick() / el)).c_str());
+        if (tty) std::fprintf(stderr, "\r%s\x1b[K", line);
+        else std::fprintf(stderr, "%s\n", line);
+        spdlog::info("{}", line);
+      }
+    }
+    const double el = since(t0);
+    // The last status says the run is over: robots and the monitor exit.
+    swarm::WorldStatus fin;
+    fin.tick = world.tick() == 0 ? 0 : world.tick() - 1;
+    fin.season = world.season();
+    fin.robots = robots;
+    fin.robots_present = node.present_count();
+    fin.plants_eaten_total = world.total_plants_eaten();
+    fin.collisions_total = world.total_collisions();
+    fin.reports_total = node.reports_total();
+    fin.finished = true;
+    bus.publish(fin);
+    if (tty) std::fprintf(stderr, "\n");
+    const std::string done = "world_server: " + std::to_string(world.tick()) + " ticks in " +
+                             swarm::launch::format_duration(el) + " (" +
+                             std::to_string(static_cast<long long>(world.tick() / el)) +
+                             " ticks/s), deadlines missed " + std::to_string(deadlines_missed) +
+                             ", frames republished " + std::to_string(republished) +
+                             ", motors rejected " +
+                             std::to_string(node.rejected(swarm::world::MotorReject::kUnknownRobot) +
+                                            node.rejected(swarm::world::MotorReject::kWrongTick) +
+                                            node.rejected(swarm::world::MotorReject::kNotFinite) +
+                                            node.rejected(swarm::world::MotorReject::kDuplicate));
+    spdlog::info("{}", done);
+    std::fprintf(stderr, "%s\n", done.c_str());
+    // Give the final status time to reach everyone before the writer goes:
+    // wait until the readers have acknowledged it (bounded).
+    bus.wait_for_acks(DDS_SECS(2));
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::error("world_server: {}", e.what());
+    std::cerr << "world_server: " << e.what() << "\n";
+    return 1;
+  }
+}
