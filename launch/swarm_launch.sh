@@ -1,0 +1,120 @@
+#!/usr/bin/env bash
+# Starts the distributed swarm: one world_server, N robot_node processes and a
+# monitor on one DDS domain (a fresh one unless given), each process logging
+# into the run folder. Stops everything on Ctrl-C or when the run ends, leaves
+# no process behind, and exits non-zero if any process failed.
+set -uo pipefail
+
+usage() {
+  cat <<'USAGE'
+usage: launch/swarm_launch.sh [options] [-- experiment flags for every process]
+
+  --robots N         robot processes (default 50; also passed as --robots)
+  --domain D         DDS domain id of the body (the radio is D+1); default: a
+                     fresh random even id in [10, 228]
+  --out DIR          run folder (default runs/distributed/<time>)
+  --bin DIR          build folder holding the programs (default: build)
+  --lan              use launch/cyclonedds-lan.xml (multicast on a real LAN)
+                     instead of the built-in loopback configuration
+  --dds-config FILE  any other Cyclone XML configuration
+  --radio-loss P     Cyclone drops P per mille of each robot's gossip packets
+  --help             this text
+Everything after -- goes to all three programs (e.g. --config FILE --ticks N
+--tau 256 --seed 3). Exit status: 0 all processes succeeded, 1 one failed,
+2 bad arguments, 130 stopped by Ctrl-C.
+USAGE
+}
+
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$(cd "$here/.." && pwd)"
+robots=50
+domain=""
+out=""
+bin="$root/build"
+dds_config=""
+radio_loss=0
+extra=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --robots) robots="$2"; shift 2 ;;
+    --domain) domain="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    --bin) bin="$2"; shift 2 ;;
+    --lan) dds_config="$here/cyclonedds-lan.xml"; shift ;;
+    --dds-config) dds_config="$2"; shift 2 ;;
+    --radio-loss) radio_loss="$2"; shift 2 ;;
+    --help|-h) usage; exit 0 ;;
+    --) shift; extra=("$@"); break ;;
+    *) echo "swarm_launch: unknown option $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+case "$robots" in ''|*[!0-9]*) echo "swarm_launch: --robots takes a number" >&2; exit 2 ;; esac
+if [ -z "$domain" ]; then domain=$(( (RANDOM % 110) * 2 + 10 )); fi
+if [ -z "$out" ]; then out="runs/distributed/$(date +%Y%m%d-%H%M%S)"; fi
+for p in world_server/world_server robot_node/robot_node monitor/monitor; do
+  if [ ! -x "$bin/$p" ]; then echo "swarm_launch: $bin/$p not built (bash scripts/build.sh)" >&2; exit 2; fi
+done
+mkdir -p "$out/logs"
+
+common=(--robots "$robots" --domain "$domain" --out "$out" "${extra[@]}")
+if [ -n "$dds_config" ]; then common+=(--dds-config "$dds_config"); fi
+
+pids=()
+names=()
+start() {  # name, command...
+  local name="$1"; shift
+  "$@" 2>"$out/logs/$name.stderr" &
+  pids+=("$!")
+  names+=("$name")
+}
+stop_all() {
+  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null; done
+  # Bounded: whatever has not exited after 10 s is killed.
+  for _ in $(seq 100); do
+    local alive=0
+    for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null && alive=1; done
+    [ $alive -eq 0 ] && return
+    sleep 0.1
+  done
+  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null; done
+}
+interrupted=0
+trap 'interrupted=1; stop_all' INT TERM
+
+echo "swarm_launch: $robots robots on DDS domain $domain, run folder $out" >&2
+start monitor "$bin/monitor/monitor" "${common[@]}"
+start world_server "$bin/world_server/world_server" "${common[@]}"
+world_pid="${pids[1]}"
+for i in $(seq 0 $((robots - 1))); do
+  start "robot-$i" "$bin/robot_node/robot_node" "${common[@]}" --id "$i" --radio-loss-permille "$radio_loss"
+done
+
+# The world's progress line is the run's; show it while it runs.
+tail -n +1 -f "$out/logs/world_server.stderr" --pid "$world_pid" >&2 &
+tail_pid=$!
+wait "$world_pid"
+world_rc=$?
+wait "$tail_pid" 2>/dev/null
+# The robots and the monitor exit on the world's last status; wait for them
+# (bounded), then make sure nothing is left.
+for _ in $(seq 150); do
+  alive=0
+  for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null && alive=1; done
+  [ $alive -eq 0 ] && break
+  sleep 0.1
+done
+stop_all
+
+failed=0
+for k in "${!pids[@]}"; do
+  wait "${pids[$k]}" 2>/dev/null
+  rc=$?
+  [ "${names[$k]}" = world_server ] && rc=$world_rc
+  if [ $rc -ne 0 ] && [ $interrupted -eq 0 ]; then
+    echo "swarm_launch: ${names[$k]} failed (exit $rc), see $out/logs/${names[$k]}.stderr" >&2
+    failed=1
+  fi
+done
+tail -n 1 "$out/logs/monitor.stderr" >&2
+[ $interrupted -eq 1 ] && exit 130
+exit $failed

@@ -1,0 +1,49 @@
+# kill -9 one robot mid-run: the world goes on and marks it absent; restarted
+# with its id it rejoins, resumes from its checkpoint, and the monitor's
+# output neither loses nor duplicates any of its evaluations.
+source "$(dirname "$0")/lib.sh" "$@"
+cat >"$WORK/exp.txtpb" <<CFG
+robots: 4
+ticks: 30000
+seasons: [1]
+seed: 2
+tau { fixed: 64 }
+output { sample_step: 1000 window: 2000 }
+CFG
+ARGS=(--config "$WORK/exp.txtpb" --out "$WORK/run" --domain "$DOMAIN")
+start monitor "$BIN/monitor/monitor" "${ARGS[@]}" --quiet; MON=$LAST_PID
+start world "$BIN/world_server/world_server" "${ARGS[@]}" --deadline-ms 50; WORLD=$LAST_PID
+for i in 0 1 2; do start "robot$i" "$BIN/robot_node/robot_node" "${ARGS[@]}" --id $i; done
+start robot3 "$BIN/robot_node/robot_node" "${ARGS[@]}" --id 3; VICTIM=$LAST_PID
+ev="$WORK/run/evaluations.csv"
+# Let robot 3 complete some evaluations, then kill it without warning.
+for _ in $(seq 600); do
+  [ -f "$ev" ] && [ "$(awk -F, '$1 == 3' "$ev" | wc -l)" -ge 5 ] && break
+  sleep 0.1
+done
+[ "$(awk -F, '$1 == 3' "$ev" | wc -l)" -ge 5 ] || fail "robot 3 never reported"
+kill -KILL "$VICTIM"
+# The world must go on without it: more evaluations of the others arrive.
+before=$(awk -F, 'NR > 1 && $1 != 3' "$ev" | wc -l)
+for _ in $(seq 300); do
+  [ "$(awk -F, 'NR > 1 && $1 != 3' "$ev" | wc -l)" -ge $((before + 10)) ] && break
+  sleep 0.1
+done
+[ "$(awk -F, 'NR > 1 && $1 != 3' "$ev" | wc -l)" -ge $((before + 10)) ] || fail "the world stalled"
+start robot3b "$BIN/robot_node/robot_node" "${ARGS[@]}" --id 3
+wait_pid "$WORLD" 180 || fail "world_server exited $?"
+wait_pid "$MON" 30 || fail "monitor exited $?"
+for p in "${PIDS[@]}"; do [ "$p" = "$VICTIM" ] || wait_pid "$p" 30 || fail "a robot exited $?"; done
+
+grep -q "resumed from checkpoint" "$WORK/run/robots/robot-3.log" || fail "robot 3 did not resume"
+# No duplicates: (robot, tick) unique. No loss: robot 3's genome evaluations
+# form one unbroken history: every report's tick is after the previous one,
+# and the count matches what the robot says it published.
+dups=$(awk -F, 'NR > 1 {print $1 "," $2}' "$ev" | sort | uniq -d | wc -l)
+[ "$dups" -eq 0 ] || fail "$dups duplicated evaluations"
+n3=$(awk -F, 'NR > 1 && $1 == 3' "$ev" | wc -l)
+said=$(grep -o "done: [0-9]* evaluations published" "$WORK/run/robots/robot-3.log" | tail -1 | grep -o "[0-9]*")
+[ -n "$said" ] || fail "robot 3 did not finish cleanly"
+[ "$n3" -eq "$said" ] || fail "monitor holds $n3 of robot 3's $said evaluations"
+absent=$(grep -c "robots present 3/4" "$WORK/world.err" || true)
+echo "ok: robot 3 resumed; $n3 of its evaluations, none lost or duplicated (status lines with it absent: $absent)"

@@ -1,0 +1,24 @@
+# The proof that only the transport differs: with gossip off and the same
+# seed, the multi-process run's evaluation reports and time series are
+# bit-identical to the one-process runner's.
+source "$(dirname "$0")/lib.sh" "$@"
+cat >"$WORK/exp.txtpb" <<CFG
+robots: 5
+ticks: 4000
+seasons: [3]
+seed: 11
+newscast { enabled: false }
+output { sample_step: 500 window: 1000 }
+CFG
+ARGS=(--config "$WORK/exp.txtpb" --domain "$DOMAIN")
+start monitor "$BIN/monitor/monitor" "${ARGS[@]}" --out "$WORK/dds" --quiet; MON=$LAST_PID
+start world "$BIN/world_server/world_server" "${ARGS[@]}" --out "$WORK/dds" --quiet; WORLD=$LAST_PID
+for i in 0 1 2 3 4; do start "robot$i" "$BIN/robot_node/robot_node" "${ARGS[@]}" --out "$WORK/dds" --id $i; done
+wait_pid "$WORLD" 120 || fail "world_server exited $?"
+wait_pid "$MON" 30 || fail "monitor exited $?"
+"$BIN/launch/swarm_run" --config "$WORK/exp.txtpb" --out "$WORK/one" --quiet || fail "swarm_run failed"
+rows=$(($(wc -l <"$WORK/one/evaluations.csv") - 1))
+[ "$rows" -ge 20 ] || fail "too few evaluations ($rows) to compare"
+cmp "$WORK/dds/evaluations.csv" "$WORK/one/evaluations.csv" || fail "evaluations.csv differ"
+cmp "$WORK/dds/timeseries.csv" "$WORK/one/timeseries.csv" || fail "timeseries.csv differ"
+echo "ok: $rows evaluation reports bit-identical"
