@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <chrono>
 #include <map>
 #include <mutex>
 
@@ -61,24 +62,41 @@ DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
   join_qos.reliable().keep_last(1);
 
   auto attach = [this](const Entity& r) { waitset_->attach_reader(r); };
+  // A reader whose samples are handled in Cyclone's listener.
+  auto listened = [&](const Entity& topic, const Qos& qos) {
+    dds_listener_t* l = dds_create_listener(this);
+    dds_lset_data_available(l, &DdsBus::on_data_available);
+    const dds_entity_t r = dds_create_reader(participant_.get(), topic.get(), qos.get(), l);
+    dds_delete_listener(l);
+    check(r, "dds_create_reader(listener)");
+    return Entity(r);
+  };
   switch (role) {
     case Role::kWorld:
       w_frame_ = create_writer(participant_, t_frame_, frame_qos);
       w_status_ = create_writer(participant_, t_status_, status_qos);
       w_join_reply_ = create_writer(participant_, t_join_reply_, join_qos);
-      r_motor_ = create_reader(participant_, t_motor_, motor_qos);
+      if (def.listeners) {
+        r_motor_ = listened(t_motor_, motor_qos);
+      } else {
+        r_motor_ = create_reader(participant_, t_motor_, motor_qos);
+        attach(r_motor_);
+      }
       r_join_ = create_reader(participant_, t_join_, join_qos);
-      attach(r_motor_);
       attach(r_join_);
       break;
     case Role::kRobot:
       w_motor_ = create_writer(participant_, t_motor_, motor_qos);
       w_report_ = create_writer(participant_, t_report_, report_qos);
       w_join_ = create_writer(participant_, t_join_, join_qos);
-      r_frame_ = create_reader(participant_, t_frame_, frame_qos);
+      if (def.listeners) {
+        r_frame_ = listened(t_frame_, frame_qos);
+      } else {
+        r_frame_ = create_reader(participant_, t_frame_, frame_qos);
+        attach(r_frame_);
+      }
       r_status_ = create_reader(participant_, t_status_, status_qos);
       r_join_reply_ = create_reader(participant_, t_join_reply_, join_qos);
-      attach(r_frame_);
       attach(r_status_);
       attach(r_join_reply_);
       break;
@@ -91,7 +109,43 @@ DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
   }
 }
 
-DdsBus::~DdsBus() = default;
+DdsBus::~DdsBus() {
+  // Listeners must not fire into a half-destroyed bus: the readers go first.
+  r_frame_.reset();
+  r_motor_.reset();
+}
+
+void DdsBus::on_data_available(dds_entity_t reader, void* arg) {
+  auto* self = static_cast<DdsBus*>(arg);
+  try {
+    std::lock_guard<std::mutex> lock(self->mu_);
+    if (reader == self->r_frame_.get()) self->take_frames();
+    if (reader == self->r_motor_.get()) self->take_motors();
+  } catch (const std::exception& e) {
+    spdlog::error("listener: {}", e.what());
+  }
+  self->cv_.notify_all();
+}
+
+bool DdsBus::wait_until(std::unique_lock<std::mutex>& lock, const std::function<bool()>& done,
+                        int64_t timeout_ns) {
+  return cv_.wait_for(lock, std::chrono::nanoseconds(timeout_ns), done);
+}
+
+int DdsBus::take_frames() {
+  return take_all<swarm_dds_Frame>(r_frame_, [&](const swarm_dds_Frame& w, const dds_sample_info_t&) {
+    if (auto why = from_wire(w, def_.robots, &frame_in_); !why.empty()) return drop(Drop::kFrame, why);
+    for (auto* h : frames_) h->on_frame(frame_in_);
+  });
+}
+
+int DdsBus::take_motors() {
+  return take_all<swarm_dds_Motor>(r_motor_, [&](const swarm_dds_Motor& w, const dds_sample_info_t&) {
+    MotorCommand m;
+    if (auto why = from_wire(w, &m); !why.empty()) return drop(Drop::kMotor, why);
+    for (auto* h : motors_) h->on_motor(m);
+  });
+}
 
 void DdsBus::drop(Drop d, const std::string& why) {
   const uint64_t n = ++dropped_[static_cast<int>(d)];
@@ -155,20 +209,10 @@ uint32_t DdsBus::matched_readers() const {
 
 int DdsBus::poll(int64_t timeout_ns) {
   waitset_->wait(timeout_ns);
+  std::lock_guard<std::mutex> lock(mu_);
   int n = 0;
-  if (r_frame_) {
-    n += take_all<swarm_dds_Frame>(r_frame_, [&](const swarm_dds_Frame& w, const dds_sample_info_t&) {
-      if (auto why = from_wire(w, def_.robots, &frame_in_); !why.empty()) return drop(Drop::kFrame, why);
-      for (auto* h : frames_) h->on_frame(frame_in_);
-    });
-  }
-  if (r_motor_) {
-    n += take_all<swarm_dds_Motor>(r_motor_, [&](const swarm_dds_Motor& w, const dds_sample_info_t&) {
-      MotorCommand m;
-      if (auto why = from_wire(w, &m); !why.empty()) return drop(Drop::kMotor, why);
-      for (auto* h : motors_) h->on_motor(m);
-    });
-  }
+  if (r_frame_ && !def_.listeners) n += take_frames();
+  if (r_motor_ && !def_.listeners) n += take_motors();
   if (r_report_) {
     n += take_all<swarm_dds_EvaluationReport>(
         r_report_, [&](const swarm_dds_EvaluationReport& w, const dds_sample_info_t&) {

@@ -6,6 +6,8 @@
 // then every 1000th time), and dispatches in poll(), on the caller's thread.
 
 #include <array>
+#include <condition_variable>
+#include <mutex>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -25,6 +27,11 @@ struct BusDef {
   uint32_t domain = 0;      // the body domain id
   NetworkDef net;
   uint32_t robots = 50;     // robot ids are 0..robots-1
+  // Frames (at a robot) and motors (at the world) are handled inside
+  // Cyclone's data-available listener, on its receive thread, instead of
+  // waking our thread through a waitset: one thread switch less per robot
+  // per tick (the prototype measured 370 -> 570 ticks/s at 50 robots).
+  bool listeners = true;
 };
 
 // Why a received sample was dropped.
@@ -37,10 +44,11 @@ class DdsBus : public Bus {
   DdsBus(Role role, const BusDef& def);
   ~DdsBus() override;
 
-  void add(FrameHandler* h) { frames_.push_back(h); }
-  void add(MotorHandler* h) { motors_.push_back(h); }
-  void add(ReportHandler* h) { reports_.push_back(h); }
-  void add(StatusHandler* h) { statuses_.push_back(h); }
+  // Safe while listeners may fire.
+  void add(FrameHandler* h) { std::lock_guard<std::mutex> l(mu_); frames_.push_back(h); }
+  void add(MotorHandler* h) { std::lock_guard<std::mutex> l(mu_); motors_.push_back(h); }
+  void add(ReportHandler* h) { std::lock_guard<std::mutex> l(mu_); reports_.push_back(h); }
+  void add(StatusHandler* h) { std::lock_guard<std::mutex> l(mu_); statuses_.push_back(h); }
   // World: a robot asks to join (robot_id = kAnyId asks for a free id).
   std::function<void(uint64_t nonce, uint32_t robot_id)> on_join;
   // Robot: the world's answer.
@@ -56,6 +64,14 @@ class DdsBus : public Bus {
   // Waits up to `timeout_ns` for samples, then dispatches every one that is
   // available. Returns how many were dispatched.
   int poll(int64_t timeout_ns);
+
+  // Handlers never run concurrently: listener dispatch and poll() hold this
+  // mutex, and so must the caller whenever it touches handler state.
+  std::mutex& mutex() { return mu_; }
+  // With the mutex held by `lock`: waits until `done()` or `timeout_ns`
+  // (listener dispatches wake it). Returns done().
+  bool wait_until(std::unique_lock<std::mutex>& lock, const std::function<bool()>& done,
+                  int64_t timeout_ns);
   // Waits (bounded) until every reliable sample we wrote is acknowledged.
   void wait_for_acks(int64_t timeout_ns);
   // Wakes a poll() in progress (e.g. from a signal-watching thread).
@@ -70,6 +86,9 @@ class DdsBus : public Bus {
 
  private:
   void drop(Drop d, const std::string& why);
+  int take_frames();
+  int take_motors();
+  static void on_data_available(dds_entity_t reader, void* arg);
 
   Role role_;
   BusDef def_;
@@ -86,6 +105,8 @@ class DdsBus : public Bus {
   WireFrame wire_frame_;
   Frame frame_in_;
   std::array<uint64_t, static_cast<int>(Drop::kCount)> dropped_{};
+  std::mutex mu_;
+  std::condition_variable cv_;
 };
 
 // One Cyclone domain per id per process: DdsBus and DdsRadio of the same

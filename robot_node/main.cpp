@@ -184,6 +184,7 @@ int main(int argc, char** argv) {
         spdlog::info("resumed from checkpoint after {} evaluations", published);
       }
     }
+    // Called with the bus's mutex held (frames are handled in the listener).
     auto save = [&](const std::optional<swarm::EvaluationReport>& last) {
       swarm::proto::RobotNodeCheckpoint cp;
       robot.save(cp.mutable_robot());
@@ -218,6 +219,7 @@ int main(int argc, char** argv) {
     uint64_t frames = 0;
     while (!g_stop && !finished) {
       bus.poll(DDS_MSECS(100));
+      std::lock_guard<std::mutex> lock(bus.mutex());
       if (node.last_tick() != UINT64_MAX && node.last_tick() + 1 != frames) {
         frames = node.last_tick() + 1;
         last_frame = Clock::now();
@@ -227,7 +229,10 @@ int main(int argc, char** argv) {
         break;
       }
     }
-    save(node.last_report());
+    {
+      std::lock_guard<std::mutex> lock(bus.mutex());
+      save(node.last_report());
+    }
     bus.wait_for_acks(DDS_SECS(2));
     spdlog::info("robot {} done: {} evaluations published", id, published);
     return 0;

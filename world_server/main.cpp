@@ -103,25 +103,38 @@ int main(int argc, char** argv) {
     const auto t0 = Clock::now();
     auto last_line = t0;
     uint64_t republished = 0, deadlines_missed = 0;
+    uint32_t last_present = node.present_count();
+    // Motors are handled in the DDS listener thread; the world's state is
+    // touched only with the bus's mutex held.
+    std::unique_lock<std::mutex> lock(bus.mutex());
     while (!g_stop && world.tick() < setup.ticks) {
+      if (world.tick() % 100 == 0) {
+        // Joins (a robot asking for an id) are read through the waitset.
+        lock.unlock();
+        bus.poll(0);
+        lock.lock();
+      }
       node.publish_frame();
       const auto deadline = Clock::now() + std::chrono::milliseconds(deadline_ms);
-      auto last_publish = Clock::now();
-      while (!node.all_answered() && !g_stop) {
+      while (!g_stop) {
         const auto now = Clock::now();
         if (now >= deadline) break;
         const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - now).count();
-        const int n = bus.poll(std::min<int64_t>(left, DDS_MSECS(20)));
+        if (bus.wait_until(lock, [&] { return node.all_answered(); },
+                           std::min<int64_t>(left, DDS_MSECS(20)))) {
+          break;
+        }
         // A robot may miss a frame sent before discovery matched it: send
         // the current one again when the wait goes quiet.
-        if (n == 0 && since(last_publish) >= 0.02) {
-          bus.publish(node.frame());
-          last_publish = Clock::now();
-          ++republished;
-        }
+        bus.publish(node.frame());
+        ++republished;
       }
       if (!node.all_answered()) ++deadlines_missed;
       node.finish_tick();
+      if (node.present_count() != last_present) {
+        spdlog::info("robots present {}/{} at tick {}", node.present_count(), robots, world.tick());
+        last_present = node.present_count();
+      }
       if (!flags.has("quiet") && since(last_line) >= (tty ? 1.0 : 10.0)) {
         last_line = Clock::now();
         const double el = since(t0);
@@ -136,6 +149,7 @@ int main(int argc, char** argv) {
         spdlog::info("{}", line);
       }
     }
+    lock.unlock();
     const double el = since(t0);
     // The last status says the run is over: robots and the monitor exit.
     swarm::WorldStatus fin;

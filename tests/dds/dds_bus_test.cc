@@ -18,6 +18,8 @@ BusDef def_for(uint32_t domain, uint32_t robots = 3) {
   BusDef d;
   d.domain = domain;
   d.robots = robots;
+  d.listeners = false;  // the waitset path; the processes' listener path is
+                        // exercised by tests/multiprocess
   return d;
 }
 

@@ -45,5 +45,7 @@ n3=$(awk -F, 'NR > 1 && $1 == 3' "$ev" | wc -l)
 said=$(grep -o "done: [0-9]* evaluations published" "$WORK/run/robots/robot-3.log" | tail -1 | grep -o "[0-9]*")
 [ -n "$said" ] || fail "robot 3 did not finish cleanly"
 [ "$n3" -eq "$said" ] || fail "monitor holds $n3 of robot 3's $said evaluations"
-absent=$(grep -c "robots present 3/4" "$WORK/world.err" || true)
-echo "ok: robot 3 resumed; $n3 of its evaluations, none lost or duplicated (status lines with it absent: $absent)"
+log="$WORK/run/world_server.log"
+grep -q "robots present 3/4" "$log" || fail "the world never marked robot 3 absent"
+[ "$(grep "robots present" "$log" | tail -1 | grep -c "4/4")" -eq 1 ] || fail "robot 3 did not rejoin"
+echo "ok: robot 3 marked absent, rejoined, resumed; $n3 of its evaluations, none lost or duplicated"
