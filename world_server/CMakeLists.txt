@@ -17,9 +17,6 @@ add_library(swarm::world ALIAS swarm_world)
 target_include_directories(swarm_world PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swarm_world PUBLIC swarm::common swarm::proto)
 
-# Runs the world alone with random motors: the throughput check.
-add_executable(world_demo demo_main.cpp)
-target_link_libraries(world_demo PRIVATE swarm::world)
 
 # The world server process of the distributed swarm (the DDS edge).
 add_executable(world_server main.cpp)
