@@ -1,0 +1,20 @@
+# fig_dynamic312_normalised: dynamic312: F_W / static plateau of the season (mean over seeds, 95% CI)
+# Written by swarm_report; re-plot with: gnuplot fig_dynamic312_normalised.gp (in this folder)
+set terminal pngcairo size 1100,620 font ',11' noenhanced
+set output 'fig_dynamic312_normalised.png'
+set title 'dynamic312: F_W / static plateau of the season (mean over seeds, 95% CI)'
+set grid
+set key outside right top
+set xlabel 'time (million ticks)'
+set ylabel 'F_W / static plateau'
+set style fill transparent solid 0.18 noborder
+set arrow from graph 0, first 1 to graph 1, first 1 nohead dt 3 lc rgb 'gray50'
+set label 'season 3' at 0, graph 0.96 offset character 0.6, 0
+set arrow from 1.5, graph 0 to 1.5, graph 1 nohead dt 2 lw 1.5 lc rgb 'gray30'
+set label 'season 1' at 1.5, graph 0.96 offset character 0.6, 0
+set arrow from 3, graph 0 to 3, graph 1 nohead dt 2 lw 1.5 lc rgb 'gray30'
+set label 'season 2' at 3, graph 0.96 offset character 0.6, 0
+plot 'fig_dynamic312_normalised.dat' index 0 using ($1/1000000):3:4 with filledcurves fc rgb '#4daf4a' notitle, \
+     '' index 0 using ($1/1000000):2 with lines lw 2 lc rgb '#4daf4a' title 'tau-fixed-256 (n=2)', \
+     '' index 1 using ($1/1000000):3:4 with filledcurves fc rgb '#000000' notitle, \
+     '' index 1 using ($1/1000000):2 with lines lw 3 lc rgb '#000000' title 'tau-adaptive (n=2)'
