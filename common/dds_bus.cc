@@ -44,6 +44,9 @@ DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
   t_motor_ = create_topic(participant_, &swarm_dds_Motor_desc, "swarm_motor", &topic_qos);
   t_report_ = create_topic(participant_, &swarm_dds_EvaluationReport_desc, "swarm_report", &topic_qos);
   t_status_ = create_topic(participant_, &swarm_dds_WorldStatus_desc, "swarm_status", &topic_qos);
+  // The status that ends the run goes to the robots on a topic of its own:
+  // robots reading every tick's status woke 50 processes once more per tick.
+  t_control_ = create_topic(participant_, &swarm_dds_WorldStatus_desc, "swarm_control", &topic_qos);
   t_join_ = create_topic(participant_, &swarm_dds_Join_desc, "swarm_join", &topic_qos);
   t_join_reply_ = create_topic(participant_, &swarm_dds_JoinReply_desc, "swarm_join_reply", &topic_qos);
 
@@ -75,6 +78,7 @@ DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
     case Role::kWorld:
       w_frame_ = create_writer(participant_, t_frame_, frame_qos);
       w_status_ = create_writer(participant_, t_status_, status_qos);
+      w_control_ = create_writer(participant_, t_control_, join_qos);
       w_join_reply_ = create_writer(participant_, t_join_reply_, join_qos);
       if (def.listeners) {
         r_motor_ = listened(t_motor_, motor_qos);
@@ -95,7 +99,7 @@ DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
         r_frame_ = create_reader(participant_, t_frame_, frame_qos);
         attach(r_frame_);
       }
-      r_status_ = create_reader(participant_, t_status_, status_qos);
+      r_status_ = create_reader(participant_, t_control_, join_qos);
       r_join_reply_ = create_reader(participant_, t_join_reply_, join_qos);
       attach(r_status_);
       attach(r_join_reply_);
@@ -181,6 +185,7 @@ void DdsBus::publish(const WorldStatus& s) {
   swarm_dds_WorldStatus w{};
   to_wire(s, &w);
   check(dds_write(w_status_.get(), &w), "dds_write(status)");
+  if (s.finished) check(dds_write(w_control_.get(), &w), "dds_write(control)");
 }
 
 void DdsBus::publish_join(uint64_t nonce, uint32_t robot_id) {
@@ -194,7 +199,8 @@ void DdsBus::publish_join_reply(uint64_t nonce, uint32_t robot_id) {
 }
 
 void DdsBus::wait_for_acks(int64_t timeout_ns) {
-  for (const Entity* w : {&w_frame_, &w_motor_, &w_report_, &w_status_, &w_join_, &w_join_reply_}) {
+  for (const Entity* w : {&w_frame_, &w_motor_, &w_report_, &w_status_, &w_control_, &w_join_,
+                          &w_join_reply_}) {
     if (*w) dds_wait_for_acks(w->get(), timeout_ns);
   }
 }

@@ -94,8 +94,8 @@ class DdsBus : public Bus {
   BusDef def_;
   std::shared_ptr<Entity> domain_;  // declared first: destroyed last
   Entity participant_;
-  Entity t_frame_, t_motor_, t_report_, t_status_, t_join_, t_join_reply_;
-  Entity w_frame_, w_motor_, w_report_, w_status_, w_join_, w_join_reply_;
+  Entity t_frame_, t_motor_, t_report_, t_status_, t_control_, t_join_, t_join_reply_;
+  Entity w_frame_, w_motor_, w_report_, w_status_, w_control_, w_join_, w_join_reply_;
   Entity r_frame_, r_motor_, r_report_, r_status_, r_join_, r_join_reply_;
   std::unique_ptr<WaitSet> waitset_;
   std::vector<FrameHandler*> frames_;

@@ -22,12 +22,22 @@ std::string domain_config(uint32_t id, const NetworkDef& net, int xmit_loss_perm
     xml += "<Interfaces><NetworkInterface name=\"" + net.interface + "\"/></Interfaces>";
   }
   xml += std::string("<AllowMulticast>") + (net.multicast ? "true" : "false") + "</AllowMulticast>";
-  xml += "<FragmentSize>" + net.fragment_size + "</FragmentSize></General>";
+  xml += "<FragmentSize>" + net.fragment_size + "</FragmentSize>";
+  if (!net.max_message_size.empty()) {
+    xml += "<MaxMessageSize>" + net.max_message_size + "</MaxMessageSize>";
+  }
+  xml += "</General>";
   xml += "<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>" +
          std::to_string(net.max_participant_index) + "</MaxAutoParticipantIndex>";
   if (!net.multicast) xml += "<Peers><Peer address=\"localhost\"/></Peers>";
   xml += "</Discovery>" + loss + "</Domain></CycloneDDS>";
   return xml;
+}
+
+NetworkDef radio_network(NetworkDef body) {
+  body.fragment_size = "62000B";
+  body.max_message_size = "64000B";
+  return body;
 }
 
 }  // namespace swarm::dds

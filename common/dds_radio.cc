@@ -14,7 +14,8 @@ std::string partition_of(uint32_t robot) { return "robot." + std::to_string(robo
 }  // namespace
 
 DdsRadio::DdsRadio(uint32_t self, const RadioDef& def) : self_(self), def_(def) {
-  domain_ = acquire_domain(def.domain, domain_config(def.domain, def.net, def.xmit_loss_permille));
+  domain_ = acquire_domain(def.domain,
+                           domain_config(def.domain, radio_network(def.net), def.xmit_loss_permille));
   participant_ = create_participant(def.domain);
   Qos tq;
   tq.best_effort();
@@ -27,6 +28,9 @@ DdsRadio::DdsRadio(uint32_t self, const RadioDef& def) : self_(self), def_(def) 
   reader_ = create_reader(subscriber_, topic_, rq);
   waitset_ = std::make_unique<WaitSet>(participant_);
   waitset_->attach_reader(reader_);
+  for (uint32_t p : def_.peers) {
+    if (p != self_ && writers_.size() < def_.max_writers) writer_for(p);
+  }
   thread_ = std::thread([this] { run(); });
 }
 

@@ -35,6 +35,11 @@ struct RadioDef {
   GossipLimits limits;
   size_t max_queue = 256;     // per direction; beyond, messages are dropped (counted)
   size_t max_writers = 64;
+  // Writers made at start for these destinations, so that discovery of the
+  // swarm's writers happens before the run, not during it (made lazily, each
+  // new writer's discovery traffic cost the running swarm: Cyclone's
+  // discovery thread took 20% of the CPU).
+  std::vector<uint32_t> peers;
 };
 
 struct RadioCounters {

@@ -152,6 +152,7 @@ int main(int argc, char** argv) {
       rdef.domain = swarm::dds::radio_domain(ps.domain);
       rdef.net = ps.net;
       rdef.xmit_loss_permille = static_cast<int>(loss);
+      for (uint32_t i = 0; i < robots; ++i) rdef.peers.push_back(i);
       radio = std::make_unique<swarm::dds::DdsRadio>(id, rdef);
     }
     // Newscast learns its first peers as DDS discovery would: every id.
