@@ -1,16 +1,12 @@
 #include "launch/experiment.h"
 
+#include "common/text.h"
+
 #include <charconv>
 #include <sstream>
 
 namespace swarm::launch {
 namespace {
-
-bool parse_u64(const std::string& s, uint64_t* v) {
-  if (s.empty()) return false;
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), *v);
-  return ec == std::errc() && p == s.data() + s.size();
-}
 
 ConfigError flag_error(const std::string& flag, const std::string& reason) {
   return {"command line", 0, 0, "--" + flag, reason};

@@ -19,6 +19,7 @@
 
 #include "common/dds_config.h"
 #include "common/flags.h"
+#include "common/text.h"
 #include "launch/experiment.h"
 
 namespace swarm::launch {
@@ -39,12 +40,6 @@ inline constexpr const char* kProcessFlagsHelp = R"(  --config FILE     experime
   --log FILE        log file (default: <run folder>/<process>.log)
 )";
 
-inline bool parse_uint(const std::string& s, uint64_t* v) {
-  if (s.empty()) return false;
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), *v);
-  return ec == std::errc() && p == s.data() + s.size();
-}
-
 struct ProcessSetup {
   Setup setup;
   uint32_t domain = 0;
@@ -63,7 +58,7 @@ inline bool load_process_setup(const Flags& flags, const char* program, ProcessS
   const char* env = std::getenv("SWARM_DOMAIN");
   const std::string domain = flags.get("domain", env ? env : "0");
   uint64_t d = 0;
-  if (!parse_uint(domain, &d) || d > 229) {
+  if (!parse_u64(domain, &d) || d > 229) {
     std::cerr << program << ": --domain must be a whole number in [0, 229], got '" << domain
               << "'\n";
     return false;

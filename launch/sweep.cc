@@ -1,5 +1,7 @@
 #include "launch/sweep.h"
 
+#include "common/text.h"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -29,33 +31,7 @@ namespace fs = std::filesystem;
 // is refused instead of filling memory.
 constexpr uint64_t kMaxSeeds = 100000;
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t");
-  return s.substr(b, e - b + 1);
-}
-
-std::vector<std::string> split_commas(const std::string& text) {
-  std::vector<std::string> parts;
-  std::string cur;
-  for (char c : text) {
-    if (c == ',') {
-      parts.push_back(trim(cur));
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  parts.push_back(trim(cur));
-  return parts;
-}
-
-bool parse_u64(const std::string& s, uint64_t* out) {
-  if (s.empty()) return false;
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), *out);
-  return ec == std::errc() && p == s.data() + s.size();
-}
+std::vector<std::string> split_commas(const std::string& text) { return split(text, ','); }
 
 template <typename T>
 void push_unique(std::vector<T>* v, const T& x) {

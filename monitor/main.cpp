@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   swarm::launch::ProcessSetup ps;
   if (!swarm::launch::load_process_setup(flags, "monitor", &ps)) return 2;
   uint64_t wait_ms = 2000;
-  if (!swarm::launch::parse_uint(flags.get("wait-reports-ms", "2000"), &wait_ms)) {
+  if (!swarm::parse_u64(flags.get("wait-reports-ms", "2000"), &wait_ms)) {
     std::cerr << "monitor: --wait-reports-ms takes a whole number\n";
     return 2;
   }

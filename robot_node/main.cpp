@@ -97,15 +97,15 @@ int main(int argc, char** argv) {
   const auto& setup = ps.setup;
   const auto robots = static_cast<uint32_t>(setup.world.robot_count);
   uint64_t every = 1, loss = 0, idle = 30, id_flag = 0;
-  if (!swarm::launch::parse_uint(flags.get("checkpoint-every", "1"), &every) || every == 0 ||
-      !swarm::launch::parse_uint(flags.get("radio-loss-permille", "0"), &loss) || loss > 1000 ||
-      !swarm::launch::parse_uint(flags.get("idle-timeout", "30"), &idle)) {
+  if (!swarm::parse_u64(flags.get("checkpoint-every", "1"), &every) || every == 0 ||
+      !swarm::parse_u64(flags.get("radio-loss-permille", "0"), &loss) || loss > 1000 ||
+      !swarm::parse_u64(flags.get("idle-timeout", "30"), &idle)) {
     std::cerr << "robot_node: --checkpoint-every >= 1, --radio-loss-permille in [0, 1000], "
                  "--idle-timeout in seconds\n";
     return 2;
   }
   const bool have_id = flags.has("id");
-  if (have_id && (!swarm::launch::parse_uint(flags.get("id"), &id_flag) || id_flag >= robots)) {
+  if (have_id && (!swarm::parse_u64(flags.get("id"), &id_flag) || id_flag >= robots)) {
     std::cerr << "robot_node: --id must be in [0, " << robots - 1 << "], got '" << flags.get("id")
               << "'\n";
     return 2;

@@ -51,8 +51,8 @@ int main(int argc, char** argv) {
   swarm::launch::ProcessSetup ps;
   if (!swarm::launch::load_process_setup(flags, "world_server", &ps)) return 2;
   uint64_t deadline_ms = 200, start_timeout = 60;
-  if (!swarm::launch::parse_uint(flags.get("deadline-ms", "200"), &deadline_ms) || deadline_ms == 0 ||
-      !swarm::launch::parse_uint(flags.get("start-timeout", "60"), &start_timeout)) {
+  if (!swarm::parse_u64(flags.get("deadline-ms", "200"), &deadline_ms) || deadline_ms == 0 ||
+      !swarm::parse_u64(flags.get("start-timeout", "60"), &start_timeout)) {
     std::cerr << "world_server: --deadline-ms and --start-timeout take whole numbers (ms >= 1)\n";
     return 2;
   }
