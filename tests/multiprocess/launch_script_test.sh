@@ -1,0 +1,37 @@
+# launch/swarm_launch.sh: a run that ends by itself exits 0 and leaves no
+# process behind; a run stopped by Ctrl-C (SIGINT to the script) exits 130
+# and leaves no process behind either.
+source "$(dirname "$0")/lib.sh" "$@"
+leftovers() { pgrep -f -- "--out $1" | wc -l; }
+
+out="$WORK/ends"
+bash "$SRC/launch/swarm_launch.sh" --bin "$BIN" --robots 3 --domain "$DOMAIN" --out "$out" \
+    -- --ticks 3000 --seasons 2 >"$WORK/ends.log" 2>&1
+rc=$?
+[ $rc -eq 0 ] || fail "launch exited $rc: $(tail -3 "$WORK/ends.log")"
+[ "$(leftovers "$out")" -eq 0 ] || fail "processes left after a run that ended"
+grep -q '"complete": true' "$out/summary.json" || fail "no complete summary"
+[ -s "$out/world_server.log" ] && [ -s "$out/robots/robot-2.log" ] || fail "logs missing"
+
+out="$WORK/stopped"
+# Job control on, so the background script does not start with SIGINT
+# ignored (what a non-interactive shell does to its '&' commands); a Ctrl-C
+# at a terminal reaches the script the same way.
+set -m
+bash "$SRC/launch/swarm_launch.sh" --bin "$BIN" --robots 3 --domain "$DOMAIN" --out "$out" \
+    -- --ticks 100000000 --seasons 2 >"$WORK/stopped.log" 2>&1 &
+LAUNCH=$!
+set +m
+PIDS+=("$LAUNCH")
+# Stop it once the run is under way (the world logs its start).
+for _ in $(seq 300); do
+  grep -q "starting with" "$out/world_server.log" 2>/dev/null && break
+  sleep 0.1
+done
+grep -q "starting with" "$out/world_server.log" || fail "the swarm never started"
+kill -INT "$LAUNCH"
+wait_pid "$LAUNCH" 30
+rc=$?
+[ $rc -eq 130 ] || fail "stopped launch exited $rc, not 130"
+[ "$(leftovers "$out")" -eq 0 ] || fail "processes left after Ctrl-C: $(pgrep -af -- "--out $out")"
+echo "ok: clean exit 0 and 130, no process left"
