@@ -171,7 +171,9 @@ class NewscastLossTest : public ::testing::TestWithParam<double> {};
 // lost has its item age out of every cache (in-degree 0) until its next
 // request gets through, while it still knows 20 peers. Measured over seeds
 // 1-10, 85 checks each: strongly connected in 98.8% (20%) and 96.7% (50%) of
-// checks, never invisible for more than 3 (20%) or 4 (50%) periods in a row.
+// checks, never invisible for more than 3 (20%) or 4 (50%) periods in a row
+// (measured before seed peers were also used while the cache is not full;
+// the bounds asserted below still hold since).
 void expect_connected_under(const FaultDef& f, uint64_t seed, int periods) {
   Overlay o(f, seed);
   o.run_periods(15);
@@ -225,7 +227,8 @@ TEST(NewscastTest, CacheStaysConnectedUnderBurstyLoss) {
   f.loss_in_bad = 0.9;
   f.duplicate = 0.05;
   // Measured over seeds 1-10: strongly connected in 96.9% of checks, weakly
-  // always, longest invisibility 7 periods.
+  // always, longest invisibility 7 periods (before the seed-peer change, as
+  // above).
   expect_connected_under(f, 4, 40);
 }
 
