@@ -34,6 +34,11 @@ constexpr const char* kUsageTail = R"(  --deadline-ms MS  how long a tick waits 
 Exit status: 0 done or stopped by SIGINT/SIGTERM, 1 failed, 2 bad input.
 )";
 
+// A frame is sent again after this long without all answers. At 20 ms a
+// slow tick (gossip load) drew a second frame and 50 duplicate motors,
+// making the next tick slower still.
+constexpr int64_t kRepublishMs = 100;
+
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 }  // namespace
@@ -121,7 +126,7 @@ int main(int argc, char** argv) {
         if (now >= deadline) break;
         const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - now).count();
         if (bus.wait_until(lock, [&] { return node.all_answered(); },
-                           std::min<int64_t>(left, DDS_MSECS(20)))) {
+                           std::min<int64_t>(left, DDS_MSECS(kRepublishMs)))) {
           break;
         }
         // A robot may miss a frame sent before discovery matched it: send
