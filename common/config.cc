@@ -1,5 +1,7 @@
 #include "common/config.h"
 
+#include "common/file_io.h"
+
 #include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>
 
@@ -88,12 +90,9 @@ ConfigError ExperimentFile::error_at(const std::string& field_path,
 
 std::vector<ConfigError> ExperimentFile::load(const std::string& path) {
   file_ = path;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {{path, 0, 0, "", "cannot open file"}};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return {{path, 0, 0, "", "cannot read file"}};
-  return parse(ss.str(), path);
+  std::string text;
+  if (!read_file(path, &text)) return {{path, 0, 0, "", "cannot open file"}};
+  return parse(text, path);
 }
 
 std::vector<ConfigError> ExperimentFile::parse(const std::string& text, const std::string& file) {

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "checkpoint.pb.h"
+#include "robot_node/state_codec.h"
 #include "robot_state.pb.h"
 #include "world_state.pb.h"
 
@@ -27,15 +28,7 @@ void save_message(const GossipMessage& m, proto::GossipMessageState* out) {
     auto* pi = out->add_items();
     pi->set_robot_id(item.robot_id);
     pi->set_timestamp(item.timestamp);
-    for (const auto& g : item.population) {
-      auto* pg = pi->add_population();
-      pg->set_id(g.id);
-      pg->set_parent_a(g.parent_a);
-      pg->set_parent_b(g.parent_b);
-      pg->mutable_genes()->Assign(g.genes.begin(), g.genes.end());
-      pg->set_fitness(g.fitness);
-      pg->set_evaluations(g.evaluations);
-    }
+    for (const auto& g : item.population) robot::save_genome(g, pi->add_population());
   }
 }
 
@@ -51,16 +44,7 @@ GossipMessage load_message(const proto::GossipMessageState& in) {
     item.robot_id = pi.robot_id();
     item.timestamp = pi.timestamp();
     std::vector<GenomeRecord> genomes;
-    for (const auto& pg : pi.population()) {
-      GenomeRecord g;
-      g.id = pg.id();
-      g.parent_a = pg.parent_a();
-      g.parent_b = pg.parent_b();
-      g.genes.assign(pg.genes().begin(), pg.genes().end());
-      g.fitness = pg.fitness();
-      g.evaluations = pg.evaluations();
-      genomes.push_back(std::move(g));
-    }
+    for (const auto& pg : pi.population()) genomes.push_back(robot::load_genome(pg));
     item.population = Population(std::move(genomes));
     m.items.push_back(std::move(item));
   }

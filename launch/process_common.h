@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "common/dds_config.h"
+#include "common/file_io.h"
 #include "common/flags.h"
 #include "common/text.h"
 #include "launch/experiment.h"
@@ -65,14 +66,10 @@ inline bool load_process_setup(const Flags& flags, const char* program, ProcessS
   }
   out->domain = static_cast<uint32_t>(d);
   if (flags.has("dds-config")) {
-    std::ifstream in(flags.get("dds-config"));
-    if (!in) {
+    if (!read_file(flags.get("dds-config"), &out->net.config_xml)) {
       std::cerr << program << ": cannot read --dds-config " << flags.get("dds-config") << "\n";
       return false;
     }
-    std::stringstream ss;
-    ss << in.rdbuf();
-    out->net.config_xml = ss.str();
   }
   return true;
 }

@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "checkpoint.pb.h"
+#include "common/file_io.h"
 #include "launch/one_process.h"
 #include "monitor/run_outputs.h"
 #include "monitor/summary.h"
@@ -29,15 +30,6 @@ namespace {
 
 constexpr const char* kCheckpoint = "checkpoint.pb";
 constexpr const char* kSummary = "summary.json";
-
-bool read_file(const fs::path& p, std::string* out) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return false;
-  std::stringstream ss;
-  ss << in.rdbuf();
-  *out = ss.str();
-  return !in.bad();
-}
 
 std::string write_checkpoint(const OneProcessSwarm& swarm, monitor::RunOutputs& out,
                              double wall_seconds, const std::string& dir) {

@@ -1,5 +1,6 @@
 #include "launch/sweep.h"
 
+#include "common/file_io.h"
 #include "common/text.h"
 
 #include <fcntl.h>
@@ -36,15 +37,6 @@ std::vector<std::string> split_commas(const std::string& text) { return split(te
 template <typename T>
 void push_unique(std::vector<T>* v, const T& x) {
   if (std::find(v->begin(), v->end(), x) == v->end()) v->push_back(x);
-}
-
-bool read_file(const fs::path& p, std::string* out) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return false;
-  std::stringstream ss;
-  ss << in.rdbuf();
-  *out = ss.str();
-  return true;
 }
 
 std::string run_name(const RunSpec& r) {

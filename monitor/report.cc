@@ -1,5 +1,6 @@
 #include "monitor/report.h"
 
+#include "common/file_io.h"
 #include "common/text.h"
 
 #include <fcntl.h>
@@ -26,15 +27,6 @@
 namespace swarm::report {
 namespace {
 namespace fs = std::filesystem;
-
-bool read_file(const fs::path& p, std::string* out) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return false;
-  std::stringstream ss;
-  ss << in.rdbuf();
-  *out = ss.str();
-  return true;
-}
 
 
 bool parse_double(const std::string& s, double* out) {

@@ -1,6 +1,6 @@
 #pragma once
 // GenomeRecord <-> proto::GenomeState, shared by the robot's and newscast's
-// save/restore. Internal to robot_node.
+// save/restore and by the one-process runner's checkpoint of gossip in flight.
 
 #include "common/gossip.h"
 #include "robot_state.pb.h"

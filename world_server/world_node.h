@@ -42,8 +42,6 @@ class WorldNode : public MotorHandler {
   const World& world() const { return *world_; }
   const Frame& frame() const { return frame_; }
   uint64_t reports_total() const { return reports_total_; }
-  // For a checkpointed world server: the count survives a restart.
-  void set_reports_total(uint64_t n) { reports_total_ = n; }
 
  private:
   World* world_;
