@@ -121,14 +121,16 @@ DdsBus::~DdsBus() {
 
 void DdsBus::on_data_available(dds_entity_t reader, void* arg) {
   auto* self = static_cast<DdsBus*>(arg);
+  bool wake = true;
   try {
     std::lock_guard<std::mutex> lock(self->mu_);
     if (reader == self->r_frame_.get()) self->take_frames();
     if (reader == self->r_motor_.get()) self->take_motors();
+    wake = !self->wake_when_ || self->wake_when_();
   } catch (const std::exception& e) {
     spdlog::error("listener: {}", e.what());
   }
-  self->cv_.notify_all();
+  if (wake) self->cv_.notify_all();
 }
 
 bool DdsBus::wait_until(std::unique_lock<std::mutex>& lock, const std::function<bool()>& done,
@@ -188,13 +190,13 @@ void DdsBus::publish(const WorldStatus& s) {
   if (s.finished) check(dds_write(w_control_.get(), &w), "dds_write(control)");
 }
 
-void DdsBus::publish_join(uint64_t nonce, uint32_t robot_id) {
-  swarm_dds_Join w{nonce, robot_id};
+void DdsBus::publish_join(uint64_t nonce, uint32_t robot_id, bool ready) {
+  swarm_dds_Join w{nonce, robot_id, ready};
   check(dds_write(w_join_.get(), &w), "dds_write(join)");
 }
 
-void DdsBus::publish_join_reply(uint64_t nonce, uint32_t robot_id) {
-  swarm_dds_JoinReply w{nonce, robot_id};
+void DdsBus::publish_join_reply(uint64_t nonce, uint32_t robot_id, bool ready) {
+  swarm_dds_JoinReply w{nonce, robot_id, ready};
   check(dds_write(w_join_reply_.get(), &w), "dds_write(join reply)");
 }
 
@@ -241,13 +243,13 @@ int DdsBus::poll(int64_t timeout_ns) {
         return drop(Drop::kJoin, "join as robot " + std::to_string(w.robot_id) + " of " +
                                      std::to_string(def_.robots));
       }
-      if (on_join) on_join(w.nonce, w.robot_id);
+      if (on_join) on_join(w.nonce, w.robot_id, w.ready);
     });
   }
   if (r_join_reply_) {
     n += take_all<swarm_dds_JoinReply>(
         r_join_reply_, [&](const swarm_dds_JoinReply& w, const dds_sample_info_t&) {
-          if (on_join_reply) on_join_reply(w.nonce, w.robot_id);
+          if (on_join_reply) on_join_reply(w.nonce, w.robot_id, w.ready);
         });
   }
   return n;

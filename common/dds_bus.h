@@ -49,17 +49,29 @@ class DdsBus : public Bus {
   void add(MotorHandler* h) { std::lock_guard<std::mutex> l(mu_); motors_.push_back(h); }
   void add(ReportHandler* h) { std::lock_guard<std::mutex> l(mu_); reports_.push_back(h); }
   void add(StatusHandler* h) { std::lock_guard<std::mutex> l(mu_); statuses_.push_back(h); }
-  // World: a robot asks to join (robot_id = kAnyId asks for a free id).
-  std::function<void(uint64_t nonce, uint32_t robot_id)> on_join;
+  void remove(MotorHandler* h) {
+    std::lock_guard<std::mutex> l(mu_);
+    std::erase(motors_, h);
+  }
+  // A listener dispatch wakes wait_until() only when this says so (checked
+  // with the mutex held); unset, every dispatch wakes it. The world wakes its
+  // main thread only at the end: once per motor was 25 futex calls a tick.
+  void set_wake_when(std::function<bool()> f) {
+    std::lock_guard<std::mutex> l(mu_);
+    wake_when_ = std::move(f);
+  }
+  // World: a robot asks to join (robot_id = kAnyId asks for a free id);
+  // `ready`: it is set up and answers frames from now on.
+  std::function<void(uint64_t nonce, uint32_t robot_id, bool ready)> on_join;
   // Robot: the world's answer.
-  std::function<void(uint64_t nonce, uint32_t robot_id)> on_join_reply;
+  std::function<void(uint64_t nonce, uint32_t robot_id, bool ready)> on_join_reply;
 
   void publish(const Frame& f) override;
   void publish(const MotorCommand& m) override;
   void publish(const EvaluationReport& r) override;
   void publish(const WorldStatus& s) override;
-  void publish_join(uint64_t nonce, uint32_t robot_id);
-  void publish_join_reply(uint64_t nonce, uint32_t robot_id);
+  void publish_join(uint64_t nonce, uint32_t robot_id, bool ready);
+  void publish_join_reply(uint64_t nonce, uint32_t robot_id, bool ready);
 
   // Waits up to `timeout_ns` for samples, then dispatches every one that is
   // available. Returns how many were dispatched.
@@ -107,6 +119,7 @@ class DdsBus : public Bus {
   std::array<uint64_t, static_cast<int>(Drop::kCount)> dropped_{};
   std::mutex mu_;
   std::condition_variable cv_;
+  std::function<bool()> wake_when_;
 };
 
 // One Cyclone domain per id per process: DdsBus and DdsRadio of the same

@@ -30,13 +30,32 @@ std::string domain_config(uint32_t id, const NetworkDef& net, int xmit_loss_perm
   xml += "<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>" +
          std::to_string(net.max_participant_index) + "</MaxAutoParticipantIndex>";
   if (!net.multicast) xml += "<Peers><Peer address=\"localhost\"/></Peers>";
-  xml += "</Discovery>" + loss + "</Domain></CycloneDDS>";
+  xml += "</Discovery>";
+  if (net.single_receive_thread || xmit_loss_permille > 0) {
+    // One Internal element: the loss test setting and the thread setting share it.
+    xml += "<Internal>";
+    if (net.single_receive_thread) xml += "<MultipleReceiveThreads>false</MultipleReceiveThreads>";
+    if (xmit_loss_permille > 0) {
+      xml += "<Test><XmitLossiness>" + std::to_string(xmit_loss_permille) + "</XmitLossiness></Test>";
+    }
+    xml += "</Internal>";
+  }
+  xml += "</Domain></CycloneDDS>";
   return xml;
 }
 
 NetworkDef radio_network(NetworkDef body) {
   body.fragment_size = "62000B";
   body.max_message_size = "64000B";
+  body.single_receive_thread = true;
+  // Shared memory is for the body only: the radio's loss is injected on the
+  // network path, and N x (N-1) gossip writers exhaust iceoryx's publisher
+  // ports (512 by default; 50 robots make 2,450).
+  const auto from = body.config_xml.find("<SharedMemory>");
+  const auto to = body.config_xml.find("</SharedMemory>");
+  if (from != std::string::npos && to != std::string::npos && to > from) {
+    body.config_xml.erase(from, to + std::string("</SharedMemory>").size() - from);
+  }
   return body;
 }
 

@@ -18,6 +18,7 @@ struct NetworkDef {
   int max_participant_index = 120;
   std::string fragment_size = "4000B"; // the ~2.2 kB Frame in one fragment
   std::string max_message_size = "";   // "" = Cyclone's default
+  bool single_receive_thread = false;  // Internal/MultipleReceiveThreads false
   // A whole Cyclone XML configuration (file contents); when set it is used
   // as given for the body domain (the radio domain adds its loss to it).
   std::string config_xml;

@@ -64,6 +64,27 @@ RadioCounters DdsRadio::counters() const {
   return counters_;
 }
 
+uint32_t DdsRadio::matched_peers() const {
+  std::lock_guard<std::mutex> lock(writers_mu_);
+  uint32_t out = 0;
+  for (const auto& [dest, pw] : writers_) {
+    dds_publication_matched_status_t st{};
+    if (dds_get_publication_matched_status(pw.second.get(), &st) >= 0 && st.current_count > 0) ++out;
+  }
+  dds_subscription_matched_status_t rs{};
+  if (dds_get_subscription_matched_status(reader_.get(), &rs) < 0) return 0;
+  return std::min(out, rs.current_count);
+}
+
+bool DdsRadio::discovered() const {
+  size_t n;
+  {
+    std::lock_guard<std::mutex> lock(writers_mu_);
+    n = writers_.size();
+  }
+  return matched_peers() >= n;
+}
+
 Entity& DdsRadio::writer_for(uint32_t dest) {
   auto it = writers_.find(dest);
   if (it != writers_.end()) {
@@ -92,14 +113,18 @@ void DdsRadio::run() {
   WireGossip wire;
   while (!stop_.load()) {
     try {
-      waitset_->wait(DDS_MSECS(100));
+      waitset_->wait(DDS_INFINITY);  // woken by data, send() or the destructor
       {
         std::lock_guard<std::mutex> lock(mu_);
         out.swap(outbox_);
       }
       for (const GossipMessage& m : out) {
         to_wire(m, &wire);
-        const dds_return_t rc = dds_write(writer_for(m.destination).get(), &wire.msg);
+        dds_return_t rc;
+        {
+          std::lock_guard<std::mutex> wl(writers_mu_);
+          rc = dds_write(writer_for(m.destination).get(), &wire.msg);
+        }
         std::lock_guard<std::mutex> lock(mu_);
         if (rc >= 0) ++counters_.sent;
       }

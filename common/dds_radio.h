@@ -59,6 +59,11 @@ class DdsRadio : public Radio {
   void receive(uint32_t node, uint64_t now, std::vector<GossipMessage>& out) override;
 
   RadioCounters counters() const;
+  // Peers both ways matched: our writer to them found their reader, and
+  // their writer to us found ours (the smaller of the two counts).
+  uint32_t matched_peers() const;
+  // Every writer made at start is matched, and so is our reader by as many.
+  bool discovered() const;
 
  private:
   void run();
@@ -71,6 +76,7 @@ class DdsRadio : public Radio {
   Entity topic_;
   Entity subscriber_;
   Entity reader_;
+  mutable std::mutex writers_mu_;  // writers_ and lru_ (the thread may evict)
   std::map<uint32_t, std::pair<Entity, Entity>> writers_;  // dest -> (publisher, writer)
   std::list<uint32_t> lru_;                                // most recent first
   std::unique_ptr<WaitSet> waitset_;

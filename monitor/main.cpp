@@ -103,8 +103,9 @@ int main(int argc, char** argv) {
       }
       if (since(last_line) >= (tty ? 1.0 : 10.0)) {
         const double dt = since(last_rate);
-        const auto& samples = node.metrics().samples();
-        const uint64_t gossip = samples.empty() ? 0 : samples.back().gossip_sent;
+        // From the latest reports, not the time series: its rows are
+        // output.sample_step apart, and the rate read 0 between them.
+        const uint64_t gossip = node.metrics().gossip_sent_total();
         tps = (watch.last.tick - last_tick) / dt;
         gps = gossip >= last_gossip ? (gossip - last_gossip) / dt : 0;
         last_tick = watch.last.tick;

@@ -60,6 +60,10 @@ void SwarmMetrics::on_report(const EvaluationReport& r) {
 
 double SwarmMetrics::current_fitness() const { return sum_fitness_ / robots_; }
 
+uint64_t SwarmMetrics::gossip_sent_total() const {
+  return std::accumulate(gossip_sent_.begin(), gossip_sent_.end(), uint64_t{0});
+}
+
 double SwarmMetrics::current_mean_tau() const {
   uint64_t sum = 0;
   uint32_t n = 0;

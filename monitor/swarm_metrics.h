@@ -76,6 +76,8 @@ class SwarmMetrics {
   uint64_t evaluations() const { return evaluations_; }
   double current_fitness() const;   // F now
   double current_mean_tau() const;
+  // Gossip messages sent by the swarm, from each robot's latest report.
+  uint64_t gossip_sent_total() const;
 
   // Plateau and convergence over the whole run (samples with T >= W, or all
   // if the run is shorter), and per season phase: a phase counts only samples

@@ -115,30 +115,37 @@ int main(int argc, char** argv) {
   try {
     swarm::dds::DdsBus bus(swarm::dds::Role::kRobot,
                            {swarm::dds::body_domain(ps.domain), ps.net, robots});
-    // Our id: given, or granted by the world for a random nonce.
+    // Our id: given, or granted by the world for a random nonce. Then the
+    // radio, whose discovery of the swarm's 2 x N x (N-1) gossip endpoints is
+    // waited for before we say "ready": done during the run, it slowed the
+    // first thousands of ticks to a crawl and made robots miss deadlines.
     std::random_device rd;
     const uint64_t nonce = (static_cast<uint64_t>(rd()) << 32) ^ rd() ^ static_cast<uint64_t>(getpid());
     uint32_t id = have_id ? static_cast<uint32_t>(id_flag) : swarm::dds::DdsBus::kAnyId;
-    bool granted = false;
-    bus.on_join_reply = [&](uint64_t n, uint32_t got) {
+    bool replied[2] = {false, false};  // to a plain join, to a ready one
+    bus.on_join_reply = [&](uint64_t n, uint32_t got, bool ready) {
       if (n != nonce) return;
-      granted = true;
+      replied[ready ? 1 : 0] = true;
       if (!have_id) id = got;
     };
-    const auto t_join = Clock::now();
-    auto last_join = t_join - std::chrono::seconds(1);
-    while (!granted && !g_stop) {
-      if (since(last_join) >= 0.5) {
-        bus.publish_join(nonce, have_id ? id : swarm::dds::DdsBus::kAnyId);
-        last_join = Clock::now();
+    // Asks until the world answers; false if it never does (or we are stopped).
+    auto join = [&](bool ready) {
+      const auto t_join = Clock::now();
+      auto last_join = t_join - std::chrono::seconds(1);
+      while (!replied[ready ? 1 : 0] && !g_stop) {
+        if (since(last_join) >= 0.5) {
+          bus.publish_join(nonce, id, ready);
+          last_join = Clock::now();
+        }
+        bus.poll(DDS_MSECS(50));
+        if (since(t_join) > static_cast<double>(idle)) {
+          std::cerr << "robot_node: no world server answered within " << idle << " s\n";
+          return false;
+        }
       }
-      bus.poll(DDS_MSECS(50));
-      if (since(t_join) > static_cast<double>(idle)) {
-        std::cerr << "robot_node: no world server answered within " << idle << " s\n";
-        return 1;
-      }
-    }
-    if (g_stop) return 0;
+      return !g_stop;
+    };
+    if (!have_id && !join(false)) return g_stop ? 0 : 1;
     if (id == swarm::dds::DdsBus::kAnyId) {
       std::cerr << "robot_node: the world has no free robot id\n";
       return 1;
@@ -154,7 +161,16 @@ int main(int argc, char** argv) {
       rdef.xmit_loss_permille = static_cast<int>(loss);
       for (uint32_t i = 0; i < robots; ++i) rdef.peers.push_back(i);
       radio = std::make_unique<swarm::dds::DdsRadio>(id, rdef);
+      // Bounded: a swarm with robots missing starts anyway; newscast absorbs
+      // messages to peers not matched yet.
+      const auto t_disc = Clock::now();
+      while (!g_stop && !radio->discovered() && since(t_disc) < static_cast<double>(idle)) {
+        bus.poll(DDS_MSECS(20));
+      }
+      spdlog::info("radio: {} of {} peers matched after {:.2f} s", radio->matched_peers(),
+                   robots - 1, since(t_disc));
     }
+    if (!join(true)) return g_stop ? 0 : 1;
     // Newscast learns its first peers as DDS discovery would: every id.
     std::vector<uint32_t> peers;
     for (uint32_t i = 0; i < robots; ++i) {
@@ -219,7 +235,9 @@ int main(int argc, char** argv) {
     auto last_frame = Clock::now();
     uint64_t frames = 0;
     while (!g_stop && !finished) {
-      bus.poll(DDS_MSECS(100));
+      // Frames come through the listener; this thread only watches for the end
+      // (50 robots polling at 10 Hz were 1,000 wakeups a second).
+      bus.poll(DDS_MSECS(500));
       std::lock_guard<std::mutex> lock(bus.mutex());
       if (node.last_tick() != UINT64_MAX && node.last_tick() + 1 != frames) {
         frames = node.last_tick() + 1;

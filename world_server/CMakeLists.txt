@@ -12,6 +12,7 @@ add_library(swarm_world STATIC
   phase_eat.cc
   phase_sense.cc
   world_node.cc
+  lockstep.cc
 )
 add_library(swarm::world ALIAS swarm_world)
 target_include_directories(swarm_world PUBLIC ${PROJECT_SOURCE_DIR})

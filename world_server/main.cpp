@@ -11,6 +11,7 @@
 #include "common/dds_bus.h"
 #include "launch/process_common.h"
 #include "launch/run_loop.h"
+#include "world_server/lockstep.h"
 #include "world_server/world.h"
 #include "world_server/world_node.h"
 
@@ -71,12 +72,11 @@ int main(int argc, char** argv) {
     swarm::dds::DdsBus bus(swarm::dds::Role::kWorld,
                            {swarm::dds::body_domain(ps.domain), ps.net, robots});
     swarm::world::WorldNode node(&world, &bus, /*all_present=*/false);
-    bus.add(static_cast<swarm::MotorHandler*>(&node));
 
     // Joining: a robot announces itself with an id, or asks for a free one.
     std::map<uint64_t, uint32_t> ids_by_nonce;
     std::vector<bool> taken(robots, false);
-    bus.on_join = [&](uint64_t nonce, uint32_t id) {
+    bus.on_join = [&](uint64_t nonce, uint32_t id, bool ready) {
       auto it = ids_by_nonce.find(nonce);
       if (it == ids_by_nonce.end()) {
         if (id == swarm::dds::DdsBus::kAnyId) {
@@ -85,13 +85,13 @@ int main(int argc, char** argv) {
           }
         }
         it = ids_by_nonce.emplace(nonce, id).first;
-        if (id != swarm::dds::DdsBus::kAnyId) {
-          taken[id] = true;
-          spdlog::info("robot {} joined", id);
-        }
+        if (id != swarm::dds::DdsBus::kAnyId) taken[id] = true;
       }
-      bus.publish_join_reply(nonce, it->second);
-      if (it->second != swarm::dds::DdsBus::kAnyId) node.set_present(it->second, true);
+      bus.publish_join_reply(nonce, it->second, ready);
+      if (ready && it->second != swarm::dds::DdsBus::kAnyId && !node.present(it->second)) {
+        node.set_present(it->second, true);
+        spdlog::info("robot {} joined", it->second);
+      }
     };
 
     spdlog::info("world_server: {} robots, {} ticks, domain {}, waiting for robots", robots,
@@ -107,54 +107,52 @@ int main(int argc, char** argv) {
     const bool tty = isatty(STDERR_FILENO) && !flags.has("quiet");
     const auto t0 = Clock::now();
     auto last_line = t0;
-    uint64_t republished = 0, deadlines_missed = 0;
-    uint32_t last_present = node.present_count();
-    // Motors are handled in the DDS listener thread; the world's state is
-    // touched only with the bus's mutex held.
+    // The motor listener advances the ticks (world_server/lockstep.h); this
+    // thread keeps time: deadline, republishing, joins, progress lines.
+    swarm::world::Lockstep::Def ldef;
+    ldef.ticks = setup.ticks;
+    ldef.deadline_ns = static_cast<int64_t>(deadline_ms) * 1'000'000;
+    ldef.republish_ns = kRepublishMs * 1'000'000;
+    swarm::world::Lockstep step(&node, &bus, ldef, [] {
+      return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
+    });
+    step.on_presence = [&](uint32_t present, uint64_t tick) {
+      spdlog::info("robots present {}/{} at tick {}", present, robots, tick);
+    };
+    bus.add(static_cast<swarm::MotorHandler*>(&step));
+    bus.set_wake_when([&] { return step.finished(); });
     std::unique_lock<std::mutex> lock(bus.mutex());
-    while (!g_stop && world.tick() < setup.ticks) {
-      if (world.tick() % 100 == 0) {
-        // Joins (a robot asking for an id) are read through the waitset.
-        lock.unlock();
-        bus.poll(0);
-        lock.lock();
-      }
-      node.publish_frame();
-      const auto deadline = Clock::now() + std::chrono::milliseconds(deadline_ms);
-      while (!g_stop) {
-        const auto now = Clock::now();
-        if (now >= deadline) break;
-        const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - now).count();
-        if (bus.wait_until(lock, [&] { return node.all_answered(); },
-                           std::min<int64_t>(left, DDS_MSECS(kRepublishMs)))) {
-          break;
-        }
-        // A robot may miss a frame sent before discovery matched it: send
-        // the current one again when the wait goes quiet.
-        bus.publish(node.frame());
-        ++republished;
-      }
-      if (!node.all_answered()) ++deadlines_missed;
-      node.finish_tick();
-      if (node.present_count() != last_present) {
-        spdlog::info("robots present {}/{} at tick {}", node.present_count(), robots, world.tick());
-        last_present = node.present_count();
-      }
+    step.start();
+    while (!g_stop && !step.finished()) {
+      int64_t wait = step.on_timer();
+      if (step.finished()) break;
+      const uint64_t tick = world.tick();
       if (!flags.has("quiet") && since(last_line) >= (tty ? 1.0 : 10.0)) {
         last_line = Clock::now();
         const double el = since(t0);
         char line[200];
         std::snprintf(line, sizeof line, "tick %llu/%llu  %.0f ticks/s  robots present %u/%u  ETA %s",
-                      static_cast<unsigned long long>(world.tick()),
-                      static_cast<unsigned long long>(setup.ticks), world.tick() / el,
+                      static_cast<unsigned long long>(tick),
+                      static_cast<unsigned long long>(setup.ticks), tick / el,
                       node.present_count(), robots,
-                      swarm::launch::format_duration((setup.ticks - world.tick()) / (world.tick() / el)).c_str());
+                      swarm::launch::format_duration((setup.ticks - tick) / (tick / el)).c_str());
         if (tty) std::fprintf(stderr, "\r%s\x1b[K", line);
         else std::fprintf(stderr, "%s\n", line);
         spdlog::info("{}", line);
       }
+      // Joins (a robot asking for an id) are read through the waitset.
+      lock.unlock();
+      bus.poll(0);
+      lock.lock();
+      if (wait > 0) {
+        bus.wait_until(lock, [&] { return step.finished() || g_stop; },
+                       std::min<int64_t>(wait, DDS_MSECS(100)));
+      }
     }
     lock.unlock();
+    bus.set_wake_when(nullptr);
+    bus.remove(static_cast<swarm::MotorHandler*>(&step));
+    const uint64_t republished = step.republished(), deadlines_missed = step.deadlines_missed();
     const double el = since(t0);
     // The last status says the run is over: robots and the monitor exit.
     swarm::WorldStatus fin;
@@ -177,7 +175,8 @@ int main(int argc, char** argv) {
                              std::to_string(node.rejected(swarm::world::MotorReject::kUnknownRobot) +
                                             node.rejected(swarm::world::MotorReject::kWrongTick) +
                                             node.rejected(swarm::world::MotorReject::kNotFinite) +
-                                            node.rejected(swarm::world::MotorReject::kDuplicate));
+                                            node.rejected(swarm::world::MotorReject::kDuplicate)) +
+                             ", late motors " + std::to_string(node.late());
     spdlog::info("{}", done);
     std::fprintf(stderr, "%s\n", done.c_str());
     // Give the final status time to reach everyone before the writer goes:

@@ -40,10 +40,20 @@ void WorldNode::publish_frame() {
 void WorldNode::on_motor(const MotorCommand& m) {
   const auto reject = [&](MotorReject r) { ++rejected_[static_cast<int>(r)]; };
   if (m.robot_id >= motors_.size()) return reject(MotorReject::kUnknownRobot);
-  if (m.tick != world_->tick()) return reject(MotorReject::kWrongTick);
   if (!std::isfinite(m.motor.left) || !std::isfinite(m.motor.right)) {
     return reject(MotorReject::kNotFinite);
   }
+  if (m.tick < world_->tick() && !present_[m.robot_id]) {
+    // Too late for its tick, but the robot is alive: it is waited for again
+    // from the next frame on (without this, a swarm whose robots all missed
+    // one deadline ran on alone, every later motor arriving one tick late).
+    // Its report still counts, so the monitor waits for it in order.
+    set_present(m.robot_id, true);
+    if (m.reported) ++reports_total_;
+    ++late_;
+    return;
+  }
+  if (m.tick != world_->tick()) return reject(MotorReject::kWrongTick);
   if (answered_[m.robot_id]) return reject(MotorReject::kDuplicate);
   if (!present_[m.robot_id]) set_present(m.robot_id, true);
   answered_[m.robot_id] = 1;

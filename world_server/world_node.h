@@ -5,7 +5,8 @@
 // in one process every answer is in before publish() returns; over DDS the
 // world server waits on a deadline and then calls finish_tick() regardless.
 // A robot that misses the deadline is marked absent and its body stands
-// still; any valid Motor from it later marks it present again.
+// still; any valid Motor from it later marks it present again (one for a
+// past tick counts as late: the robot is waited for from the next frame).
 
 #include <cstdint>
 #include <string>
@@ -42,6 +43,8 @@ class WorldNode : public MotorHandler {
   const World& world() const { return *world_; }
   const Frame& frame() const { return frame_; }
   uint64_t reports_total() const { return reports_total_; }
+  // Motors that came after their tick's deadline from a robot then absent.
+  uint64_t late() const { return late_; }
 
  private:
   World* world_;
@@ -54,6 +57,7 @@ class WorldNode : public MotorHandler {
   uint32_t answered_count_ = 0;
   uint32_t answered_present_ = 0;
   uint64_t reports_total_ = 0;
+  uint64_t late_ = 0;
   uint64_t rejected_[static_cast<int>(MotorReject::kCount)] = {};
 };
 

@@ -3,19 +3,25 @@
 # server, N robot processes (default 50) and a monitor over Cyclone DDS,
 # lockstep ticks per second, next to the median round trip of Cyclone's own
 # ddsperf ping/pong measured in the same run (the floor of one lockstep tick:
-# a tick is a Frame out and N Motors back). Prints one line per repetition and
-# the medians.
+# a tick is a Frame out and N Motors back). Ticks/s count from the first tick,
+# once every robot is ready (its radio has discovered the swarm); the time that
+# took is printed as "start". Prints one line per repetition and the medians.
+# --netns NS runs everything inside an existing network namespace (as root;
+# see docs/distributed.md for one with multicast on lo) and --dds-config FILE
+# gives the swarm another Cyclone configuration (launch/cyclonedds-netns.xml).
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
-robots=50; ticks=3000; repeat=3; bin="$root/build"; extra=()
+robots=50; ticks=8000; repeat=3; bin="$root/build"; extra=(); netns=(); dds=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --robots) robots="$2"; shift 2 ;;
     --ticks) ticks="$2"; shift 2 ;;
     --repeat) repeat="$2"; shift 2 ;;
     --bin) bin="$2"; shift 2 ;;
-    --help|-h) echo "usage: $0 [--robots N] [--ticks N] [--repeat K] [--bin BUILD] [-- swarm flags]"; exit 0 ;;
+    --netns) netns=(ip netns exec "$2"); shift 2 ;;
+    --dds-config) dds=(--dds-config "$2"); shift 2 ;;
+    --help|-h) echo "usage: $0 [--robots N] [--ticks N] [--repeat K] [--bin BUILD] [--netns NS] [--dds-config FILE] [-- swarm flags]"; exit 0 ;;
     --) shift; extra=("$@"); break ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
@@ -27,9 +33,9 @@ loopback='<CycloneDDS><Domain id="any"><General><Interfaces><NetworkInterface na
 
 rtt() {  # domain, size: median of ddsperf's per-second 50% round trips, in us
   local d="$1" size="$2"
-  CYCLONEDDS_URI="$loopback" timeout 20 ddsperf -i "$d" -D 6 pong waitset >/dev/null 2>&1 &
+  CYCLONEDDS_URI="$loopback" "${netns[@]}" timeout 20 ddsperf -i "$d" -D 6 pong waitset >/dev/null 2>&1 &
   local pong=$!
-  CYCLONEDDS_URI="$loopback" timeout 20 ddsperf -i "$d" -D 5 ping size "$size" waitset >"$work/ping.$d" 2>&1
+  CYCLONEDDS_URI="$loopback" "${netns[@]}" timeout 20 ddsperf -i "$d" -D 5 ping size "$size" waitset >"$work/ping.$d" 2>&1
   wait "$pong" 2>/dev/null
   grep -o ' 50% [0-9.]*us' "$work/ping.$d" | grep -o '[0-9.]*' | sort -n |
     awk '{a[NR]=$1} END {if (NR) print a[int((NR+1)/2)]; else print "?"}'
@@ -43,12 +49,13 @@ for k in $(seq "$repeat"); do
   r12=$(rtt $((base + 1)) 12)
   r2k=$(rtt $((base + 1)) 2200)
   out="$work/run$k"
-  "$root/launch/swarm_launch.sh" --bin "$bin" --robots "$robots" --domain "$base" --out "$out" \
-      -- --ticks "$ticks" --seasons 2 "${extra[@]}" >/dev/null 2>&1
+  "${netns[@]}" "$root/launch/swarm_launch.sh" --bin "$bin" --robots "$robots" --domain "$base" \
+      --out "$out" "${dds[@]}" -- --ticks "$ticks" --seasons 2 "${extra[@]}" >/dev/null 2>&1
   line=$(grep "ticks in" "$out/logs/world_server.stderr" | tail -1)
   tps=$(echo "$line" | grep -o '([0-9]* ticks/s)' | grep -o '[0-9]*')
   missed=$(echo "$line" | grep -o 'deadlines missed [0-9]*' | grep -o '[0-9]*$')
-  echo "run $k: ${tps:-?} ticks/s (deadlines missed ${missed:-?}); ddsperf round trip 50%: ${r12} us (12 B), ${r2k} us (2.2 kB)"
+  start=$(grep -o "robots after [0-9.]*s" "$out/world_server.log" | grep -o "[0-9.]*s$")
+  echo "run $k: ${tps:-?} ticks/s (deadlines missed ${missed:-?}, start ${start:-?}); ddsperf round trip 50%: ${r12} us (12 B), ${r2k} us (2.2 kB)"
   tps_all+=("${tps:-0}"); rtt_all+=("$r12"); rtt2k_all+=("$r2k")
 done
 echo "median: $(printf '%s\n' "${tps_all[@]}" | median) ticks/s with $robots robot processes;" \

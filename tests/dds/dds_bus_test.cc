@@ -165,5 +165,19 @@ TEST(DdsConfigTest, LoopbackConfigHasUnicastDiscoveryAndEnoughParticipantIndices
   EXPECT_EQ(domain_config(7, NetworkDef{}).find("XmitLossiness"), std::string::npos);
 }
 
+TEST(DdsConfigTest, RadioHasOneReceiveThreadItsLossAndNoSharedMemory) {
+  const std::string radio = domain_config(7, radio_network(NetworkDef{}), 300);
+  EXPECT_NE(radio.find("<Internal><MultipleReceiveThreads>false</MultipleReceiveThreads>"
+                       "<Test><XmitLossiness>300</XmitLossiness></Test></Internal>"),
+            std::string::npos);
+  EXPECT_NE(radio.find("<FragmentSize>62000B</FragmentSize>"), std::string::npos);
+  NetworkDef given;
+  given.config_xml = "<CycloneDDS><Domain id=\"any\"><SharedMemory><Enable>true</Enable>"
+                     "</SharedMemory></Domain></CycloneDDS>";
+  const NetworkDef r = radio_network(given);
+  EXPECT_EQ(r.config_xml, "<CycloneDDS><Domain id=\"any\"></Domain></CycloneDDS>");
+  EXPECT_EQ(domain_config(7, given).find("<SharedMemory>") == std::string::npos, false);
+}
+
 }  // namespace
 }  // namespace swarm::dds

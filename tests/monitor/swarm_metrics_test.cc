@@ -23,6 +23,20 @@ TEST(SwarmMetricsTest, FitnessIsMeanOfLatestEvaluationsWithZeroBeforeAny) {
   EXPECT_DOUBLE_EQ(m.samples()[0].fitness, 3.0);  // (8 + 4 + 0 + 0) / 4
 }
 
+TEST(SwarmMetricsTest, GossipTotalIsTheSumOfEachRobotsLatestCounter) {
+  SwarmMetrics m(3, {10, 20}, {});
+  EXPECT_EQ(m.gossip_sent_total(), 0u);
+  auto r = report(0, 3, 1.0);
+  r.gossip_sent = 5;
+  m.on_report(r);
+  r.gossip_sent = 7;  // robot 0 again: its counter replaces the old one
+  m.on_report(r);
+  r.robot_id = 2;
+  r.gossip_sent = 4;
+  m.on_report(r);
+  EXPECT_EQ(m.gossip_sent_total(), 11u);  // before any sample row is due
+}
+
 TEST(SwarmMetricsTest, SmoothedFitnessIsExactIntegralOfStepFunction) {
   // One robot: F = 0 on [0,5), 10 on [5,25), 20 from 25 on. W = 20, step 10.
   SwarmMetrics m(1, {10, 20}, {});

@@ -14,3 +14,4 @@ swarm_mp_test(GossipOffMatchesOneProcessBitForBit same_as_one_process_test.sh 18
 swarm_mp_test(KilledRobotRejoinsAndNoEvaluationIsLost kill_restart_test.sh 188)
 swarm_mp_test(GossipOnEvolvesLikeOneProcess gossip_statistics_test.sh 192)
 swarm_mp_test(LaunchScriptLeavesNoProcessBehind launch_script_test.sh 196)
+swarm_mp_test(FrozenRobotComesBackWithALateMotor frozen_robot_test.sh 200)

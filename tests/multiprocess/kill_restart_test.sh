@@ -2,26 +2,8 @@
 # with its id it rejoins, resumes from its checkpoint, and the monitor's
 # output neither loses nor duplicates any of its evaluations.
 source "$(dirname "$0")/lib.sh" "$@"
-cat >"$WORK/exp.txtpb" <<CFG
-robots: 4
-ticks: 30000
-seasons: [1]
-seed: 2
-tau { fixed: 64 }
-output { sample_step: 1000 window: 2000 }
-CFG
-ARGS=(--config "$WORK/exp.txtpb" --out "$WORK/run" --domain "$DOMAIN")
-start monitor "$BIN/monitor/monitor" "${ARGS[@]}" --quiet; MON=$LAST_PID
-start world "$BIN/world_server/world_server" "${ARGS[@]}" --deadline-ms 50; WORLD=$LAST_PID
-for i in 0 1 2; do start "robot$i" "$BIN/robot_node/robot_node" "${ARGS[@]}" --id $i; done
-start robot3 "$BIN/robot_node/robot_node" "${ARGS[@]}" --id 3; VICTIM=$LAST_PID
-ev="$WORK/run/evaluations.csv"
-# Let robot 3 complete some evaluations, then kill it without warning.
-for _ in $(seq 600); do
-  [ -f "$ev" ] && [ "$(awk -F, '$1 == 3' "$ev" | wc -l)" -ge 5 ] && break
-  sleep 0.1
-done
-[ "$(awk -F, '$1 == 3' "$ev" | wc -l)" -ge 5 ] || fail "robot 3 never reported"
+four_robots 2; VICTIM=$ROBOT3; ev=$EV
+# Robot 3 has completed some evaluations: kill it without warning.
 kill -KILL "$VICTIM"
 # The world must go on without it: more evaluations of the others arrive.
 before=$(awk -F, 'NR > 1 && $1 != 3' "$ev" | wc -l)

@@ -9,5 +9,7 @@ swarm_add_test(world_tests
     season_test.cc
     determinism_test.cc
     def_test.cc
+    world_node_test.cc
+    lockstep_test.cc
   LIBS swarm::world
 )
