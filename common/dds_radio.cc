@@ -66,6 +66,15 @@ RadioCounters DdsRadio::counters() const {
 
 uint32_t DdsRadio::matched_peers() const {
   std::lock_guard<std::mutex> lock(writers_mu_);
+  return matched_peers_locked();
+}
+
+bool DdsRadio::discovered() const {
+  std::lock_guard<std::mutex> lock(writers_mu_);
+  return matched_peers_locked() >= writers_.size();
+}
+
+uint32_t DdsRadio::matched_peers_locked() const {
   uint32_t out = 0;
   for (const auto& [dest, pw] : writers_) {
     dds_publication_matched_status_t st{};
@@ -74,15 +83,6 @@ uint32_t DdsRadio::matched_peers() const {
   dds_subscription_matched_status_t rs{};
   if (dds_get_subscription_matched_status(reader_.get(), &rs) < 0) return 0;
   return std::min(out, rs.current_count);
-}
-
-bool DdsRadio::discovered() const {
-  size_t n;
-  {
-    std::lock_guard<std::mutex> lock(writers_mu_);
-    n = writers_.size();
-  }
-  return matched_peers() >= n;
 }
 
 Entity& DdsRadio::writer_for(uint32_t dest) {

@@ -68,6 +68,7 @@ class DdsRadio : public Radio {
  private:
   void run();
   Entity& writer_for(uint32_t dest);
+  uint32_t matched_peers_locked() const;  // writers_mu_ held
 
   uint32_t self_;
   RadioDef def_;

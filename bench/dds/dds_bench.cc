@@ -7,39 +7,16 @@
 #include <chrono>
 #include <random>
 
+#include "bench/gossip_fixture.h"
 #include "common/dds_convert.h"
 #include "common/dds_radio.h"
-#include "common/rng.h"
 #include "robot_node/genome.h"
 
 namespace swarm::dds {
 namespace {
 
-Population population(uint32_t robot) {
-  Rng rng(1, robot);
-  std::vector<GenomeRecord> pop;
-  for (int i = 0; i < 3; ++i) {
-    GenomeRecord g;
-    g.id = (uint64_t{robot} << 40) | (i + 1);
-    g.genes = robot::random_genes(robot::EvolutionDef{}, rng);
-    g.fitness = rng.uniform(0, 50);
-    g.evaluations = 1;
-    pop.push_back(std::move(g));
-  }
-  return Population(std::move(pop));
-}
-
 // A full newscast message: c = 20 items and the sender's own.
-GossipMessage full_message(uint32_t from, uint32_t to) {
-  GossipMessage m;
-  m.kind = GossipKind::kRequest;
-  m.sender = from;
-  m.destination = to;
-  m.exchange_id = 1;
-  m.sent_tick = 1000;
-  for (uint32_t i = 0; i < 21; ++i) m.items.push_back(CacheItem{i + 2, 1000 - i, population(i + 2)});
-  return m;
-}
+GossipMessage full_message(uint32_t from, uint32_t to) { return bench::request(from, to, 2, 20, 1000); }
 
 void BM_GossipToAndFromWire(benchmark::State& state) {
   const GossipMessage m = full_message(0, 1);
