@@ -1,61 +1,74 @@
 #include "common/dds_config.h"
 
 namespace swarm::dds {
+namespace {
 
-std::string domain_config(uint32_t id, const NetworkDef& net, int xmit_loss_permille) {
-  const std::string loss =
-      xmit_loss_permille > 0
-          ? "<Internal><Test><XmitLossiness>" + std::to_string(xmit_loss_permille) +
-                "</XmitLossiness></Test></Internal>"
-          : "";
-  if (!net.config_xml.empty()) {
-    // A given configuration: inject the loss into its first Domain element.
-    std::string xml = net.config_xml;
-    if (!loss.empty()) {
-      const auto end = xml.find("</Domain>");
-      if (end != std::string::npos) xml.insert(end, loss);
-    }
-    return xml;
-  }
+std::string element(const std::string& name, const std::string& value) {
+  return "<" + name + ">" + value + "</" + name + ">";
+}
+
+std::string built_in_base(uint32_t id, const NetworkDef& net) {
   std::string xml = "<CycloneDDS><Domain id=\"" + std::to_string(id) + "\"><General>";
   if (!net.interface.empty()) {
-    xml += "<Interfaces><NetworkInterface name=\"" + net.interface + "\"/></Interfaces>";
+    // Cyclone does not multicast on a loopback interface unless told to.
+    xml += "<Interfaces><NetworkInterface name=\"" + net.interface + "\"" +
+           (net.multicast ? " multicast=\"true\"" : "") + "/></Interfaces>";
   }
-  xml += std::string("<AllowMulticast>") + (net.multicast ? "true" : "false") + "</AllowMulticast>";
-  xml += "<FragmentSize>" + net.fragment_size + "</FragmentSize>";
-  if (!net.max_message_size.empty()) {
-    xml += "<MaxMessageSize>" + net.max_message_size + "</MaxMessageSize>";
-  }
-  xml += "</General>";
-  xml += "<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>" +
-         std::to_string(net.max_participant_index) + "</MaxAutoParticipantIndex>";
+  xml += element("AllowMulticast", net.multicast ? "true" : "false");
+  xml += element("FragmentSize", net.fragment_size);
+  xml += "</General><Discovery><ParticipantIndex>auto</ParticipantIndex>";
+  xml += element("MaxAutoParticipantIndex", std::to_string(net.max_participant_index));
   if (!net.multicast) xml += "<Peers><Peer address=\"localhost\"/></Peers>";
-  xml += "</Discovery>";
-  if (net.single_receive_thread || xmit_loss_permille > 0) {
-    // One Internal element: the loss test setting and the thread setting share it.
-    xml += "<Internal>";
-    if (net.single_receive_thread) xml += "<MultipleReceiveThreads>false</MultipleReceiveThreads>";
-    if (xmit_loss_permille > 0) {
-      xml += "<Test><XmitLossiness>" + std::to_string(xmit_loss_permille) + "</XmitLossiness></Test>";
+  if (!net.lease_duration.empty()) xml += element("LeaseDuration", net.lease_duration);
+  if (!net.spdp_interval.empty()) xml += element("SPDPInterval", net.spdp_interval);
+  xml += "</Discovery></Domain></CycloneDDS>";
+  return xml;
+}
+
+}  // namespace
+
+std::string domain_config(uint32_t id, const NetworkDef& net, int xmit_loss_permille) {
+  std::string role;
+  if (!net.role_fragment_size.empty() || !net.role_max_message_size.empty()) {
+    role += "<General>";
+    if (!net.role_fragment_size.empty()) role += element("FragmentSize", net.role_fragment_size);
+    if (!net.role_max_message_size.empty()) {
+      role += element("MaxMessageSize", net.role_max_message_size);
     }
-    xml += "</Internal>";
+    role += "</General>";
   }
-  xml += "</Domain></CycloneDDS>";
+  if (net.single_receive_thread || !net.role_receive_buffer.empty() || xmit_loss_permille > 0) {
+    role += "<Internal>";
+    if (net.single_receive_thread) role += element("MultipleReceiveThreads", "false");
+    if (!net.role_receive_buffer.empty()) {
+      // "max" is what is asked for; any smaller size the kernel grants will do.
+      role += "<SocketReceiveBufferSize max=\"" + net.role_receive_buffer + "\"/>";
+    }
+    if (xmit_loss_permille > 0) {
+      role += "<Test>" + element("XmitLossiness", std::to_string(xmit_loss_permille)) + "</Test>";
+    }
+    role += "</Internal>";
+  }
+  // Only where the base asks for it: a libddsc built without iceoryx does
+  // not know the element.
+  if (net.no_shared_memory && net.config_xml.find("<SharedMemory") != std::string::npos) {
+    role += "<SharedMemory><Enable>false</Enable></SharedMemory>";
+  }
+
+  std::string xml = net.config_xml.empty() ? built_in_base(id, net) : net.config_xml;
+  // A second source: Cyclone reads it after the base and lets it override.
+  if (!role.empty()) {
+    xml += ",<CycloneDDS><Domain id=\"" + std::to_string(id) + "\">" + role + "</Domain></CycloneDDS>";
+  }
   return xml;
 }
 
 NetworkDef radio_network(NetworkDef body) {
-  body.fragment_size = "62000B";
-  body.max_message_size = "64000B";
+  body.role_fragment_size = "62000B";
+  body.role_max_message_size = "64000B";
   body.single_receive_thread = true;
-  // Shared memory is for the body only: the radio's loss is injected on the
-  // network path, and N x (N-1) gossip writers exhaust iceoryx's publisher
-  // ports (512 by default; 50 robots make 2,450).
-  const auto from = body.config_xml.find("<SharedMemory>");
-  const auto to = body.config_xml.find("</SharedMemory>");
-  if (from != std::string::npos && to != std::string::npos && to > from) {
-    body.config_xml.erase(from, to + std::string("</SharedMemory>").size() - from);
-  }
+  body.role_receive_buffer = "16MiB";
+  body.no_shared_memory = true;
   return body;
 }
 

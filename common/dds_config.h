@@ -3,6 +3,11 @@
 // XML so that one process can hold both with their own settings: "body"
 // (lossless: it stands for the robot's own wiring) and "radio" (gossip,
 // where RTPS-level loss can be injected with Internal/Test/XmitLossiness).
+//
+// A configuration is a base (built in, or a whole file the user gave) and,
+// after it, the settings the domain's role needs. Cyclone reads the two as
+// successive sources, the later overriding the earlier element by element,
+// so the radio keeps its datagram size and loss on a user's file too.
 
 #include <cstdint>
 #include <string>
@@ -13,23 +18,49 @@ struct NetworkDef {
   // Loopback without multicast (this machine's lo has none): unicast
   // discovery to localhost. MaxAutoParticipantIndex must exceed the number
   // of processes (the default of 9 fails past 9 processes).
+  // multicast = true: lo (or `interface`) carries multicast, as in a network
+  // namespace made for it (docs/distributed.md): the Frame leaves as one
+  // send instead of one per robot and discovery needs no peer list.
   bool multicast = false;
   std::string interface = "lo";        // "" = Cyclone's choice
   int max_participant_index = 120;
   std::string fragment_size = "4000B"; // the ~2.2 kB Frame in one fragment
-  std::string max_message_size = "";   // "" = Cyclone's default
-  bool single_receive_thread = false;  // Internal/MultipleReceiveThreads false
-  // A whole Cyclone XML configuration (file contents); when set it is used
-  // as given for the body domain (the radio domain adds its loss to it).
+  // Participant lease. A participant renews its liveliness with every peer
+  // (a sample, acknowledged) 2 s before the lease ends: with Cyclone's 10 s,
+  // every 8 s. A killed process is forgotten this much later; the world does
+  // not wait for that (its deadline marks a silent robot absent).
+  std::string lease_duration = "60 s";
+  // Periodic participant announcements (Cyclone: 30 s, or 2 s before the
+  // lease ends if sooner). Unicast to all 121 participant ports, each round
+  // and the traffic it sets off cost system calls (266 a tick at 8 s, 224 at
+  // 30 s, with 50 robots), but a round also repairs discovery after a
+  // start-up burst lost an announcement: at 30 s, starts took 20-33 s instead
+  // of 20, and ticks/s did not differ beyond this machine's noise.
+  std::string spdp_interval = "8 s";
+  // A whole Cyclone XML configuration (file contents); when set it replaces
+  // the built-in base above.
   std::string config_xml;
+  // Role settings, placed after the base (see radio_network).
+  std::string role_fragment_size;      // "" = the base's
+  std::string role_max_message_size;   // "" = the base's
+  bool single_receive_thread = false;  // Internal/MultipleReceiveThreads false
+  std::string role_receive_buffer;     // socket receive buffer to ask for; "" = 1 MiB
+  bool no_shared_memory = false;       // SharedMemory/Enable false
 };
+
+// The radio's role: a full newscast message is ~43 kB; in 4000 B fragments
+// that was 11 packets a message, and gossip cut the 50-robot swarm from 426
+// to 124 ticks/s. One datagram per message (loopback carries 64 kB) costs
+// less. Large receive buffers (the kernel caps them at net.core.rmem_max):
+// discovering 2,450 gossip writers overflowed Cyclone's 1 MiB some 250,000
+// times at start, and every lost announcement waited for the next round.
+// One receive thread (it had +8%), and no shared memory: the radio's
+// loss is injected on the network path, and N x (N-1) gossip writers exhaust
+// iceoryx's publisher ports (512 by default; 50 robots make 2,450).
+NetworkDef radio_network(NetworkDef body);
 
 // The configuration of domain `id`. `xmit_loss_permille` > 0 makes Cyclone
 // drop that share of outgoing RTPS packets of this domain.
-// For the radio: a full newscast message is ~43 kB; in 4000 B fragments that
-// was 11 packets a message, and gossip cut the 50-robot swarm from 426 to
-// 124 ticks/s. One datagram per message (loopback carries 64 kB) costs less.
-NetworkDef radio_network(NetworkDef body);
 std::string domain_config(uint32_t id, const NetworkDef& net, int xmit_loss_permille = 0);
 
 // Domain ids of one swarm: body = base, radio = base + 1. REQUIRES base <= 229.

@@ -11,6 +11,10 @@
     <Discovery>
       <ParticipantIndex>auto</ParticipantIndex>
       <MaxAutoParticipantIndex>120</MaxAutoParticipantIndex>
+      <!-- Cyclone's 10 s lease has every participant renew its liveliness
+           with every peer (a sample, acknowledged) every 8 s; see
+           docs/distributed.md, "Network configuration". -->
+      <LeaseDuration>60 s</LeaseDuration>
     </Discovery>
   </Domain>
 </CycloneDDS>

@@ -13,6 +13,13 @@
     <Discovery>
       <ParticipantIndex>auto</ParticipantIndex>
       <MaxAutoParticipantIndex>120</MaxAutoParticipantIndex>
+      <!-- Cyclone's 10 s lease has every participant renew its liveliness
+           with every peer (a sample, acknowledged) every 8 s; see
+           docs/distributed.md, "Network configuration". -->
+      <LeaseDuration>60 s</LeaseDuration>
+      <!-- Announcements stay at every 8 s (60 s would make them 30 s): a round
+           repairs discovery after a start-up burst lost one. -->
+      <SPDPInterval>8 s</SPDPInterval>
       <Peers><Peer address="localhost"/></Peers>
     </Discovery>
   </Domain>

@@ -38,6 +38,8 @@ inline constexpr const char* kProcessFlagsHelp = R"(  --config FILE     experime
                     or $SWARM_DOMAIN); every process of one swarm needs the same
   --dds-config FILE Cyclone XML to use instead of the built-in loopback one
                     (launch/cyclonedds-lan.xml for a normal LAN)
+  --multicast       the built-in configuration with multicast on lo (inside a
+                    network namespace made for it: launch/swarm_launch.sh --netns)
   --log FILE        log file (default: <run folder>/<process>.log)
 )";
 
@@ -65,6 +67,12 @@ inline bool load_process_setup(const Flags& flags, const char* program, ProcessS
     return false;
   }
   out->domain = static_cast<uint32_t>(d);
+  out->net.multicast = flags.has("multicast");
+  if (out->net.multicast && flags.has("dds-config")) {
+    std::cerr << program << ": --multicast changes the built-in configuration; with "
+              << "--dds-config, say multicast in that file\n";
+    return false;
+  }
   if (flags.has("dds-config")) {
     if (!read_file(flags.get("dds-config"), &out->net.config_xml)) {
       std::cerr << program << ": cannot read --dds-config " << flags.get("dds-config") << "\n";

@@ -17,6 +17,11 @@ usage: launch/swarm_launch.sh [options] [-- experiment flags for every process]
   --lan              use launch/cyclonedds-lan.xml (multicast on a real LAN)
                      instead of the built-in loopback configuration
   --dds-config FILE  any other Cyclone XML configuration
+  --multicast        the built-in configuration with multicast on lo (for a lo
+                     that has it, such as inside the namespace of --netns)
+  --netns            (root) run the swarm in a fresh network namespace whose lo
+                     carries multicast (launch/netns.sh), with --multicast;
+                     the namespace is deleted at the end. Fastest on one machine
   --radio-loss P     Cyclone drops P per mille of each robot's gossip packets
   --help             this text
 Everything after -- goes to all three programs (e.g. --config FILE --ticks N
@@ -33,6 +38,8 @@ out=""
 bin="$root/build"
 dds_config=""
 radio_loss=0
+multicast=0
+netns=""
 extra=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -43,6 +50,8 @@ while [ $# -gt 0 ]; do
     --lan) dds_config="$here/cyclonedds-lan.xml"; shift ;;
     --dds-config) dds_config="$2"; shift 2 ;;
     --radio-loss) radio_loss="$2"; shift 2 ;;
+    --multicast) multicast=1; shift ;;
+    --netns) netns="swarm-$$"; multicast=1; shift ;;
     --help|-h) usage; exit 0 ;;
     --) shift; extra=("$@"); break ;;
     *) echo "swarm_launch: unknown option $1 (see --help)" >&2; exit 2 ;;
@@ -58,12 +67,23 @@ mkdir -p "$out/logs"
 
 common=(--robots "$robots" --domain "$domain" --out "$out" "${extra[@]}")
 if [ -n "$dds_config" ]; then common+=(--dds-config "$dds_config"); fi
+if [ $multicast -eq 1 ]; then
+  if [ -n "$dds_config" ]; then echo "swarm_launch: --multicast/--netns and --dds-config/--lan exclude each other" >&2; exit 2; fi
+  common+=(--multicast)
+fi
+inside=()
+if [ -n "$netns" ]; then
+  . "$here/netns.sh"
+  netns_create "$netns" || { echo "swarm_launch: cannot make network namespace $netns" >&2; exit 2; }
+  trap 'netns_delete "$netns"' EXIT
+  inside=(ip netns exec "$netns")
+fi
 
 pids=()
 names=()
 start() {  # name, command...
   local name="$1"; shift
-  "$@" 2>"$out/logs/$name.stderr" &
+  "${inside[@]}" "$@" 2>"$out/logs/$name.stderr" &
   pids+=("$!")
   names+=("$name")
 }
@@ -81,7 +101,7 @@ stop_all() {
 interrupted=0
 trap 'interrupted=1; stop_all' INT TERM
 
-echo "swarm_launch: $robots robots on DDS domain $domain, run folder $out" >&2
+echo "swarm_launch: $robots robots on DDS domain $domain${netns:+ in network namespace $netns}, run folder $out" >&2
 start monitor "$bin/monitor/monitor" "${common[@]}"
 start world_server "$bin/world_server/world_server" "${common[@]}"
 world_pid="${pids[1]}"

@@ -48,7 +48,7 @@ struct Watch : swarm::StatusHandler {
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags(swarm::launch::process_flag_names({"wait-reports-ms"}), {"quiet"});
+  swarm::Flags flags(swarm::launch::process_flag_names({"wait-reports-ms"}), {"quiet", "multicast"});
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "monitor: " << err << "\n";
     return 2;

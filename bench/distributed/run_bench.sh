@@ -6,9 +6,9 @@
 # a tick is a Frame out and N Motors back). Ticks/s count from the first tick,
 # once every robot is ready (its radio has discovered the swarm); the time that
 # took is printed as "start". Prints one line per repetition and the medians.
-# --netns NS runs everything inside an existing network namespace (as root;
-# see docs/distributed.md for one with multicast on lo) and --dds-config FILE
-# gives the swarm another Cyclone configuration (launch/cyclonedds-netns.xml).
+# --netns (root) runs ddsperf and the swarm in a fresh network namespace whose
+# lo carries multicast (launch/netns.sh), the swarm with --multicast;
+# --dds-config FILE gives the swarm another Cyclone configuration.
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -19,9 +19,9 @@ while [ $# -gt 0 ]; do
     --ticks) ticks="$2"; shift 2 ;;
     --repeat) repeat="$2"; shift 2 ;;
     --bin) bin="$2"; shift 2 ;;
-    --netns) netns=(ip netns exec "$2"); shift 2 ;;
+    --netns) netns=(ip netns exec "swarm-bench-$$"); shift ;;
     --dds-config) dds=(--dds-config "$2"); shift 2 ;;
-    --help|-h) echo "usage: $0 [--robots N] [--ticks N] [--repeat K] [--bin BUILD] [--netns NS] [--dds-config FILE] [-- swarm flags]"; exit 0 ;;
+    --help|-h) echo "usage: $0 [--robots N] [--ticks N] [--repeat K] [--bin BUILD] [--netns] [--dds-config FILE] [-- swarm flags]"; exit 0 ;;
     --) shift; extra=("$@"); break ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
@@ -29,7 +29,16 @@ done
 command -v ddsperf >/dev/null || { echo "ddsperf not found (apt-get install cyclonedds-tools)" >&2; exit 2; }
 work="$(mktemp -d /tmp/swarm-bench.XXXXXX)"
 trap 'rm -rf "$work"' EXIT
+multicast=()
 loopback='<CycloneDDS><Domain id="any"><General><Interfaces><NetworkInterface name="lo"/></Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>120</MaxAutoParticipantIndex><Peers><Peer address="localhost"/></Peers></Discovery></Domain></CycloneDDS>'
+if [ ${#netns[@]} -gt 0 ]; then
+  . "$root/launch/netns.sh"
+  netns_create "swarm-bench-$$" || exit 2
+  trap 'rm -rf "$work"; netns_delete "swarm-bench-$$"' EXIT
+  multicast=(--multicast)
+  # ddsperf as the swarm runs there: multicast on lo.
+  loopback='<CycloneDDS><Domain id="any"><General><Interfaces><NetworkInterface name="lo" multicast="true"/></Interfaces><AllowMulticast>true</AllowMulticast></General></Domain></CycloneDDS>'
+fi
 
 rtt() {  # domain, size: median of ddsperf's per-second 50% round trips, in us
   local d="$1" size="$2"
@@ -50,7 +59,7 @@ for k in $(seq "$repeat"); do
   r2k=$(rtt $((base + 1)) 2200)
   out="$work/run$k"
   "${netns[@]}" "$root/launch/swarm_launch.sh" --bin "$bin" --robots "$robots" --domain "$base" \
-      --out "$out" "${dds[@]}" -- --ticks "$ticks" --seasons 2 "${extra[@]}" >/dev/null 2>&1
+      --out "$out" "${dds[@]}" "${multicast[@]}" -- --ticks "$ticks" --seasons 2 "${extra[@]}" >/dev/null 2>&1
   line=$(grep "ticks in" "$out/logs/world_server.stderr" | tail -1)
   tps=$(echo "$line" | grep -o '([0-9]* ticks/s)' | grep -o '[0-9]*')
   missed=$(echo "$line" | grep -o 'deadlines missed [0-9]*' | grep -o '[0-9]*$')

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/file_io.h"
 #include "dds_test_util.h"
 
 namespace swarm::dds {
@@ -165,18 +166,48 @@ TEST(DdsConfigTest, LoopbackConfigHasUnicastDiscoveryAndEnoughParticipantIndices
   EXPECT_EQ(domain_config(7, NetworkDef{}).find("XmitLossiness"), std::string::npos);
 }
 
-TEST(DdsConfigTest, RadioHasOneReceiveThreadItsLossAndNoSharedMemory) {
+TEST(DdsConfigTest, RadioHasOneReceiveThreadItsLossAndItsDatagramSize) {
   const std::string radio = domain_config(7, radio_network(NetworkDef{}), 300);
-  EXPECT_NE(radio.find("<Internal><MultipleReceiveThreads>false</MultipleReceiveThreads>"
+  EXPECT_NE(radio.find(",<CycloneDDS><Domain id=\"7\"><General><FragmentSize>62000B</FragmentSize>"
+                       "<MaxMessageSize>64000B</MaxMessageSize></General>"
+                       "<Internal><MultipleReceiveThreads>false</MultipleReceiveThreads>"
+                       "<SocketReceiveBufferSize max=\"16MiB\"/>"
                        "<Test><XmitLossiness>300</XmitLossiness></Test></Internal>"),
             std::string::npos);
-  EXPECT_NE(radio.find("<FragmentSize>62000B</FragmentSize>"), std::string::npos);
+  EXPECT_EQ(radio.find("SharedMemory"), std::string::npos);
+  // The body has no role settings: one source only.
+  EXPECT_EQ(domain_config(7, NetworkDef{}).find(','), std::string::npos);
+}
+
+TEST(DdsConfigTest, AGivenFileKeepsTheRadiosSettingsAndLosesItsSharedMemory) {
   NetworkDef given;
-  given.config_xml = "<CycloneDDS><Domain id=\"any\"><SharedMemory><Enable>true</Enable>"
-                     "</SharedMemory></Domain></CycloneDDS>";
-  const NetworkDef r = radio_network(given);
-  EXPECT_EQ(r.config_xml, "<CycloneDDS><Domain id=\"any\"></Domain></CycloneDDS>");
-  EXPECT_EQ(domain_config(7, given).find("<SharedMemory>") == std::string::npos, false);
+  given.config_xml = "<?xml version=\"1.0\"?><!-- a, b --><CycloneDDS><Domain id=\"any\">"
+                     "<SharedMemory><Enable>true</Enable></SharedMemory></Domain></CycloneDDS>";
+  EXPECT_EQ(domain_config(7, given), given.config_xml);
+  const std::string radio = domain_config(7, radio_network(given), 300);
+  EXPECT_EQ(radio.rfind(given.config_xml, 0), 0u);
+  EXPECT_NE(radio.find("<FragmentSize>62000B</FragmentSize>"), std::string::npos);
+  EXPECT_NE(radio.find("<SharedMemory><Enable>false</Enable></SharedMemory>"), std::string::npos);
+}
+
+TEST(DdsConfigTest, CycloneAcceptsTheLayeredConfigurations) {
+  // Cyclone parses both sources (an unknown element or a clash fails here).
+  NetworkDef given;
+  given.config_xml = "<?xml version=\"1.0\"?><!-- a, b --><CycloneDDS><Domain id=\"any\">"
+                     "<General><FragmentSize>4000B</FragmentSize></General></Domain></CycloneDDS>";
+  NetworkDef loopback, lan;
+  ASSERT_TRUE(read_file(SWARM_LAUNCH_DIR "/cyclonedds-loopback.xml", &loopback.config_xml));
+  ASSERT_TRUE(read_file(SWARM_LAUNCH_DIR "/cyclonedds-lan.xml", &lan.config_xml));
+  NetworkDef multicast;
+  multicast.multicast = true;
+  for (const NetworkDef& net : {radio_network(NetworkDef{}), radio_network(given), NetworkDef{},
+                                loopback, radio_network(loopback), lan, radio_network(lan),
+                                multicast, radio_network(multicast)}) {
+    const std::string xml = domain_config(157, net, 100);
+    const dds_entity_t d = dds_create_domain(157, xml.c_str());
+    ASSERT_GT(d, 0) << xml;
+    EXPECT_EQ(dds_delete(d), DDS_RETCODE_OK);
+  }
 }
 
 }  // namespace

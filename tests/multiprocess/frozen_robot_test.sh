@@ -1,5 +1,5 @@
 # A robot that freezes (SIGSTOP) past the deadline is marked absent; thawed
-# (SIGCONT), its late motor brings it back and the world waits for it again.
+# (SIGCONT), its next motor brings it back and the world waits for it again.
 # Its evaluations are neither lost nor duplicated in the monitor's output.
 # (Before late motors counted, every later motor of such a robot arrived one
 # tick late and was rejected: a swarm whose robots all missed one deadline
@@ -15,8 +15,10 @@ for _ in $(seq 300); do [ "$(grep "robots present" "$log" | tail -1 | grep -c "4
 wait_pid "$WORLD" 180 || fail "world_server exited $?"
 wait_pid "$MON" 30 || fail "monitor exited $?"
 for p in "${PIDS[@]}"; do wait_pid "$p" 30 || fail "a robot exited $?"; done
+# Whether it comes back through a late motor or an on-time one depends on
+# which frame it takes first after the thaw (a race, seen both ways under
+# load); tests/world/world_node_test.cc checks the late path exactly.
 late=$(grep -o "late motors [0-9]*" "$log" | grep -o "[0-9]*$")
-[ "${late:-0}" -ge 1 ] || fail "no late motor counted"
 # The world waited for robot 3 to the end: it answered nearly every tick.
 grep -q "deadlines missed [1-9]" "$log" || fail "no deadline was missed"
 dups=$(awk -F, 'NR > 1 {print $1 "," $2}' "$ev" | sort | uniq -d | wc -l)
@@ -24,4 +26,4 @@ dups=$(awk -F, 'NR > 1 {print $1 "," $2}' "$ev" | sort | uniq -d | wc -l)
 n3=$(awk -F, 'NR > 1 && $1 == 3' "$ev" | wc -l)
 said=$(grep -o "done: [0-9]* evaluations published" "$WORK/run/robots/robot-3.log" | tail -1 | grep -o "[0-9]*")
 [ "$n3" -eq "$said" ] || fail "monitor holds $n3 of robot 3's $said evaluations"
-echo "ok: robot 3 frozen, marked absent, back after a late motor ($late late); $n3 evaluations, none lost or duplicated"
+echo "ok: robot 3 frozen, marked absent, back ($late late motors); $n3 evaluations, none lost or duplicated"
