@@ -32,6 +32,12 @@ inline std::vector<std::string> process_flag_names(std::vector<std::string> extr
   return names;
 }
 
+// The boolean flags every process takes, and `extra`.
+inline std::vector<std::string> process_bool_flag_names(std::vector<std::string> extra) {
+  extra.push_back("multicast");
+  return extra;
+}
+
 inline constexpr const char* kProcessFlagsHelp = R"(  --config FILE     experiment file (as for swarm_run); overrides: --tau --seed
                     --ticks --robots --seasons --out (the run folder)
   --domain N        DDS domain id of the body; the radio uses N+1 (default 0,

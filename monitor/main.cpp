@@ -48,7 +48,8 @@ struct Watch : swarm::StatusHandler {
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags(swarm::launch::process_flag_names({"wait-reports-ms"}), {"quiet", "multicast"});
+  swarm::Flags flags(swarm::launch::process_flag_names({"wait-reports-ms"}),
+                     swarm::launch::process_bool_flag_names({"quiet"}));
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "monitor: " << err << "\n";
     return 2;

@@ -83,7 +83,7 @@ swarm::EvaluationReport from_state(const swarm::proto::EvaluationReportState& s)
 int main(int argc, char** argv) {
   swarm::Flags flags(swarm::launch::process_flag_names(
                          {"id", "checkpoint-every", "radio-loss-permille", "idle-timeout"}),
-                     {"multicast"});
+                     swarm::launch::process_bool_flag_names({}));
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "robot_node: " << err << "\n";
     return 2;

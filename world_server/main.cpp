@@ -45,7 +45,8 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags(swarm::launch::process_flag_names({"deadline-ms", "start-timeout"}), {"quiet", "multicast"});
+  swarm::Flags flags(swarm::launch::process_flag_names({"deadline-ms", "start-timeout"}),
+                     swarm::launch::process_bool_flag_names({"quiet"}));
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "world_server: " << err << "\n";
     return 2;

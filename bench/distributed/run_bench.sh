@@ -30,7 +30,7 @@ command -v ddsperf >/dev/null || { echo "ddsperf not found (apt-get install cycl
 work="$(mktemp -d /tmp/swarm-bench.XXXXXX)"
 trap 'rm -rf "$work"' EXIT
 multicast=()
-loopback='<CycloneDDS><Domain id="any"><General><Interfaces><NetworkInterface name="lo"/></Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>120</MaxAutoParticipantIndex><Peers><Peer address="localhost"/></Peers></Discovery></Domain></CycloneDDS>'
+loopback="file://$root/launch/cyclonedds-loopback.xml"  # ddsperf as the swarm's default
 if [ ${#netns[@]} -gt 0 ]; then
   . "$root/launch/netns.sh"
   netns_create "swarm-bench-$$" || exit 2
