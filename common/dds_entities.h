@@ -193,14 +193,15 @@ class WaitSet {
 // Takes every available sample of type T from `reader` (loaned buffers,
 // returned before this returns) and calls f(const T&, const dds_sample_info_t&)
 // for each valid one. Returns the number of valid samples.
+// `reader` as a raw handle too, for a listener's argument.
 template <class T, class F>
-int take_all(const Entity& reader, F&& f) {
+int take_all(dds_entity_t reader, F&& f) {
   constexpr int kBatch = 64;
   int total = 0;
   for (;;) {
     void* samples[kBatch] = {nullptr};
     dds_sample_info_t infos[kBatch];
-    const dds_return_t n = dds_take(reader.get(), samples, infos, kBatch, kBatch);
+    const dds_return_t n = dds_take(reader, samples, infos, kBatch, kBatch);
     if (n < 0) throw DdsError("dds_take", n);
     for (dds_return_t i = 0; i < n; ++i) {
       if (infos[i].valid_data) {
@@ -208,9 +209,13 @@ int take_all(const Entity& reader, F&& f) {
         ++total;
       }
     }
-    if (n > 0) dds_return_loan(reader.get(), samples, n);
+    if (n > 0) dds_return_loan(reader, samples, n);
     if (n < kBatch) return total;
   }
+}
+template <class T, class F>
+int take_all(const Entity& reader, F&& f) {
+  return take_all<T>(reader.get(), std::forward<F>(f));
 }
 
 }  // namespace swarm::dds

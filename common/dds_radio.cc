@@ -3,11 +3,14 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cstring>
 
 #include "common/dds_bus.h"
 
 namespace swarm::dds {
 namespace {
+
+constexpr const char* kTopic = "swarm_gossip";
 
 std::string partition_of(uint32_t robot) { return "robot." + std::to_string(robot); }
 
@@ -19,7 +22,7 @@ DdsRadio::DdsRadio(uint32_t self, const RadioDef& def) : self_(self), def_(def) 
   participant_ = create_participant(def.domain);
   Qos tq;
   tq.best_effort();
-  topic_ = create_topic(participant_, &swarm_dds_Gossip_desc, "swarm_gossip", &tq);
+  topic_ = create_topic(participant_, &swarm_dds_Gossip_desc, kTopic, &tq);
   Qos sq;
   sq.partition(partition_of(self));
   subscriber_ = create_subscriber(participant_, &sq);
@@ -28,6 +31,9 @@ DdsRadio::DdsRadio(uint32_t self, const RadioDef& def) : self_(self), def_(def) 
   reader_ = create_reader(subscriber_, topic_, rq);
   waitset_ = std::make_unique<WaitSet>(participant_);
   waitset_->attach_reader(reader_);
+  publications_ = Entity(check(
+      dds_create_reader(participant_.get(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr),
+      "dds_create_reader(DCPSPublication)"));
   for (uint32_t p : def_.peers) {
     if (p != self_ && writers_.size() < def_.max_writers) writer_for(p);
   }
@@ -84,6 +90,27 @@ uint32_t DdsRadio::matched_peers_locked() const {
   if (dds_get_subscription_matched_status(reader_.get(), &rs) < 0) return 0;
   return std::min(out, rs.current_count);
 }
+
+uint64_t DdsRadio::gossip_writers_known() {
+  if (!publications_) return writers_known_;
+  constexpr int kBatch = 64;
+  for (;;) {
+    void* samples[kBatch] = {nullptr};
+    dds_sample_info_t infos[kBatch];
+    // Each publication once: samples already read stay, marked read.
+    const dds_return_t n =
+        dds_read_mask(publications_.get(), samples, infos, kBatch, kBatch, DDS_NOT_READ_SAMPLE_STATE);
+    if (n < 0) throw DdsError("dds_read_mask(DCPSPublication)", n);
+    for (dds_return_t i = 0; i < n; ++i) {
+      const auto* ep = static_cast<const dds_builtintopic_endpoint_t*>(samples[i]);
+      if (infos[i].valid_data && std::strcmp(ep->topic_name, kTopic) == 0) ++writers_known_;
+    }
+    if (n > 0) dds_return_loan(publications_.get(), samples, n);
+    if (n < kBatch) return writers_known_;
+  }
+}
+
+void DdsRadio::stop_counting() { publications_.reset(); }
 
 Entity& DdsRadio::writer_for(uint32_t dest) {
   auto it = writers_.find(dest);

@@ -64,6 +64,15 @@ class DdsRadio : public Radio {
   uint32_t matched_peers() const;
   // Every writer made at start is matched, and so is our reader by as many.
   bool discovered() const;
+  // Gossip writers (ours and everyone's) this participant has learnt of.
+  // Without multicast, discovery sends every one of the swarm's N x (N-1)
+  // writers to every participant: a robot is matched (discovered()) after
+  // the 2 (N-1) that concern it, but the rest went on streaming for 30-40 s
+  // and slowed the running swarm to half speed. Waiting for all of them
+  // moves that into the start. Reads Cyclone's DCPSPublication topic; call
+  // stop_counting() once done to free it.
+  uint64_t gossip_writers_known();
+  void stop_counting();
 
  private:
   void run();
@@ -77,6 +86,8 @@ class DdsRadio : public Radio {
   Entity topic_;
   Entity subscriber_;
   Entity reader_;
+  Entity publications_;  // DCPSPublication, until stop_counting()
+  uint64_t writers_known_ = 0;
   mutable std::mutex writers_mu_;  // writers_ and lru_ (the thread may evict)
   std::map<uint32_t, std::pair<Entity, Entity>> writers_;  // dest -> (publisher, writer)
   std::list<uint32_t> lru_;                                // most recent first

@@ -34,6 +34,8 @@ constexpr const char* kUsageTail = R"(  --checkpoint-every K  checkpoint at ever
   --radio-loss-permille P  Cyclone drops P per mille of this robot's outgoing
                     gossip packets (Internal/Test/XmitLossiness; default 0)
   --idle-timeout S  exit if no frame came for S seconds (default 30)
+  --discovery-timeout S  wait at most S seconds for the radio to learn the
+                    swarm's gossip writers before saying ready (default 90)
   --help            this text
 Exit status: 0 done (the world said so) or stopped, 1 failed, 2 bad input.
 )";
@@ -82,7 +84,7 @@ swarm::EvaluationReport from_state(const swarm::proto::EvaluationReportState& s)
 
 int main(int argc, char** argv) {
   swarm::Flags flags(swarm::launch::process_flag_names(
-                         {"id", "checkpoint-every", "radio-loss-permille", "idle-timeout"}),
+                         {"id", "checkpoint-every", "radio-loss-permille", "idle-timeout", "discovery-timeout"}),
                      swarm::launch::process_bool_flag_names({}));
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "robot_node: " << err << "\n";
@@ -96,12 +98,13 @@ int main(int argc, char** argv) {
   if (!swarm::launch::load_process_setup(flags, "robot_node", &ps)) return 2;
   const auto& setup = ps.setup;
   const auto robots = static_cast<uint32_t>(setup.world.robot_count);
-  uint64_t every = 1, loss = 0, idle = 30, id_flag = 0;
+  uint64_t every = 1, loss = 0, idle = 30, discovery = 90, id_flag = 0;
   if (!swarm::parse_u64(flags.get("checkpoint-every", "1"), &every) || every == 0 ||
       !swarm::parse_u64(flags.get("radio-loss-permille", "0"), &loss) || loss > 1000 ||
-      !swarm::parse_u64(flags.get("idle-timeout", "30"), &idle)) {
+      !swarm::parse_u64(flags.get("idle-timeout", "30"), &idle) ||
+      !swarm::parse_u64(flags.get("discovery-timeout", "90"), &discovery)) {
     std::cerr << "robot_node: --checkpoint-every >= 1, --radio-loss-permille in [0, 1000], "
-                 "--idle-timeout in seconds\n";
+                 "--idle-timeout and --discovery-timeout in seconds\n";
     return 2;
   }
   const bool have_id = flags.has("id");
@@ -161,14 +164,21 @@ int main(int argc, char** argv) {
       rdef.xmit_loss_permille = static_cast<int>(loss);
       for (uint32_t i = 0; i < robots; ++i) rdef.peers.push_back(i);
       radio = std::make_unique<swarm::dds::DdsRadio>(id, rdef);
-      // Bounded: a swarm with robots missing starts anyway; newscast absorbs
-      // messages to peers not matched yet.
+      // Ready once our peers are matched and every robot's gossip writers
+      // are known here (see DdsRadio::gossip_writers_known: discovery left
+      // for the run halved its speed). Bounded: a swarm with robots missing
+      // starts anyway; newscast absorbs messages to peers not matched yet.
+      const uint64_t writers = static_cast<uint64_t>(robots) *
+                               std::min<uint64_t>(robots - 1, rdef.max_writers);
       const auto t_disc = Clock::now();
-      while (!g_stop && !radio->discovered() && since(t_disc) < static_cast<double>(idle)) {
+      while (!g_stop && since(t_disc) < static_cast<double>(discovery) &&
+             !(radio->discovered() && radio->gossip_writers_known() >= writers)) {
         bus.poll(DDS_MSECS(20));
       }
-      spdlog::info("radio: {} of {} peers matched after {:.2f} s", radio->matched_peers(),
-                   robots - 1, since(t_disc));
+      spdlog::info("radio: {} of {} peers matched, {} of {} gossip writers known after {:.2f} s",
+                   radio->matched_peers(), robots - 1, radio->gossip_writers_known(), writers,
+                   since(t_disc));
+      radio->stop_counting();
     }
     if (!join(true)) return g_stop ? 0 : 1;
     // Newscast learns its first peers as DDS discovery would: every id.

@@ -29,7 +29,8 @@ seasons, stepped in lockstep with the robot_node processes over DDS.
 constexpr const char* kUsageTail = R"(  --deadline-ms MS  how long a tick waits for motors before the silent robots
                     are marked absent and stand still (default 200)
   --start-timeout S seconds to wait for all robots to join before starting
-                    with those present (default 60)
+                    with those present (default 120: a robot takes up
+                    to its --discovery-timeout, 90 s, to learn the swarm)
   --quiet           no progress line
   --help            this text
 Exit status: 0 done or stopped by SIGINT/SIGTERM, 1 failed, 2 bad input.
@@ -57,9 +58,9 @@ int main(int argc, char** argv) {
   }
   swarm::launch::ProcessSetup ps;
   if (!swarm::launch::load_process_setup(flags, "world_server", &ps)) return 2;
-  uint64_t deadline_ms = 200, start_timeout = 60;
+  uint64_t deadline_ms = 200, start_timeout = 120;
   if (!swarm::parse_u64(flags.get("deadline-ms", "200"), &deadline_ms) || deadline_ms == 0 ||
-      !swarm::parse_u64(flags.get("start-timeout", "60"), &start_timeout)) {
+      !swarm::parse_u64(flags.get("start-timeout", "120"), &start_timeout)) {
     std::cerr << "world_server: --deadline-ms and --start-timeout take whole numbers (ms >= 1)\n";
     return 2;
   }

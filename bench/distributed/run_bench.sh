@@ -5,7 +5,11 @@
 # ddsperf ping/pong measured in the same run (the floor of one lockstep tick:
 # a tick is a Frame out and N Motors back). Ticks/s count from the first tick,
 # once every robot is ready (its radio has discovered the swarm); the time that
-# took is printed as "start". Prints one line per repetition and the medians.
+# took is printed as "start". Each repetition also runs the same lockstep
+# without the swarm: over plain UDP (udp_lockstep, the platform's floor for
+# one process per robot) and over bare Cyclone (dds_lockstep, the body
+# domain alone), so the swarm's cost splits into the platform's, Cyclone's
+# and ours. Prints one line per repetition and the medians.
 # --netns (root) runs ddsperf and the swarm in a fresh network namespace whose
 # lo carries multicast (launch/netns.sh), the swarm with --multicast;
 # --dds-config FILE gives the swarm another Cyclone configuration.
@@ -51,12 +55,20 @@ rtt() {  # domain, size: median of ddsperf's per-second 50% round trips, in us
 }
 median() { sort -n | awk '{a[NR]=$1} END {if (NR) print a[int((NR+1)/2)]; else print "?"}'; }
 
+for p in udp_lockstep dds_lockstep; do
+  [ -x "$bin/bench/distributed/$p" ] || { echo "$bin/bench/distributed/$p not built (bash scripts/build.sh)" >&2; exit 2; }
+done
+rate() { grep -o '[0-9]* ticks/s' | grep -o '[0-9]*' | head -1; }
+
 echo "robots=$robots ticks=$ticks repetitions=$repeat"
-tps_all=(); rtt_all=(); rtt2k_all=()
+tps_all=(); rtt_all=(); rtt2k_all=(); udp_all=(); bare_all=()
 for k in $(seq "$repeat"); do
   base=$(( (RANDOM % 100) * 2 + 20 ))
   r12=$(rtt $((base + 1)) 12)
   r2k=$(rtt $((base + 1)) 2200)
+  udp=$("${netns[@]}" "$bin/bench/distributed/udp_lockstep" --robots "$robots" --ticks $((ticks * 2)) 2>&1 | rate)
+  bare=$("${netns[@]}" "$bin/bench/distributed/dds_lockstep" --robots "$robots" --ticks "$ticks" \
+      --domain $((base + 1)) "${multicast[@]}" 2>&1 | rate)
   out="$work/run$k"
   "${netns[@]}" "$root/launch/swarm_launch.sh" --bin "$bin" --robots "$robots" --domain "$base" \
       --out "$out" "${dds[@]}" "${multicast[@]}" -- --ticks "$ticks" --seasons 2 "${extra[@]}" >/dev/null 2>&1
@@ -64,9 +76,10 @@ for k in $(seq "$repeat"); do
   tps=$(echo "$line" | grep -o '([0-9]* ticks/s)' | grep -o '[0-9]*')
   missed=$(echo "$line" | grep -o 'deadlines missed [0-9]*' | grep -o '[0-9]*$')
   start=$(grep -o "robots after [0-9.]*s" "$out/world_server.log" | grep -o "[0-9.]*s$")
-  echo "run $k: ${tps:-?} ticks/s (deadlines missed ${missed:-?}, start ${start:-?}); ddsperf round trip 50%: ${r12} us (12 B), ${r2k} us (2.2 kB)"
-  tps_all+=("${tps:-0}"); rtt_all+=("$r12"); rtt2k_all+=("$r2k")
+  echo "run $k: ${tps:-?} ticks/s (deadlines missed ${missed:-?}, start ${start:-?}); bare Cyclone lockstep ${bare:-?}, UDP lockstep ${udp:-?} ticks/s; ddsperf round trip 50%: ${r12} us (12 B), ${r2k} us (2.2 kB)"
+  tps_all+=("${tps:-0}"); rtt_all+=("$r12"); rtt2k_all+=("$r2k"); udp_all+=("${udp:-0}"); bare_all+=("${bare:-0}")
 done
 echo "median: $(printf '%s\n' "${tps_all[@]}" | median) ticks/s with $robots robot processes;" \
+     "bare Cyclone lockstep $(printf '%s\n' "${bare_all[@]}" | median), UDP lockstep $(printf '%s\n' "${udp_all[@]}" | median) ticks/s;" \
      "ddsperf round trip $(printf '%s\n' "${rtt_all[@]}" | median) us (12 B)," \
      "$(printf '%s\n' "${rtt2k_all[@]}" | median) us (2.2 kB)"

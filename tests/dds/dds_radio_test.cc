@@ -56,6 +56,24 @@ TEST(DdsRadioTest, AddressedMessageReachesOnlyItsDestination) {
   EXPECT_EQ(r1.counters().dropped_foreign, 0u);
 }
 
+// Every radio learns of the swarm's N x (N - 1) gossip writers (its own
+// included), each counted once however often it looks.
+TEST(DdsRadioTest, CountsEveryGossipWriterOfTheSwarmOnce) {
+  RadioDef d = def_for(164);
+  d.peers = {0, 1, 2};
+  DdsRadio r0(0, d), r1(1, d), r2(2, d);
+  DdsRadio* radios[] = {&r0, &r1, &r2};
+  for (DdsRadio* r : radios) {
+    ASSERT_TRUE(eventually([] { std::this_thread::yield(); },
+                           [&] { return r->gossip_writers_known() >= 6; }));
+  }
+  for (DdsRadio* r : radios) {
+    EXPECT_EQ(r->gossip_writers_known(), 6u);
+    r->stop_counting();
+    EXPECT_EQ(r->gossip_writers_known(), 6u);
+  }
+}
+
 TEST(DdsRadioTest, OversizedCacheIsDroppedAtDecode) {
   RadioDef d = def_for(162);
   d.limits.max_items = 4;

@@ -1,0 +1,268 @@
+// Bare Cyclone DDS lockstep, one process per robot: the distributed swarm's
+// body domain with nothing else (no radio, monitor, world physics, robot
+// mind or conversion). The same wire types, QoS, built-in configuration and
+// data-available listeners as common/dds_bus.cc: the world writes one Frame
+// sample per tick, every robot's listener answers with its Motor, and the
+// world's Motor listener writes the next Frame once all N are in. Next to
+// udp_lockstep (the same lockstep over plain UDP) it splits the swarm's cost
+// into the platform's, Cyclone's, and ours.
+//   build/bench/distributed/dds_lockstep [--robots 50] [--ticks 20000] [--domain D]
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <mutex>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "common/dds_config.h"
+#include "common/dds_entities.h"
+#include "common/flags.h"
+#include "common/text.h"
+#include "swarm_dds.h"
+
+namespace {
+
+using namespace swarm::dds;
+
+constexpr const char* kUsage = R"(usage: dds_lockstep [--robots N] [--ticks T] [--domain D] [--multicast]
+
+Lockstep over Cyclone DDS, one process per robot, as the swarm's body domain:
+one Frame sample (N x 11 sensors) per tick, N keyed Motors back, reliable,
+replies written inside data-available listeners. Prints ticks/s from the first
+tick, after every robot has matched. Defaults: 50 robots, 20000 ticks, a
+random domain in [200, 230). --multicast: the built-in config with multicast
+on lo (run it in a network namespace made by launch/netns.sh).
+)";
+constexpr uint64_t kStop = UINT64_MAX;
+constexpr uint32_t kSensors = 11;
+
+struct Shared {
+  std::mutex mu;
+  std::condition_variable cv;
+  uint64_t tick = 0;
+  uint32_t answered = 0;
+  bool done = false;
+};
+
+struct Endpoint {
+  Entity domain, participant, t_frame, t_motor, writer, reader;
+  Endpoint(uint32_t d, bool multicast) {
+    NetworkDef net;
+    net.multicast = multicast;
+    domain = create_domain(d, domain_config(d, net));
+    participant = create_participant(d);
+    Qos topic_qos;
+    topic_qos.reliable().volatile_durability();
+    t_frame = create_topic(participant, &swarm_dds_Frame_desc, "swarm_frame", &topic_qos);
+    t_motor = create_topic(participant, &swarm_dds_Motor_desc, "swarm_motor", &topic_qos);
+  }
+  void listen(const Entity& topic, const Qos& qos, dds_on_data_available_fn fn, void* arg) {
+    dds_listener_t* l = dds_create_listener(arg);
+    dds_lset_data_available(l, fn);
+    const dds_entity_t r = dds_create_reader(participant.get(), topic.get(), qos.get(), l);
+    dds_delete_listener(l);
+    reader = Entity(check(r, "dds_create_reader"));
+  }
+};
+
+// As common/dds_bus.cc.
+struct BodyQos {
+  Qos frame, motor;
+  BodyQos() {
+    frame.reliable().keep_last(2);
+    motor.reliable().keep_last(4);
+  }
+};
+
+struct RobotCtx {
+  uint32_t id;
+  Endpoint* ep;
+  Shared* sh;
+};
+
+// Listeners are C callbacks: nothing may be thrown through Cyclone.
+void on_frame(dds_entity_t reader, void* arg) noexcept try {
+  auto* c = static_cast<RobotCtx*>(arg);
+  take_all<swarm_dds_Frame>(reader, [&](const swarm_dds_Frame& f, const dds_sample_info_t&) {
+    if (f.tick == kStop) {
+      std::lock_guard<std::mutex> lock(c->sh->mu);
+      c->sh->done = true;
+      c->sh->cv.notify_all();
+      return;
+    }
+    const float* s = f.sensors._buffer + c->id * kSensors;
+    swarm_dds_Motor m{c->id, f.tick, s[0] * 0.5f, s[1] * 0.5f, false};
+    dds_write(c->ep->writer.get(), &m);
+  });
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "dds_lockstep: listener: %s\n", e.what());
+}
+
+[[noreturn]] void robot(uint32_t id, uint32_t domain, bool multicast) {
+  try {
+    Endpoint ep(domain, multicast);
+    Shared sh;
+    RobotCtx ctx{id, &ep, &sh};
+    const BodyQos qos;
+    ep.writer = create_writer(ep.participant, ep.t_motor, qos.motor);
+    ep.listen(ep.t_frame, qos.frame, on_frame, &ctx);
+    std::unique_lock<std::mutex> lock(sh.mu);
+    // The world's stop frame ends us (and its death: PR_SET_PDEATHSIG).
+    const bool stopped = sh.cv.wait_for(lock, std::chrono::minutes(10), [&] { return sh.done; });
+    lock.unlock();
+    ep.reader.reset();  // no listener may fire into a dying context
+    _exit(stopped ? 0 : 1);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dds_lockstep robot %u: %s\n", id, e.what());
+    _exit(1);
+  }
+}
+
+struct WorldCtx {
+  Endpoint* ep;
+  Shared* sh;
+  swarm_dds_Frame frame;
+  uint64_t ticks;
+  std::vector<uint64_t> last_tick;  // per robot: the tick of its last Motor
+};
+
+void publish(WorldCtx* w, uint64_t tick) {
+  w->frame.tick = tick;
+  dds_write(w->ep->writer.get(), &w->frame);
+}
+
+void on_motor(dds_entity_t reader, void* arg) noexcept try {
+  auto* w = static_cast<WorldCtx*>(arg);
+  std::lock_guard<std::mutex> lock(w->sh->mu);
+  take_all<swarm_dds_Motor>(reader, [&](const swarm_dds_Motor& m, const dds_sample_info_t&) {
+    if (m.robot_id >= w->last_tick.size() || m.tick != w->sh->tick || w->last_tick[m.robot_id] == m.tick) return;
+    w->last_tick[m.robot_id] = m.tick;
+    if (++w->sh->answered < w->last_tick.size()) return;
+    w->sh->answered = 0;
+    if (++w->sh->tick == w->ticks) {
+      w->sh->done = true;
+      w->sh->cv.notify_all();
+      return;
+    }
+    publish(w, w->sh->tick);
+  });
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "dds_lockstep: listener: %s\n", e.what());
+}
+
+uint32_t matched(const Endpoint& ep) {
+  dds_publication_matched_status_t pub{};
+  dds_subscription_matched_status_t sub{};
+  dds_get_publication_matched_status(ep.writer.get(), &pub);
+  dds_get_subscription_matched_status(ep.reader.get(), &sub);
+  return std::min(pub.current_count, sub.current_count);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  swarm::Flags flags({"robots", "ticks", "domain"}, {"multicast"});
+  if (auto why = flags.parse(argc, argv); !why.empty()) {
+    std::fprintf(stderr, "dds_lockstep: %s\n%s", why.c_str(), kUsage);
+    return 2;
+  }
+  if (flags.help()) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  uint64_t robots = 0, ticks = 0, domain = 0;
+  const std::string random_domain = std::to_string(200 + std::random_device{}() % 30);
+  if (!swarm::parse_u64(flags.get("robots", "50"), &robots) || robots < 1 || robots > 100 ||
+      !swarm::parse_u64(flags.get("ticks", "20000"), &ticks) || ticks < 2 ||
+      !swarm::parse_u64(flags.get("domain", random_domain), &domain) || domain > 230) {
+    std::fprintf(stderr, "dds_lockstep: --robots in [1, 100], --ticks >= 2, --domain in [0, 230]\n");
+    return 2;
+  }
+  const bool multicast = flags.has("multicast");
+
+  // Robots first: Cyclone's threads must not exist when we fork.
+  std::vector<pid_t> pids;
+  auto kill_all = [&] {
+    for (pid_t p : pids) kill(p, SIGKILL);
+    for (pid_t p : pids) waitpid(p, nullptr, 0);
+  };
+  for (uint32_t i = 0; i < robots; ++i) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      robot(i, static_cast<uint32_t>(domain), multicast);
+    }
+    if (pid < 0) {
+      std::perror("dds_lockstep: fork");
+      kill_all();
+      return 1;
+    }
+    pids.push_back(pid);
+  }
+
+  int rc = 0;
+  try {
+    Endpoint ep(static_cast<uint32_t>(domain), multicast);
+    Shared sh;
+    WorldCtx w{&ep, &sh, {}, ticks, std::vector<uint64_t>(robots, kStop)};
+    std::vector<float> sensors(robots * kSensors, 0.25f);
+    std::vector<int32_t> eaten(robots, 0);
+    w.frame.robots = static_cast<uint32_t>(robots);
+    w.frame.sensors = {static_cast<uint32_t>(sensors.size()), static_cast<uint32_t>(sensors.size()),
+                       sensors.data(), false};
+    w.frame.plants_eaten = {static_cast<uint32_t>(robots), static_cast<uint32_t>(robots), eaten.data(), false};
+    const BodyQos qos;
+    ep.writer = create_writer(ep.participant, ep.t_frame, qos.frame);
+    ep.listen(ep.t_motor, qos.motor, on_motor, &w);
+
+    const auto t_start = std::chrono::steady_clock::now();
+    auto since = [](std::chrono::steady_clock::time_point t) {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    };
+    while (matched(ep) < robots) {
+      if (since(t_start) > 120) throw std::runtime_error("robots did not match within 120 s");
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    const double start_s = since(t_start);
+    const auto t0 = std::chrono::steady_clock::now();
+    std::unique_lock<std::mutex> lock(sh.mu);
+    publish(&w, 0);
+    uint64_t seen = 0, republished = 0;
+    // A robot whose reader matched a moment after the writer's first write
+    // misses tick 0; the same frame again is harmless (robots answer once).
+    while (!sh.cv.wait_for(lock, std::chrono::milliseconds(200), [&] { return sh.done; })) {
+      if (sh.tick == seen) {
+        publish(&w, sh.tick);
+        ++republished;
+      }
+      seen = sh.tick;
+    }
+    const double s = since(t0);
+    lock.unlock();
+    ep.reader.reset();
+    std::printf("dds_lockstep: %llu robots, %llu ticks in %.2f s: %.0f ticks/s (start %.1f s, republished %llu)\n",
+                static_cast<unsigned long long>(robots), static_cast<unsigned long long>(ticks), s,
+                ticks / s, start_s, static_cast<unsigned long long>(republished));
+    std::fflush(stdout);
+    publish(&w, kStop);
+    dds_wait_for_acks(ep.writer.get(), DDS_SECS(5));
+    w.frame.sensors._buffer = nullptr;  // ours, not Cyclone's to free
+    w.frame.plants_eaten._buffer = nullptr;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dds_lockstep: %s\n", e.what());
+    kill_all();
+    return 1;
+  }
+  for (pid_t p : pids) {
+    int st = 0;
+    if (waitpid(p, &st, 0) != p || !WIFEXITED(st) || WEXITSTATUS(st) != 0) rc = 1;
+  }
+  return rc;
+}
