@@ -140,7 +140,9 @@ bool DdsBus::wait_until(std::unique_lock<std::mutex>& lock, const std::function<
 
 int DdsBus::take_frames() {
   return take_all<swarm_dds_Frame>(r_frame_, [&](const swarm_dds_Frame& w, const dds_sample_info_t&) {
-    if (auto why = from_wire(w, def_.robots, &frame_in_); !why.empty()) return drop(Drop::kFrame, why);
+    if (auto why = from_wire(w, def_.robots, &frame_in_, frame_slot_); !why.empty()) {
+      return drop(Drop::kFrame, why);
+    }
     for (auto* h : frames_) h->on_frame(frame_in_);
   });
 }

@@ -60,6 +60,13 @@ class DdsBus : public Bus {
     std::lock_guard<std::mutex> l(mu_);
     wake_when_ = std::move(f);
   }
+  // Robot: frames are checked and copied for this robot's slot only (the
+  // whole frame was 4 us of each robot's ~110 us tick here, for 49 slots it
+  // never reads). Unset: every slot.
+  void set_frame_slot(uint32_t robot_id) {
+    std::lock_guard<std::mutex> l(mu_);
+    frame_slot_ = robot_id;
+  }
   // World: a robot asks to join (robot_id = kAnyId asks for a free id);
   // `ready`: it is set up and answers frames from now on.
   std::function<void(uint64_t nonce, uint32_t robot_id, bool ready)> on_join;
@@ -116,6 +123,7 @@ class DdsBus : public Bus {
   std::vector<StatusHandler*> statuses_;
   WireFrame wire_frame_;
   Frame frame_in_;
+  uint32_t frame_slot_ = kAllSlots;
   std::array<uint64_t, static_cast<int>(Drop::kCount)> dropped_{};
   std::mutex mu_;
   std::condition_variable cv_;

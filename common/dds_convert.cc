@@ -29,7 +29,8 @@ void to_wire(const Frame& f, WireFrame* out) {
   point(out->msg.plants_eaten, out->plants);
 }
 
-std::string from_wire(const swarm_dds_Frame& in, uint32_t expected_robots, Frame* out) {
+std::string from_wire(const swarm_dds_Frame& in, uint32_t expected_robots, Frame* out,
+                      uint32_t only) {
   if (in.robots != expected_robots) {
     return "frame for " + std::to_string(in.robots) + " robots, expected " +
            std::to_string(expected_robots);
@@ -38,11 +39,14 @@ std::string from_wire(const swarm_dds_Frame& in, uint32_t expected_robots, Frame
     return "frame arrays do not match its robot count";
   }
   if (in.season < 1 || in.season > 3) return "frame season " + std::to_string(in.season);
+  if (only != kAllSlots && only >= in.robots) return "frame has no slot for robot " + std::to_string(only);
   out->tick = in.tick;
   out->season = in.season;
   out->sensors.resize(in.robots);
   out->plants_eaten.resize(in.robots);
-  for (uint32_t i = 0; i < in.robots; ++i) {
+  const uint32_t first = only == kAllSlots ? 0 : only;
+  const uint32_t last = only == kAllSlots ? in.robots : only + 1;
+  for (uint32_t i = first; i < last; ++i) {
     for (int k = 0; k < kSensorCount; ++k) {
       const float v = in.sensors._buffer[i * kSensorCount + k];
       if (!(v >= 0.0f && v <= 1.0f)) return "sensor value outside [0,1] or NaN";

@@ -20,7 +20,12 @@ struct WireFrame {
   std::vector<int32_t> plants;
 };
 void to_wire(const Frame& f, WireFrame* out);
-std::string from_wire(const swarm_dds_Frame& in, uint32_t expected_robots, Frame* out);
+// `only`: a robot reads its own slot of the frame only, so only that slot is
+// checked and copied (the shape is checked whole); the other slots of `out`
+// keep what they held. kAllSlots: every slot.
+constexpr uint32_t kAllSlots = 0xFFFFFFFFu;
+std::string from_wire(const swarm_dds_Frame& in, uint32_t expected_robots, Frame* out,
+                      uint32_t only = kAllSlots);
 
 void to_wire(const MotorCommand& m, swarm_dds_Motor* out);
 std::string from_wire(const swarm_dds_Motor& in, MotorCommand* out);

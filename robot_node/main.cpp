@@ -188,6 +188,7 @@ int main(int argc, char** argv) {
     }
     swarm::robot::Robot robot(id, setup.robot, setup.seed, radio.get(), peers);
     swarm::robot::RobotNode node(&robot, &bus);
+    bus.set_frame_slot(id);
 
     // Resume from our checkpoint, if there is one.
     const std::string dir = setup.out_dir + "/robots";

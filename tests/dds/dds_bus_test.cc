@@ -102,6 +102,43 @@ TEST(DdsBusTest, FrameMotorReportAndStatusTravelBetweenRoles) {
   EXPECT_EQ(mon.statuses[0].reports_total, 1u);
 }
 
+// A robot that reads only its own slot: nonsense elsewhere in the frame does
+// not concern it; nonsense in its slot drops the frame.
+TEST(DdsBusTest, RobotChecksAndCopiesOnlyItsOwnSlot) {
+  DdsBus world(Role::kWorld, def_for(156));
+  DdsBus robot(Role::kRobot, def_for(156));
+  robot.set_frame_slot(1);
+  FrameSink frames;
+  robot.add(&frames);
+  ASSERT_TRUE(eventually([&] { world.poll(DDS_MSECS(20)); }, [&] { return world.matched_readers() >= 1; }));
+
+  Frame other = frame(3, 3);
+  other.sensors[0][0] = std::numeric_limits<float>::quiet_NaN();
+  ASSERT_TRUE(eventually(
+      [&] {
+        world.publish(other);
+        robot.poll(DDS_MSECS(20));
+      },
+      [&] { return !frames.frames.empty(); }));
+  const Frame& got = frames.frames.front();
+  EXPECT_EQ(got.tick, 3u);
+  ASSERT_EQ(got.sensors.size(), 3u);
+  EXPECT_EQ(got.sensors[1][kSmell], 0.25f);
+  EXPECT_EQ(got.plants_eaten[1], 2);
+  EXPECT_EQ(got.sensors[0][0], 0.0f);  // never copied
+  EXPECT_EQ(robot.dropped(Drop::kFrame), 0u);
+
+  Frame mine = frame(4, 3);
+  mine.sensors[1][0] = std::numeric_limits<float>::quiet_NaN();
+  ASSERT_TRUE(eventually(
+      [&] {
+        world.publish(mine);
+        robot.poll(DDS_MSECS(20));
+      },
+      [&] { return robot.dropped(Drop::kFrame) >= 1; }));
+  for (const Frame& f : frames.frames) EXPECT_NE(f.tick, 4u);
+}
+
 // Samples that decode to nonsense are dropped and counted; nothing crashes.
 TEST(DdsBusTest, NonsenseSamplesAreDroppedAndCounted) {
   DdsBus world(Role::kWorld, def_for(152));
