@@ -33,6 +33,13 @@ std::shared_ptr<Entity> acquire_domain(uint32_t id, const std::string& config_xm
   return d;
 }
 
+BodyQos::BodyQos() {
+  // Frame: the latest matters, one sample per tick for the whole swarm.
+  frame.reliable().keep_last(2);
+  // Motor: keyed per robot; the world takes them as they come.
+  motor.reliable().keep_last(4);
+}
+
 DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
   domain_ = acquire_domain(def.domain, domain_config(def.domain, def.net));
   participant_ = create_participant(def.domain);
@@ -50,12 +57,9 @@ DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
   t_join_ = create_topic(participant_, &swarm_dds_Join_desc, "swarm_join", &topic_qos);
   t_join_reply_ = create_topic(participant_, &swarm_dds_JoinReply_desc, "swarm_join_reply", &topic_qos);
 
-  // Frame: the latest matters, one sample per tick for the whole swarm.
-  Qos frame_qos;
-  frame_qos.reliable().keep_last(2);
-  // Motor: keyed per robot; the world takes them as they come.
-  Qos motor_qos;
-  motor_qos.reliable().keep_last(4);
+  const BodyQos body;
+  const Qos& frame_qos = body.frame;
+  const Qos& motor_qos = body.motor;
   // Reports: none may be lost (the monitor's files are the experiment).
   Qos report_qos;
   report_qos.reliable(DDS_SECS(1)).keep_all();

@@ -34,6 +34,13 @@ struct BusDef {
   bool listeners = true;
 };
 
+// The lockstep's readers and writers: Frame and Motor (shared with
+// bench/distributed/dds_lockstep, which must run exactly the swarm's body).
+struct BodyQos {
+  Qos frame, motor;
+  BodyQos();
+};
+
 // Why a received sample was dropped.
 enum class Drop : int { kFrame = 0, kMotor, kReport, kStatus, kJoin, kCount };
 

@@ -190,19 +190,19 @@ class WaitSet {
   Entity guard_;
 };
 
-// Takes every available sample of type T from `reader` (loaned buffers,
-// returned before this returns) and calls f(const T&, const dds_sample_info_t&)
-// for each valid one. Returns the number of valid samples.
-// `reader` as a raw handle too, for a listener's argument.
-template <class T, class F>
-int take_all(dds_entity_t reader, F&& f) {
+// Calls f(const T&, const dds_sample_info_t&) for each valid sample that
+// `get(reader, samples, infos, n)` (dds_take or a dds_read variant, with
+// loaned buffers, returned before this returns) hands over, in batches until
+// none is left. Returns the number of valid samples.
+template <class T, class Get, class F>
+int each_sample(dds_entity_t reader, Get&& get, const char* what, F&& f) {
   constexpr int kBatch = 64;
   int total = 0;
   for (;;) {
     void* samples[kBatch] = {nullptr};
     dds_sample_info_t infos[kBatch];
-    const dds_return_t n = dds_take(reader, samples, infos, kBatch, kBatch);
-    if (n < 0) throw DdsError("dds_take", n);
+    const dds_return_t n = get(reader, samples, infos, kBatch);
+    if (n < 0) throw DdsError(what, n);
     for (dds_return_t i = 0; i < n; ++i) {
       if (infos[i].valid_data) {
         f(*static_cast<const T*>(samples[i]), infos[i]);
@@ -212,6 +212,16 @@ int take_all(dds_entity_t reader, F&& f) {
     if (n > 0) dds_return_loan(reader, samples, n);
     if (n < kBatch) return total;
   }
+}
+
+// Takes every available sample of type T from `reader`; `reader` as a raw
+// handle too, for a listener's argument.
+template <class T, class F>
+int take_all(dds_entity_t reader, F&& f) {
+  return each_sample<T>(
+      reader,
+      [](dds_entity_t r, void** s, dds_sample_info_t* i, int n) { return dds_take(r, s, i, n, n); },
+      "dds_take", std::forward<F>(f));
 }
 template <class T, class F>
 int take_all(const Entity& reader, F&& f) {

@@ -93,21 +93,17 @@ uint32_t DdsRadio::matched_peers_locked() const {
 
 uint64_t DdsRadio::gossip_writers_known() {
   if (!publications_) return writers_known_;
-  constexpr int kBatch = 64;
-  for (;;) {
-    void* samples[kBatch] = {nullptr};
-    dds_sample_info_t infos[kBatch];
-    // Each publication once: samples already read stay, marked read.
-    const dds_return_t n =
-        dds_read_mask(publications_.get(), samples, infos, kBatch, kBatch, DDS_NOT_READ_SAMPLE_STATE);
-    if (n < 0) throw DdsError("dds_read_mask(DCPSPublication)", n);
-    for (dds_return_t i = 0; i < n; ++i) {
-      const auto* ep = static_cast<const dds_builtintopic_endpoint_t*>(samples[i]);
-      if (infos[i].valid_data && std::strcmp(ep->topic_name, kTopic) == 0) ++writers_known_;
-    }
-    if (n > 0) dds_return_loan(publications_.get(), samples, n);
-    if (n < kBatch) return writers_known_;
-  }
+  // Each publication once: samples already read stay, marked read.
+  each_sample<dds_builtintopic_endpoint_t>(
+      publications_.get(),
+      [](dds_entity_t r, void** s, dds_sample_info_t* i, int n) {
+        return dds_read_mask(r, s, i, n, n, DDS_NOT_READ_SAMPLE_STATE);
+      },
+      "dds_read_mask(DCPSPublication)",
+      [&](const dds_builtintopic_endpoint_t& ep, const dds_sample_info_t&) {
+        if (std::strcmp(ep.topic_name, kTopic) == 0) ++writers_known_;
+      });
+  return writers_known_;
 }
 
 void DdsRadio::stop_counting() { publications_.reset(); }

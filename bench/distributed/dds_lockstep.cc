@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/dds_bus.h"
 #include "common/dds_config.h"
 #include "common/dds_entities.h"
 #include "common/flags.h"
@@ -41,7 +42,6 @@ random domain in [200, 230). --multicast: the built-in config with multicast
 on lo (run it in a network namespace made by launch/netns.sh).
 )";
 constexpr uint64_t kStop = UINT64_MAX;
-constexpr uint32_t kSensors = 11;
 
 struct Shared {
   std::mutex mu;
@@ -72,15 +72,6 @@ struct Endpoint {
   }
 };
 
-// As common/dds_bus.cc.
-struct BodyQos {
-  Qos frame, motor;
-  BodyQos() {
-    frame.reliable().keep_last(2);
-    motor.reliable().keep_last(4);
-  }
-};
-
 struct RobotCtx {
   uint32_t id;
   Endpoint* ep;
@@ -97,7 +88,7 @@ void on_frame(dds_entity_t reader, void* arg) noexcept try {
       c->sh->cv.notify_all();
       return;
     }
-    const float* s = f.sensors._buffer + c->id * kSensors;
+    const float* s = f.sensors._buffer + c->id * swarm::kSensorCount;
     swarm_dds_Motor m{c->id, f.tick, s[0] * 0.5f, s[1] * 0.5f, false};
     dds_write(c->ep->writer.get(), &m);
   });
@@ -212,7 +203,7 @@ int main(int argc, char** argv) {
     Endpoint ep(static_cast<uint32_t>(domain), multicast);
     Shared sh;
     WorldCtx w{&ep, &sh, {}, ticks, std::vector<uint64_t>(robots, kStop)};
-    std::vector<float> sensors(robots * kSensors, 0.25f);
+    std::vector<float> sensors(robots * swarm::kSensorCount, 0.25f);
     std::vector<int32_t> eaten(robots, 0);
     w.frame.robots = static_cast<uint32_t>(robots);
     w.frame.sensors = {static_cast<uint32_t>(sensors.size()), static_cast<uint32_t>(sensors.size()),

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "common/file_io.h"
@@ -112,14 +113,18 @@ TEST(DdsBusTest, RobotChecksAndCopiesOnlyItsOwnSlot) {
   robot.add(&frames);
   ASSERT_TRUE(eventually([&] { world.poll(DDS_MSECS(20)); }, [&] { return world.matched_readers() >= 1; }));
 
+  // Best-effort delivery of one frame: republished until `done`.
+  auto publish_until = [&](const Frame& f, const std::function<bool()>& done) {
+    return eventually(
+        [&] {
+          world.publish(f);
+          robot.poll(DDS_MSECS(20));
+        },
+        done);
+  };
   Frame other = frame(3, 3);
   other.sensors[0][0] = std::numeric_limits<float>::quiet_NaN();
-  ASSERT_TRUE(eventually(
-      [&] {
-        world.publish(other);
-        robot.poll(DDS_MSECS(20));
-      },
-      [&] { return !frames.frames.empty(); }));
+  ASSERT_TRUE(publish_until(other, [&] { return !frames.frames.empty(); }));
   const Frame& got = frames.frames.front();
   EXPECT_EQ(got.tick, 3u);
   ASSERT_EQ(got.sensors.size(), 3u);
@@ -130,12 +135,7 @@ TEST(DdsBusTest, RobotChecksAndCopiesOnlyItsOwnSlot) {
 
   Frame mine = frame(4, 3);
   mine.sensors[1][0] = std::numeric_limits<float>::quiet_NaN();
-  ASSERT_TRUE(eventually(
-      [&] {
-        world.publish(mine);
-        robot.poll(DDS_MSECS(20));
-      },
-      [&] { return robot.dropped(Drop::kFrame) >= 1; }));
+  ASSERT_TRUE(publish_until(mine, [&] { return robot.dropped(Drop::kFrame) >= 1; }));
   for (const Frame& f : frames.frames) EXPECT_NE(f.tick, 4u);
 }
 
