@@ -5,7 +5,9 @@
 // sample per tick, every robot's listener answers with its Motor, and the
 // world's Motor listener writes the next Frame once all N are in. Next to
 // udp_lockstep (the same lockstep over plain UDP) it splits the swarm's cost
-// into the platform's, Cyclone's, and ours.
+// into the platform's, Cyclone's, and ours. --robot bus|mind puts the swarm's
+// own robot edge (DdsBus, then RobotNode and the mind) back into the robot
+// processes, one piece at a time, to bisect what ours costs.
 //   build/bench/distributed/dds_lockstep [--robots 50] [--ticks 20000] [--domain D]
 #include <signal.h>
 #include <sys/prctl.h>
@@ -26,6 +28,8 @@
 #include "common/dds_entities.h"
 #include "common/flags.h"
 #include "common/text.h"
+#include "robot_node/robot.h"
+#include "robot_node/robot_node.h"
 #include "swarm_dds.h"
 
 namespace {
@@ -33,6 +37,7 @@ namespace {
 using namespace swarm::dds;
 
 constexpr const char* kUsage = R"(usage: dds_lockstep [--robots N] [--ticks T] [--domain D] [--multicast]
+                    [--robot bare|bus|mind] [--progress] [--exec]
 
 Lockstep over Cyclone DDS, one process per robot, as the swarm's body domain:
 one Frame sample (N x 11 sensors) per tick, N keyed Motors back, reliable,
@@ -40,6 +45,13 @@ replies written inside data-available listeners. Prints ticks/s from the first
 tick, after every robot has matched. Defaults: 50 robots, 20000 ticks, a
 random domain in [200, 230). --multicast: the built-in config with multicast
 on lo (run it in a network namespace made by launch/netns.sh).
+--robot: what answers frames in each robot process (for bisecting the swarm's
+cost): bare (default) a listener on a bare reader; bus the swarm's DdsBus with
+a handler that answers at once; mind DdsBus, RobotNode and a Robot (default
+RobotDef, no radio), as robot_node runs them. --progress: ticks/s of every
+second on stderr. --exec: robots exec this program anew after the fork (a
+process image of their own, as robot_node processes have; --as-robot N is
+how such a robot is started).
 )";
 constexpr uint64_t kStop = UINT64_MAX;
 
@@ -96,8 +108,57 @@ void on_frame(dds_entity_t reader, void* arg) noexcept try {
   std::fprintf(stderr, "dds_lockstep: listener: %s\n", e.what());
 }
 
-[[noreturn]] void robot(uint32_t id, uint32_t domain, bool multicast) {
+enum class RobotSide { kBare, kBus, kMind };
+
+// --robot bus: the swarm's DdsBus, answering each frame at once.
+struct Answer : swarm::FrameHandler {
+  DdsBus* bus;
+  uint32_t id;
+  void on_frame(const swarm::Frame& f) override {
+    const swarm::Sensors& s = f.sensors[id];
+    bus->publish(swarm::MotorCommand{id, f.tick, {s[0] * 0.5f, s[1] * 0.5f}, false});
+  }
+};
+
+// --robot bus|mind: a robot process as robot_node's, without the radio.
+int robot_on_bus(uint32_t id, uint32_t robots, uint32_t domain, bool multicast, bool mind) {
+  NetworkDef net;
+  net.multicast = multicast;
+  DdsBus bus(Role::kRobot, {domain, net, robots});
+  bus.set_frame_slot(id);
+  std::vector<uint32_t> peers;
+  swarm::robot::Robot robot(id, swarm::robot::RobotDef{}, 1, nullptr, peers);
+  swarm::robot::RobotNode node(&robot, &bus);
+  Answer answer;
+  answer.bus = &bus;
+  answer.id = id;
+  struct Stop : swarm::FrameHandler {
+    bool done = false;
+    void on_frame(const swarm::Frame& f) override { done = done || f.tick == kStop; }
+  } stop;
+  // The stop frame must not reach the robot's mind.
+  struct Guard : swarm::FrameHandler {
+    swarm::FrameHandler* inner;
+    void on_frame(const swarm::Frame& f) override {
+      if (f.tick != kStop) inner->on_frame(f);
+    }
+  } guard;
+  guard.inner = mind ? static_cast<swarm::FrameHandler*>(&node) : &answer;
+  bus.add(&stop);
+  bus.add(&guard);
+  // As robot_node's main thread: in poll() (a waitset), not on the bus's
+  // condition variable, which every frame's dispatch notifies.
+  for (int i = 0; i < 1200; ++i) {
+    bus.poll(DDS_MSECS(500));
+    std::lock_guard<std::mutex> lock(bus.mutex());
+    if (stop.done) return 0;
+  }
+  return 1;
+}
+
+[[noreturn]] void robot(uint32_t id, uint32_t robots, uint32_t domain, bool multicast, RobotSide side) {
   try {
+    if (side != RobotSide::kBare) _exit(robot_on_bus(id, robots, domain, multicast, side == RobotSide::kMind));
     Endpoint ep(domain, multicast);
     Shared sh;
     RobotCtx ctx{id, &ep, &sh};
@@ -159,7 +220,7 @@ uint32_t matched(const Endpoint& ep) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags({"robots", "ticks", "domain"}, {"multicast"});
+  swarm::Flags flags({"robots", "ticks", "domain", "robot", "as-robot"}, {"multicast", "progress", "exec"});
   if (auto why = flags.parse(argc, argv); !why.empty()) {
     std::fprintf(stderr, "dds_lockstep: %s\n%s", why.c_str(), kUsage);
     return 2;
@@ -177,7 +238,25 @@ int main(int argc, char** argv) {
     return 2;
   }
   const bool multicast = flags.has("multicast");
+  const bool progress = flags.has("progress");
+  const bool exec = flags.has("exec");
+  const std::string side_name = flags.get("robot", "bare");
+  RobotSide side = RobotSide::kBare;
+  if (side_name == "bus") {
+    side = RobotSide::kBus;
+  } else if (side_name == "mind") {
+    side = RobotSide::kMind;
+  } else if (side_name != "bare") {
+    std::fprintf(stderr, "dds_lockstep: --robot is bare, bus or mind, got '%s'\n", side_name.c_str());
+    return 2;
+  }
 
+  if (flags.has("as-robot")) {
+    uint64_t id = 0;
+    if (!swarm::parse_u64(flags.get("as-robot"), &id) || id >= robots) return 2;
+    robot(static_cast<uint32_t>(id), static_cast<uint32_t>(robots), static_cast<uint32_t>(domain),
+          multicast, side);
+  }
   // Robots first: Cyclone's threads must not exist when we fork.
   std::vector<pid_t> pids;
   auto kill_all = [&] {
@@ -188,7 +267,18 @@ int main(int argc, char** argv) {
     const pid_t pid = fork();
     if (pid == 0) {
       prctl(PR_SET_PDEATHSIG, SIGKILL);
-      robot(i, static_cast<uint32_t>(domain), multicast);
+      if (exec) {
+        // A process of its own image, as robot_node is (not a fork's copy).
+        const std::string id = std::to_string(i), n = std::to_string(robots),
+                          d = std::to_string(domain);
+        std::vector<const char*> args = {argv[0], "--as-robot", id.c_str(), "--robots", n.c_str(),
+                                         "--domain", d.c_str(), "--robot", side_name.c_str()};
+        if (multicast) args.push_back("--multicast");
+        args.push_back(nullptr);
+        execv("/proc/self/exe", const_cast<char* const*>(args.data()));
+        _exit(127);
+      }
+      robot(i, static_cast<uint32_t>(robots), static_cast<uint32_t>(domain), multicast, side);
     }
     if (pid < 0) {
       std::perror("dds_lockstep: fork");
@@ -206,6 +296,7 @@ int main(int argc, char** argv) {
     std::vector<float> sensors(robots * swarm::kSensorCount, 0.25f);
     std::vector<int32_t> eaten(robots, 0);
     w.frame.robots = static_cast<uint32_t>(robots);
+    w.frame.season = 1;
     w.frame.sensors = {static_cast<uint32_t>(sensors.size()), static_cast<uint32_t>(sensors.size()),
                        sensors.data(), false};
     w.frame.plants_eaten = {static_cast<uint32_t>(robots), static_cast<uint32_t>(robots), eaten.data(), false};
@@ -225,7 +316,8 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     std::unique_lock<std::mutex> lock(sh.mu);
     publish(&w, 0);
-    uint64_t seen = 0, republished = 0;
+    uint64_t seen = 0, republished = 0, tick_last = 0;
+    auto t_last = t0;
     // A robot whose reader matched a moment after the writer's first write
     // misses tick 0; the same frame again is harmless (robots answer once).
     while (!sh.cv.wait_for(lock, std::chrono::milliseconds(200), [&] { return sh.done; })) {
@@ -234,7 +326,13 @@ int main(int argc, char** argv) {
         ++republished;
       }
       seen = sh.tick;
+      if (progress && since(t_last) >= 1.0) {
+        std::fprintf(stderr, "%.0f ", (sh.tick - tick_last) / since(t_last));
+        tick_last = sh.tick;
+        t_last = std::chrono::steady_clock::now();
+      }
     }
+    if (progress) std::fputc('\n', stderr);
     const double s = since(t0);
     lock.unlock();
     ep.reader.reset();

@@ -59,6 +59,16 @@ for p in udp_lockstep dds_lockstep; do
   [ -x "$bin/bench/distributed/$p" ] || { echo "$bin/bench/distributed/$p not built (bash scripts/build.sh)" >&2; exit 2; }
 done
 rate() { grep -o '[0-9]* ticks/s' | grep -o '[0-9]*' | head -1; }
+# The slowest and fastest 10 s of a run. This machine's speed changes within
+# one run, by up to 2x between consecutive windows.
+span() { sort -n | awk '{a[NR]=$1} END {if (NR) printf "%.0f-%.0f", a[1], a[NR]; else print "?"}'; }
+swarm_windows() {  # the world's progress lines: "[date time] [world_server] [info] tick N/M ..."
+  grep ' ticks/s ' "$1" | awk '{split($2, t, ":"); s = t[1] * 3600 + t[2] * 60 + t[3];
+    split($6, k, "/"); if (NR > 1 && s > ps) print (k[1] - pk) / (s - ps); ps = s; pk = k[1]}' | span
+}
+bare_windows() {  # dds_lockstep --progress: ticks/s of every second
+  tr ' ' '\n' <"$1" | grep -x '[0-9]*' | awk '{s += $1} NR % 10 == 0 {print s / 10; s = 0}' | span
+}
 
 echo "robots=$robots ticks=$ticks repetitions=$repeat"
 tps_all=(); rtt_all=(); rtt2k_all=(); udp_all=(); bare_all=()
@@ -68,7 +78,8 @@ for k in $(seq "$repeat"); do
   r2k=$(rtt $((base + 1)) 2200)
   udp=$("${netns[@]}" "$bin/bench/distributed/udp_lockstep" --robots "$robots" --ticks $((ticks * 2)) 2>&1 | rate)
   bare=$("${netns[@]}" "$bin/bench/distributed/dds_lockstep" --robots "$robots" --ticks "$ticks" \
-      --domain $((base + 1)) "${multicast[@]}" 2>&1 | rate)
+      --domain $((base + 1)) --progress "${multicast[@]}" 2>"$work/bare.progress" | rate)
+  bare_w=$(bare_windows "$work/bare.progress")
   out="$work/run$k"
   "${netns[@]}" "$root/launch/swarm_launch.sh" --bin "$bin" --robots "$robots" --domain "$base" \
       --out "$out" "${dds[@]}" "${multicast[@]}" -- --ticks "$ticks" --seasons 2 "${extra[@]}" >/dev/null 2>&1
@@ -76,7 +87,8 @@ for k in $(seq "$repeat"); do
   tps=$(echo "$line" | grep -o '([0-9]* ticks/s)' | grep -o '[0-9]*')
   missed=$(echo "$line" | grep -o 'deadlines missed [0-9]*' | grep -o '[0-9]*$')
   start=$(grep -o "robots after [0-9.]*s" "$out/world_server.log" | grep -o "[0-9.]*s$")
-  echo "run $k: ${tps:-?} ticks/s (deadlines missed ${missed:-?}, start ${start:-?}); bare Cyclone lockstep ${bare:-?}, UDP lockstep ${udp:-?} ticks/s; ddsperf round trip 50%: ${r12} us (12 B), ${r2k} us (2.2 kB)"
+  swarm_w=$(swarm_windows "$out/world_server.log")
+  echo "run $k: ${tps:-?} ticks/s (10 s windows ${swarm_w}, deadlines missed ${missed:-?}, start ${start:-?}); bare Cyclone lockstep ${bare:-?} (${bare_w}), UDP lockstep ${udp:-?} ticks/s; ddsperf round trip 50%: ${r12} us (12 B), ${r2k} us (2.2 kB)"
   tps_all+=("${tps:-0}"); rtt_all+=("$r12"); rtt2k_all+=("$r2k"); udp_all+=("${udp:-0}"); bare_all+=("${bare:-0}")
 done
 echo "median: $(printf '%s\n' "${tps_all[@]}" | median) ticks/s with $robots robot processes;" \
