@@ -132,26 +132,27 @@ int robot_on_bus(uint32_t id, uint32_t robots, uint32_t domain, bool multicast, 
   Answer answer;
   answer.bus = &bus;
   answer.id = id;
-  struct Stop : swarm::FrameHandler {
-    bool done = false;
-    void on_frame(const swarm::Frame& f) override { done = done || f.tick == kStop; }
-  } stop;
-  // The stop frame must not reach the robot's mind.
-  struct Guard : swarm::FrameHandler {
+  // The stop frame ends us; it must not reach the robot's mind.
+  struct StopOr : swarm::FrameHandler {
     swarm::FrameHandler* inner;
+    bool done = false;
     void on_frame(const swarm::Frame& f) override {
-      if (f.tick != kStop) inner->on_frame(f);
+      if (f.tick == kStop) {
+        done = true;
+      } else {
+        inner->on_frame(f);
+      }
     }
-  } guard;
-  guard.inner = mind ? static_cast<swarm::FrameHandler*>(&node) : &answer;
-  bus.add(&stop);
-  bus.add(&guard);
+  } handler;
+  handler.inner = mind ? static_cast<swarm::FrameHandler*>(&node) : &answer;
+  bus.add(&handler);
   // As robot_node's main thread: in poll() (a waitset), not on the bus's
-  // condition variable, which every frame's dispatch notifies.
+  // condition variable, which every frame's dispatch notifies. Bounded at
+  // 10 minutes, as a bare robot.
   for (int i = 0; i < 1200; ++i) {
     bus.poll(DDS_MSECS(500));
     std::lock_guard<std::mutex> lock(bus.mutex());
-    if (stop.done) return 0;
+    if (handler.done) return 0;
   }
   return 1;
 }

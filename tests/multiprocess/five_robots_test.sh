@@ -10,9 +10,7 @@ tau { fixed: 64 }
 newscast { period: 20 }
 output { sample_step: 500 window: 1000 }
 CFG
-ARGS=(--config "$WORK/exp.txtpb" --out "$WORK/run" --domain "$DOMAIN")
-start monitor "$BIN/monitor/monitor" "${ARGS[@]}" --quiet; MON=$LAST_PID
-start world "$BIN/world_server/world_server" "${ARGS[@]}" --quiet; WORLD=$LAST_PID
+start_swarm "$WORK/exp.txtpb" "$WORK/run" --quiet
 for i in 0 1 2 3 4; do start "robot$i" "$BIN/robot_node/robot_node" "${ARGS[@]}" --id $i; done
 wait_pid "$WORLD" 120 || fail "world_server exited $? ($(cat "$WORK/world.err"))"
 wait_pid "$MON" 30 || fail "monitor exited $?"

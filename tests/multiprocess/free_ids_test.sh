@@ -11,9 +11,7 @@ seed: 7
 tau { fixed: 64 }
 output { sample_step: 500 window: 1000 }
 CFG
-ARGS=(--config "$WORK/exp.txtpb" --out "$WORK/run" --domain "$DOMAIN")
-start monitor "$BIN/monitor/monitor" "${ARGS[@]}" --quiet; MON=$LAST_PID
-start world "$BIN/world_server/world_server" "${ARGS[@]}" --quiet; WORLD=$LAST_PID
+start_swarm "$WORK/exp.txtpb" "$WORK/run" --quiet
 ROBOTS=()
 for i in 0 1 2 3; do start "robot$i" "$BIN/robot_node/robot_node" "${ARGS[@]}"; ROBOTS+=("$LAST_PID"); done
 wait_pid "$WORLD" 120 || fail "world_server exited $? ($(cat "$WORK/world.err"))"

@@ -17,12 +17,10 @@ tau { fixed: 64 }
 newscast { period: 50 }
 output { sample_step: 1000 window: 5000 }
 CFG
-  ARGS=(--config "$WORK/exp$seed.txtpb" --domain "$DOMAIN")
-  start monitor "$BIN/monitor/monitor" "${ARGS[@]}" --out "$WORK/dds$seed" --quiet; MON=$LAST_PID
-  start world "$BIN/world_server/world_server" "${ARGS[@]}" --out "$WORK/dds$seed" --quiet; WORLD=$LAST_PID
+  start_swarm "$WORK/exp$seed.txtpb" "$WORK/dds$seed" --quiet
   ROBOTS=()
   for i in 0 1 2 3 4; do
-    start "robot$i" "$BIN/robot_node/robot_node" "${ARGS[@]}" --out "$WORK/dds$seed" --id $i
+    start "robot$i" "$BIN/robot_node/robot_node" "${ARGS[@]}" --id $i
     ROBOTS+=("$LAST_PID")
   done
   wait_pid "$WORLD" 120 || fail "world_server exited $?"

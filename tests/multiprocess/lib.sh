@@ -28,6 +28,15 @@ wait_pid() {
 }
 # col FILE NAME: the index (1-based) of column NAME in a CSV header
 col() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
+# start_swarm CONFIG OUT [WORLD FLAGS...]: a monitor and a world server on
+# $DOMAIN writing to OUT; sets ARGS (the flags every process of the run
+# takes; start robots with "${ARGS[@]}"), MON and WORLD.
+start_swarm() {
+  ARGS=(--config "$1" --out "$2" --domain "$DOMAIN")
+  shift 2
+  start monitor "$BIN/monitor/monitor" "${ARGS[@]}" --quiet; MON=$LAST_PID
+  start world "$BIN/world_server/world_server" "${ARGS[@]}" "$@"; WORLD=$LAST_PID
+}
 # four_robots SEED: a 4-robot, 30,000-tick run (tau 64, deadline 50 ms) with a
 # monitor; sets MON, WORLD, ROBOT3 (robot 3's pid), ARGS, EV and WLOG, and
 # returns once robot 3 has reported 5 evaluations (the faults start there).
@@ -40,9 +49,7 @@ seed: $1
 tau { fixed: 64 }
 output { sample_step: 1000 window: 2000 }
 CFG
-  ARGS=(--config "$WORK/exp.txtpb" --out "$WORK/run" --domain "$DOMAIN")
-  start monitor "$BIN/monitor/monitor" "${ARGS[@]}" --quiet; MON=$LAST_PID
-  start world "$BIN/world_server/world_server" "${ARGS[@]}" --deadline-ms 50; WORLD=$LAST_PID
+  start_swarm "$WORK/exp.txtpb" "$WORK/run" --deadline-ms 50
   for i in 0 1 2; do start "robot$i" "$BIN/robot_node/robot_node" "${ARGS[@]}" --id $i; done
   start robot3 "$BIN/robot_node/robot_node" "${ARGS[@]}" --id 3; ROBOT3=$LAST_PID
   EV="$WORK/run/evaluations.csv"

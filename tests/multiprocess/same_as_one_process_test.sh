@@ -10,10 +10,8 @@ seed: 11
 newscast { enabled: false }
 output { sample_step: 500 window: 1000 }
 CFG
-ARGS=(--config "$WORK/exp.txtpb" --domain "$DOMAIN")
-start monitor "$BIN/monitor/monitor" "${ARGS[@]}" --out "$WORK/dds" --quiet; MON=$LAST_PID
-start world "$BIN/world_server/world_server" "${ARGS[@]}" --out "$WORK/dds" --quiet; WORLD=$LAST_PID
-for i in 0 1 2 3 4; do start "robot$i" "$BIN/robot_node/robot_node" "${ARGS[@]}" --out "$WORK/dds" --id $i; done
+start_swarm "$WORK/exp.txtpb" "$WORK/dds" --quiet
+for i in 0 1 2 3 4; do start "robot$i" "$BIN/robot_node/robot_node" "${ARGS[@]}" --id $i; done
 wait_pid "$WORLD" 120 || fail "world_server exited $?"
 wait_pid "$MON" 30 || fail "monitor exited $?"
 "$BIN/launch/swarm_run" --config "$WORK/exp.txtpb" --out "$WORK/one" --quiet || fail "swarm_run failed"
