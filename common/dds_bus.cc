@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <mutex>
@@ -213,12 +214,18 @@ void DdsBus::wait_for_acks(int64_t timeout_ns) {
   }
 }
 
-uint32_t DdsBus::matched_readers() const {
-  dds_publication_matched_status_t st{};
-  const Entity& w = role_ == Role::kWorld ? w_frame_ : w_motor_;
-  if (!w) return 0;
-  if (dds_get_publication_matched_status(w.get(), &st) < 0) return 0;
-  return st.current_count;
+uint32_t DdsBus::lockstep_matched() const {
+  const bool world = role_ == Role::kWorld;
+  const Entity& w = world ? w_frame_ : w_motor_;
+  const Entity& r = world ? r_motor_ : r_frame_;
+  if (!w || !r) return 0;
+  dds_publication_matched_status_t pub{};
+  dds_subscription_matched_status_t sub{};
+  if (dds_get_publication_matched_status(w.get(), &pub) < 0 ||
+      dds_get_subscription_matched_status(r.get(), &sub) < 0) {
+    return 0;
+  }
+  return std::min(pub.current_count, sub.current_count);
 }
 
 int DdsBus::poll(int64_t timeout_ns) {

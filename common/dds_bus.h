@@ -103,9 +103,12 @@ class DdsBus : public Bus {
   // Wakes a poll() in progress (e.g. from a signal-watching thread).
   void wake() { waitset_->wake(); }
 
-  // Readers of the other side matched by our writers of that topic (for
-  // waiting on discovery): frames for the world, motors for a robot.
-  uint32_t matched_readers() const;
+  // Peers of the lockstep matched both ways (for waiting on discovery): the
+  // smaller of the readers our lockstep writer matched and the writers our
+  // lockstep reader matched (world: frames out, motors in; robot: motors
+  // out, frames in). One way is not enough: a Frame written before the
+  // world's writer knows a robot's reader never reaches that robot.
+  uint32_t lockstep_matched() const;
 
   uint64_t dropped(Drop d) const { return dropped_[static_cast<int>(d)]; }
   uint64_t dropped_total() const;

@@ -180,6 +180,14 @@ int main(int argc, char** argv) {
                    since(t_disc));
       radio->stop_counting();
     }
+    // Our motor writer and frame reader matched with the world's, both ways,
+    // before we say ready (the world checks its side too).
+    {
+      const auto t_match = Clock::now();
+      while (!g_stop && bus.lockstep_matched() < 1 && since(t_match) < static_cast<double>(idle)) {
+        bus.poll(DDS_MSECS(10));
+      }
+    }
     if (!join(true)) return g_stop ? 0 : 1;
     // Newscast learns its first peers as DDS discovery would: every id.
     std::vector<uint32_t> peers;

@@ -102,6 +102,13 @@ int main(int argc, char** argv) {
     while (!g_stop && node.present_count() < robots && since(t_join) < start_timeout) {
       bus.poll(DDS_MSECS(50));
     }
+    // A robot's join travels on a topic of its own: our frame writer and motor
+    // reader may not know it yet, and a robot the first frames miss is marked
+    // absent at once. So we also wait (within the same bound) for those.
+    while (!g_stop && bus.lockstep_matched() < node.present_count() &&
+           since(t_join) < start_timeout) {
+      bus.poll(DDS_MSECS(10));
+    }
     if (g_stop) return 0;
     spdlog::info("starting with {} of {} robots after {:.2f}s", node.present_count(), robots,
                  since(t_join));

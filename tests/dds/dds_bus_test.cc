@@ -62,7 +62,7 @@ TEST(DdsBusTest, FrameMotorReportAndStatusTravelBetweenRoles) {
   world.add(&motors);
   monitor.add(static_cast<ReportHandler*>(&mon));
   monitor.add(static_cast<StatusHandler*>(&mon));
-  ASSERT_TRUE(eventually([&] { world.poll(DDS_MSECS(20)); }, [&] { return world.matched_readers() >= 1; }));
+  ASSERT_TRUE(eventually([&] { world.poll(DDS_MSECS(20)); }, [&] { return world.lockstep_matched() >= 1; }));
 
   // The world republishes until the robot has it (discovery may lag).
   ASSERT_TRUE(eventually(
@@ -111,7 +111,7 @@ TEST(DdsBusTest, RobotChecksAndCopiesOnlyItsOwnSlot) {
   robot.set_frame_slot(1);
   FrameSink frames;
   robot.add(&frames);
-  ASSERT_TRUE(eventually([&] { world.poll(DDS_MSECS(20)); }, [&] { return world.matched_readers() >= 1; }));
+  ASSERT_TRUE(eventually([&] { world.poll(DDS_MSECS(20)); }, [&] { return world.lockstep_matched() >= 1; }));
 
   // Best-effort delivery of one frame: republished until `done`.
   auto publish_until = [&](const Frame& f, const std::function<bool()>& done) {
@@ -148,7 +148,7 @@ TEST(DdsBusTest, NonsenseSamplesAreDroppedAndCounted) {
   ReportSink mon;
   robot.add(&frames);
   monitor.add(static_cast<ReportHandler*>(&mon));
-  ASSERT_TRUE(eventually([&] { world.poll(DDS_MSECS(20)); }, [&] { return world.matched_readers() >= 1; }));
+  ASSERT_TRUE(eventually([&] { world.poll(DDS_MSECS(20)); }, [&] { return world.lockstep_matched() >= 1; }));
 
   Frame bad = frame(1, 3);
   bad.sensors[0][0] = std::numeric_limits<float>::quiet_NaN();

@@ -10,7 +10,10 @@ tau { fixed: 64 }
 newscast { period: 20 }
 output { sample_step: 500 window: 1000 }
 CFG
-start_swarm "$WORK/exp.txtpb" "$WORK/run" --quiet
+# A long deadline: a machine that stalls for 200 ms must not mark a robot
+# absent here (that is the frozen-robot test's subject); the count below
+# assumes every robot answers every frame.
+start_swarm "$WORK/exp.txtpb" "$WORK/run" --quiet --deadline-ms 10000
 for i in 0 1 2 3 4; do start "robot$i" "$BIN/robot_node/robot_node" "${ARGS[@]}" --id $i; done
 wait_pid "$WORLD" 120 || fail "world_server exited $? ($(cat "$WORK/world.err"))"
 wait_pid "$MON" 30 || fail "monitor exited $?"

@@ -10,7 +10,9 @@ seed: 11
 newscast { enabled: false }
 output { sample_step: 500 window: 1000 }
 CFG
-start_swarm "$WORK/exp.txtpb" "$WORK/dds" --quiet
+# A long deadline: a robot marked absent after a stall of this machine
+# would stand still and change the run (absence is the frozen-robot test's).
+start_swarm "$WORK/exp.txtpb" "$WORK/dds" --quiet --deadline-ms 10000
 for i in 0 1 2 3 4; do start "robot$i" "$BIN/robot_node/robot_node" "${ARGS[@]}" --id $i; done
 wait_pid "$WORLD" 120 || fail "world_server exited $?"
 wait_pid "$MON" 30 || fail "monitor exited $?"
