@@ -2,6 +2,7 @@
 
 #include "common/text.h"
 
+#include <algorithm>
 #include <charconv>
 #include <sstream>
 
@@ -158,6 +159,10 @@ std::vector<ConfigError> make_setup(const ExperimentFile& f, Setup* out) {
     if (v.has_rho()) ev.rho = v.rho();
     if (v.has_sigma_floor()) ev.sigma_floor = v.sigma_floor();
     if (v.has_x_tau_step()) ev.x_tau_step = v.x_tau_step();
+    if (v.bounds() == proto::Evolution::FLOOR_ONLY) ev.bounds = robot::GeneBounds::kFloorOnly;
+    if (v.bounds() == proto::Evolution::BOUNDED) ev.bounds = robot::GeneBounds::kBounded;
+    if (v.has_sigma_max()) ev.sigma_max = v.sigma_max();
+    if (v.has_weight_max()) ev.weight_max = v.weight_max();
   }
   if (auto why = robot::validate(ev); !why.empty()) {
     errors.push_back(f.error_at(why.find("tau") != std::string::npos ? "tau" : "evolution", why));
@@ -165,6 +170,10 @@ std::vector<ConfigError> make_setup(const ExperimentFile& f, Setup* out) {
   auto& nc = s.robot.newscast;
   // Gossip from ids outside the swarm is refused (robot ids are 0..N-1).
   nc.max_robot_id = static_cast<uint32_t>(std::max(w.robot_count, 1) - 1);
+  // F = 100 plants / tau (paper §3.4), and a robot eats at most every plant
+  // in one tick: the largest fitness an honest evaluation can have.
+  nc.max_fitness = 100.0 * std::max({w.plants.count_season1, w.plants.count_season2,
+                                     w.plants.count_season3, 1});
   if (e.has_newscast()) {
     const auto& n = e.newscast();
     if (n.has_enabled()) s.gossip = n.enabled();
@@ -258,6 +267,13 @@ proto::Experiment effective_experiment(const Setup& s) {
   v->set_rho(ev.rho);
   v->set_sigma_floor(ev.sigma_floor);
   v->set_x_tau_step(ev.x_tau_step);
+  if (ev.bounds == robot::GeneBounds::kBounded) {
+    v->set_bounds(proto::Evolution::BOUNDED);
+    v->set_sigma_max(ev.sigma_max);
+    v->set_weight_max(ev.weight_max);
+  } else {
+    v->set_bounds(proto::Evolution::FLOOR_ONLY);
+  }
   auto* n = e.mutable_newscast();
   n->set_enabled(s.gossip);
   n->set_cache_size(s.robot.newscast.cache_size);

@@ -2,13 +2,16 @@
 
 #include <google/protobuf/util/message_differencer.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
+#include <vector>
 
 #include <unistd.h>
 
@@ -17,6 +20,7 @@
 #include "launch/one_process.h"
 #include "monitor/run_outputs.h"
 #include "monitor/summary.h"
+#include "robot_node/genome.h"
 
 #ifndef SWARM_GIT_REVISION
 #define SWARM_GIT_REVISION "unknown"
@@ -44,9 +48,41 @@ std::string write_checkpoint(const OneProcessSwarm& swarm, monitor::RunOutputs& 
   return monitor::write_file_atomically(dir, kCheckpoint, bytes);
 }
 
+// Nearest-rank quantiles. REQUIRES: !v.empty().
+void fill_quantiles(std::vector<double>& v, proto::Quantiles* q) {
+  std::sort(v.begin(), v.end());
+  auto at = [&](double p) { return v[static_cast<size_t>(p * static_cast<double>(v.size() - 1))]; };
+  q->set_p10(at(0.1));
+  q->set_median(at(0.5));
+  q->set_p90(at(0.9));
+  q->set_max(v.back());
+}
+
+void fill_gene_stats(const OneProcessSwarm& swarm, proto::GeneStats* out) {
+  std::vector<double> w, sigma, tau;
+  const robot::EvolutionDef& evo = swarm.setup().robot.evolution;
+  for (size_t r = 0; r < swarm.robot_count(); ++r) {
+    for (const GenomeRecord& g : swarm.robot(r).population()) {
+      for (int i = 0; i < robot::kWeightCount; ++i) {
+        w.push_back(std::fabs(g.genes[i]));
+        sigma.push_back(g.genes[robot::kSigmaFirst + i]);
+      }
+      tau.push_back(robot::tau_of(evo, g.genes[robot::kTauGene]));
+    }
+  }
+  if (tau.empty()) return;
+  out->set_genomes(tau.size());
+  fill_quantiles(w, out->mutable_abs_weight());
+  fill_quantiles(sigma, out->mutable_sigma());
+  fill_quantiles(tau, out->mutable_tau());
+}
+
 proto::RunSummary make_summary(const OneProcessSwarm& swarm, double wall, double tps) {
-  return make_summary(swarm.setup(), swarm.monitor().metrics(), swarm.tick(), wall, tps,
-                      swarm.world().total_plants_eaten(), swarm.world().total_collisions());
+  proto::RunSummary sum =
+      make_summary(swarm.setup(), swarm.monitor().metrics(), swarm.tick(), wall, tps,
+                   swarm.world().total_plants_eaten(), swarm.world().total_collisions());
+  fill_gene_stats(swarm, sum.mutable_genes());
+  return sum;
 }
 
 }  // namespace

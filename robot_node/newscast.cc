@@ -6,6 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "robot_node/genome.h"
 #include "robot_node/state_codec.h"
 #include "robot_state.pb.h"
 
@@ -65,7 +66,7 @@ uint64_t NewscastStats::items_dropped() const {
 // reallocate it past c + max_message_items.
 namespace {
 // FNV-1a over the limits check_population applies, forced non-zero.
-uint64_t limits_fingerprint(const NewscastDef& d) {
+uint64_t limits_fingerprint(const NewscastDef& d, const GeneSpace& s) {
   uint64_t h = 0xCBF29CE484222325ull;
   auto mix = [&h](const void* p, size_t n) {
     for (size_t i = 0; i < n; ++i) {
@@ -76,15 +77,21 @@ uint64_t limits_fingerprint(const NewscastDef& d) {
   const int genes = kGeneCount;
   mix(&genes, sizeof genes);
   mix(&d.max_population, sizeof d.max_population);
-  mix(&d.max_abs_gene, sizeof d.max_abs_gene);
   mix(&d.max_fitness, sizeof d.max_fitness);
+  mix(&s.weight_max, sizeof s.weight_max);
+  mix(&s.sigma_min, sizeof s.sigma_min);
+  mix(&s.sigma_max, sizeof s.sigma_max);
   return h | 1;
 }
 }  // namespace
 
-Newscast::Newscast(uint32_t self, const NewscastDef& def, uint64_t seed,
+Newscast::Newscast(uint32_t self, const NewscastDef& def, const GeneSpace& genes, uint64_t seed,
                    std::vector<uint32_t> seed_peers)
-    : self_(self), def_(def), limits_(limits_fingerprint(def)), rng_(seed, 0) {
+    : self_(self),
+      def_(def),
+      genes_(genes),
+      limits_(limits_fingerprint(def, genes)),
+      rng_(seed, 0) {
   for (uint32_t p : seed_peers) {
     if (p != self_ && std::find(seed_peers_.begin(), seed_peers_.end(), p) == seed_peers_.end()) {
       seed_peers_.push_back(p);
@@ -134,19 +141,13 @@ Reject Newscast::check_population(const CacheItem& item) const {
 
 Reject Newscast::check_population_genes(const CacheItem& item) const {
   if (item.population.size() > def_.max_population) return Reject::kPopulationTooLarge;
-  const double lim = def_.max_abs_gene;
   for (const GenomeRecord& g : item.population) {
-    if (g.genes.size() != static_cast<size_t>(kGeneCount)) return Reject::kWrongGeneCount;
-    // Fast path, branch-free so it vectorises: |v| <= lim is false for NaN,
-    // infinities and huge values alike. Only a failure is classified.
-    bool ok = std::fabs(g.fitness) <= def_.max_fitness && g.fitness >= 0.0;
-    for (double v : g.genes) ok &= std::fabs(v) <= lim;
-    for (int i = kSigmaFirst; i < kSigmaFirst + kWeightCount; ++i) ok &= g.genes[i] > 0.0;
-    ok &= g.genes[kTauGene] >= 0.0 && g.genes[kTauGene] <= 1.0;
-    if (ok) continue;
-    bool finite = std::isfinite(g.fitness);
-    for (double v : g.genes) finite &= std::isfinite(v);
-    return finite ? Reject::kOutOfRange : Reject::kNonFinite;
+    switch (check_genes(genes_, def_.max_fitness, g.genes, g.fitness)) {
+      case GeneCheck::kGenesOk: break;
+      case GeneCheck::kWrongGeneCount: return Reject::kWrongGeneCount;
+      case GeneCheck::kNonFinite: return Reject::kNonFinite;
+      case GeneCheck::kOutOfRange: return Reject::kOutOfRange;
+    }
   }
   return kOk;
 }

@@ -51,8 +51,8 @@ enum class Reject : uint8_t {
   kPopulationTooLarge,    // more than max_population genomes
   kWrongGeneCount,        // a genome without exactly 2n+1 genes
   kNonFinite,             // NaN or infinite gene or fitness
-  kOutOfRange,            // |gene| > max_abs_gene, sigma <= 0, x_tau outside [0,1],
-                          // fitness outside [0, max_fitness]
+  kOutOfRange,            // a gene outside the experiment's GeneSpace, x_tau outside
+                          // [0,1], or fitness outside [0, max_fitness]
   kCount
 };
 inline constexpr int kRejectCount = static_cast<int>(Reject::kCount);
@@ -79,8 +79,10 @@ struct NewscastStats {
 class Newscast {
  public:
   // `seed_peers` are contacted while the cache is not full (always while it
-  // is empty, else with probability 1 - fill/c); self is ignored.
-  Newscast(uint32_t self, const NewscastDef& def, uint64_t seed, std::vector<uint32_t> seed_peers);
+  // is empty, else with probability 1 - fill/c); self is ignored. Received
+  // genomes must lie in `genes`: gene_space() of the swarm's EvolutionDef.
+  Newscast(uint32_t self, const NewscastDef& def, const GeneSpace& genes, uint64_t seed,
+           std::vector<uint32_t> seed_peers);
 
   // Handles one received (untrusted) message at tick `now`. A valid request
   // is answered by appending a reply to `out`. `own` is our population, for
@@ -97,6 +99,7 @@ class Newscast {
   bool exchange_pending() const { return pending_; }
   uint32_t self() const { return self_; }
   const NewscastDef& def() const { return def_; }
+  const GeneSpace& gene_space() const { return genes_; }
   const std::vector<uint32_t>& seed_peers() const { return seed_peers_; }
 
   // Whole state, including the RNG and the pending exchange.
@@ -117,6 +120,7 @@ class Newscast {
 
   uint32_t self_;
   NewscastDef def_;
+  GeneSpace genes_;
   uint64_t limits_;  // fingerprint of the validation limits in def_ (never 0)
   Rng rng_;
   std::vector<uint32_t> seed_peers_;

@@ -23,16 +23,18 @@ const RobotDef& checked(const RobotDef& def, uint32_t id) {
   return def;
 }
 
-std::string check_genome(const proto::GenomeState& g, const char* what) {
-  if (g.genes_size() != kGeneCount) {
+// A checkpointed genome must lie in the gene space it was made in, as a
+// received one must (newscast applies the same check).
+std::string check_genome(const RobotDef& def, const proto::GenomeState& g, const char* what) {
+  const std::vector<double> genes(g.genes().begin(), g.genes().end());
+  const GeneCheck c = check_genes(gene_space(def.evolution), def.newscast.max_fitness, genes,
+                                  g.fitness());
+  if (c == GeneCheck::kGenesOk) return "";
+  if (c == GeneCheck::kWrongGeneCount) {
     return std::string(what) + ": has " + std::to_string(g.genes_size()) + " genes, want " +
            std::to_string(kGeneCount);
   }
-  for (double v : g.genes()) {
-    if (!std::isfinite(v)) return std::string(what) + ": non-finite gene";
-  }
-  if (!std::isfinite(g.fitness())) return std::string(what) + ": non-finite fitness";
-  return "";
+  return std::string(what) + ": " + to_string(c);
 }
 
 }  // namespace
@@ -43,7 +45,7 @@ Robot::Robot(uint32_t id, const RobotDef& def, uint64_t seed, Radio* radio,
       def_(checked(def, id)),
       rng_(seed, Rng::kRobotStreamBase + id),
       radio_(radio),
-      newscast_(id, def.newscast, rng_.next(), std::move(seed_peers)),
+      newscast_(id, def.newscast, gene_space(def.evolution), rng_.next(), std::move(seed_peers)),
       controller_(def.evolution.max_speed) {
   // paper §3.3 initialisation: every gene U[0,1].
   population_.reserve(def_.evolution.mu);
@@ -231,7 +233,7 @@ std::string Robot::restore(const proto::RobotState& in) {
            std::to_string(def_.evolution.mu);
   }
   for (const proto::GenomeState& g : in.population()) {
-    if (std::string err = check_genome(g, "population genome"); !err.empty()) return err;
+    if (std::string err = check_genome(def_, g, "population genome"); !err.empty()) return err;
   }
   if (in.rng_size() != 4) return "rng must have 4 words";
   Rng::State st;
@@ -241,7 +243,7 @@ std::string Robot::restore(const proto::RobotState& in) {
   if (e.tau() < 1) return "evaluation.tau must be >= 1";
   if (e.ticks() >= e.tau()) return "evaluation.ticks must be < evaluation.tau";
   if (e.is_child()) {
-    if (std::string err = check_genome(e.child(), "evaluation.child"); !err.empty()) return err;
+    if (std::string err = check_genome(def_, e.child(), "evaluation.child"); !err.empty()) return err;
   } else if (e.local_index() >= def_.evolution.mu) {
     return "evaluation.local_index out of range";
   }

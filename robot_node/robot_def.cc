@@ -1,17 +1,33 @@
 #include "robot_node/robot_def.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace swarm::robot {
 namespace {
 
 std::string num(double v) {
-  std::string s = std::to_string(v);
-  return s;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 }  // namespace
+
+const char* to_string(GeneBounds b) {
+  return b == GeneBounds::kFloorOnly ? "floor_only" : "bounded";
+}
+
+GeneSpace gene_space(const EvolutionDef& d) {
+  GeneSpace s;
+  s.sigma_min = d.sigma_floor;
+  if (d.bounds == GeneBounds::kBounded) {
+    s.weight_max = d.weight_max;
+    s.sigma_max = d.sigma_max;
+  }
+  return s;
+}
 
 std::string validate(const EvolutionDef& d) {
   if (d.mu < 1) return "mu must be >= 1 (got " + std::to_string(d.mu) + ")";
@@ -24,6 +40,22 @@ std::string validate(const EvolutionDef& d) {
   }
   if (!(std::isfinite(d.sigma_floor) && d.sigma_floor > 0.0)) {
     return "sigma_floor must be finite and > 0 (got " + num(d.sigma_floor) + ")";
+  }
+  if (!(d.sigma_floor < kGeneNumericLimit)) {
+    return "sigma_floor must be < 1e150 (got " + num(d.sigma_floor) + ")";
+  }
+  if (d.bounds == GeneBounds::kBounded) {
+    if (!(std::isfinite(d.sigma_max) && d.sigma_max >= d.sigma_floor &&
+          d.sigma_max <= kGeneNumericLimit)) {
+      return "sigma_max must be in [sigma_floor, 1e150] (got " + num(d.sigma_max) + ")";
+    }
+    if (!(std::isfinite(d.weight_max) && d.weight_max >= 1.0 &&
+          d.weight_max <= kGeneNumericLimit)) {
+      // >= 1: the initial weights are U[0,1] (paper §3.3).
+      return "weight_max must be in [1, 1e150] (got " + num(d.weight_max) + ")";
+    }
+  } else if (d.bounds != GeneBounds::kFloorOnly) {
+    return "bounds must be floor_only or bounded";
   }
   if (!(std::isfinite(d.x_tau_step) && d.x_tau_step >= 0.0)) {
     return "x_tau_step must be finite and >= 0 (got " + num(d.x_tau_step) + ")";
@@ -48,7 +80,6 @@ std::string validate(const NewscastDef& d) {
   if (d.max_item_age != 0 && d.max_item_age < d.period) {
     return "max_item_age must be 0 (off) or >= period";
   }
-  if (!(d.max_abs_gene > 0.0)) return "max_abs_gene must be > 0";
   if (!(d.max_fitness > 0.0)) return "max_fitness must be > 0";
   return "";
 }

@@ -20,6 +20,24 @@ inline constexpr int kGeneCount = 2 * kWeightCount + 1;  // 85
 inline constexpr int kSigmaFirst = kWeightCount;
 inline constexpr int kTauGene = 2 * kWeightCount;
 
+// How far genes may go (docs/robot.md, "Gene space"). The paper (§3.3) names
+// no bounds; its authors' roborobo controllers floor sigma and nothing else.
+enum class GeneBounds : uint8_t {
+  // Paper-faithful: sigma >= sigma_floor, weights unbounded. Genes are still
+  // kept within +-kGeneNumericLimit so that arithmetic never overflows.
+  kFloorOnly,
+  // sigma clamped to [sigma_floor, sigma_max]; weights reflected into
+  // [-weight_max, weight_max] (reflection, unlike clamping, piles no mass on
+  // the bounds).
+  kBounded,
+};
+const char* to_string(GeneBounds b);
+
+// The bound floor-only mode keeps (finite arithmetic: 12 inputs in [0,1]
+// times weights of 1e150 cannot overflow). Reached only by lineages whose
+// log(sigma) has random-walked past 345: no run we can make comes near it.
+inline constexpr double kGeneNumericLimit = 1e150;
+
 struct EvolutionDef {
   uint32_t mu = 3;                // local population size
   double rho = 0.5;               // probability of re-evaluating instead of making a child
@@ -28,6 +46,9 @@ struct EvolutionDef {
   uint32_t tau_min = 50;          // ticks, x_tau = 0
   uint32_t tau_max = 3000;        // ticks, x_tau = 1
   double sigma_floor = 0.001;     // step sizes never go below this
+  GeneBounds bounds = GeneBounds::kBounded;
+  double sigma_max = 1.0;         // kBounded: step sizes never go above this
+  double weight_max = 10.0;       // kBounded: |weight| never goes above this
   double x_tau_step = 0.1;        // std dev of the Gaussian step on x_tau
   double max_speed = 2.0;         // wheel speed limit, world units per tick
 };
@@ -42,9 +63,22 @@ struct NewscastDef {
   uint32_t max_population = 16;       // more genomes in one item: item dropped
   uint64_t future_tolerance = 100;    // ticks a timestamp may be ahead of ours
   uint64_t max_item_age = 3000;       // items older than this leave the cache; 0 = never
-  double max_abs_gene = 1e6;          // |gene| above this: item dropped
-  double max_fitness = 1e6;           // fitness outside [0, max_fitness]: item dropped
+  // fitness outside [0, max_fitness]: item dropped. The experiment sets it
+  // from the world (100 x plants, the most a robot can eat in one tick);
+  // gene limits come from the EvolutionDef (GeneSpace).
+  double max_fitness = 1e6;
 };
+
+// The set of genes that evolution under an EvolutionDef can produce: the
+// limits every receiver checks, so that an honest genome is never rejected
+// (DESIGN.md §1, "validation agrees with evolution").
+struct GeneSpace {
+  double weight_max = kGeneNumericLimit;  // |x_i| <= weight_max
+  double sigma_min = 0.001;               // sigma_i in [sigma_min, sigma_max]
+  double sigma_max = kGeneNumericLimit;
+  // x_tau is always in [0, 1].
+};
+GeneSpace gene_space(const EvolutionDef& def);
 
 struct RobotDef {
   EvolutionDef evolution;

@@ -136,7 +136,7 @@ BENCHMARK(BM_SwarmRobotTick);
 // one is validated and merged and the cache's 20 are pushed out.
 void BM_NewscastMerge(benchmark::State& state) {
   NewscastDef def;
-  Newscast base(0, def, 1, {});
+  Newscast base(0, def, GeneSpace{}, 1, {});
   const auto own = population(0, 2);
   std::vector<GossipMessage> out;
   base.on_message(request(1, 0, 2, 19, 1000), 1000, own, out);  // 20 items about 1..20
@@ -158,7 +158,7 @@ BENCHMARK(BM_NewscastMerge);
 // case in a converged overlay, where most items are not fresher.
 void BM_NewscastMergeNothingNew(benchmark::State& state) {
   NewscastDef def;
-  Newscast n(0, def, 1, {});
+  Newscast n(0, def, GeneSpace{}, 1, {});
   const auto own = population(0, 2);
   std::vector<GossipMessage> out;
   const GossipMessage msg = request(21, 0, 22, 19, 2000);

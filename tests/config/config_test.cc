@@ -56,6 +56,24 @@ TEST(ConfigTest, ZeroMuIsOutOfRangeAtItsLine) {
   EXPECT_EQ(errors[0].to_string().rfind("exp.txtpb:5:", 0), 0u) << errors[0].to_string();
 }
 
+TEST(ConfigTest, GeneSpaceFieldsAreCheckedAtTheirLine) {
+  proto::Experiment e;
+  ASSERT_TRUE(parse("evolution { bounds: BOUNDED sigma_max: 2 weight_max: 4 }\n", &e).empty());
+  EXPECT_EQ(e.evolution().bounds(), proto::Evolution::BOUNDED);
+  EXPECT_EQ(e.evolution().weight_max(), 4.0);
+  auto errors = parse("evolution {\n  bounds: FLOOR_ONLY\n  weight_max: 4\n}\n");
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].field, "evolution.bounds");
+  EXPECT_EQ(errors[0].line, 2);
+  errors = parse("evolution {\n  weight_max: 0.5\n}\n");
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].field, "evolution.weight_max");
+  EXPECT_EQ(errors[0].line, 2);
+  errors = parse("evolution { bounds: SOMETIMES }\n");
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].reason.find("SOMETIMES"), std::string::npos) << errors[0].reason;
+}
+
 TEST(ConfigTest, TauMinAboveMaxIsRefused) {
   const auto errors = parse("tau { self_adaptive { min: 500 max: 100 } }\n");
   ASSERT_EQ(errors.size(), 1u);

@@ -70,7 +70,8 @@ TEST(BadConfigTest, EachFileGivesItsSpecificError) {
 
 TEST(BadConfigTest, EveryShippedScenarioIsValid) {
   int n = 0;
-  for (const auto& e : fs::directory_iterator(SWARM_SCENARIOS)) {
+  for (const auto& e : fs::recursive_directory_iterator(SWARM_SCENARIOS)) {
+    if (!e.is_regular_file()) continue;
     SCOPED_TRACE(e.path().string());
     ExperimentFile f;
     auto errors = f.load(e.path().string());
@@ -79,7 +80,7 @@ TEST(BadConfigTest, EveryShippedScenarioIsValid) {
     EXPECT_TRUE(errors.empty()) << to_string(errors);
     ++n;
   }
-  EXPECT_EQ(n, 9);  // 3 static + 6 dynamic (paper §4)
+  EXPECT_EQ(n, 11);  // 3 static + 6 dynamic (paper §4) + 2 gene-space comparisons
 }
 
 TEST(BadConfigTest, BadOverridesNameTheFlag) {

@@ -51,6 +51,34 @@ TEST(OneProcessSwarmTest, GossipFillsCaches) {
   }
 }
 
+// DESIGN.md §1: an honest swarm never rejects its own genomes. A long run of
+// short evaluations (tau 50, children only: the lineages that mutate most)
+// counts zero rejections and zero dropped items for every reason, in both
+// gene-space modes. (Floor-only runs used to pass newscast's fixed 1e6 gene
+// limit after ~4M ticks of the default run.)
+TEST(OneProcessSwarmTest, AnHonestSwarmRejectsNothingInAMillionTicks) {
+  for (const char* bounds : {"FLOOR_ONLY", "BOUNDED"}) {
+    OneProcessSwarm s(small_setup(9,
+                                  std::string("tau { fixed: 50 }\n"
+                                              "evolution { rho: 0 bounds: ") +
+                                      bounds + " }\n",
+                                  20),
+                      nullptr);
+    run(s, 1'000'000);
+    uint64_t merged = 0;
+    for (size_t i = 0; i < s.robot_count(); ++i) {
+      const robot::NewscastStats& st = s.robot(i).newscast_stats();
+      for (int r = 0; r < robot::kRejectCount; ++r) {
+        EXPECT_EQ(st.rejected[r], 0u) << bounds << " robot " << i << ": "
+                                      << robot::reject_name(static_cast<robot::Reject>(r));
+      }
+      merged += st.items_merged;
+    }
+    EXPECT_GT(merged, 20u * 1000);  // gossip did flow
+    EXPECT_GT(s.robot(0).children_made(), 9000u);
+  }
+}
+
 TEST(OneProcessSwarmTest, GossipOffLeavesCachesEmpty) {
   OneProcessSwarm s(small_setup(3, "newscast { enabled: false }\n"), nullptr);
   run(s, 2000);

@@ -18,6 +18,9 @@ TEST(RobotDefTest, DefaultsAreThoseOfTheDesign) {
   EXPECT_EQ(d.evolution.tau_max, 3000u);
   EXPECT_EQ(d.evolution.sigma_floor, 0.001);
   EXPECT_EQ(d.evolution.x_tau_step, 0.1);
+  EXPECT_EQ(d.evolution.bounds, GeneBounds::kBounded);
+  EXPECT_EQ(d.evolution.sigma_max, 1.0);
+  EXPECT_EQ(d.evolution.weight_max, 10.0);
   EXPECT_EQ(d.evolution.max_speed, 2.0);
   EXPECT_EQ(d.newscast.cache_size, 20u);
   EXPECT_EQ(d.newscast.period, 100u);
@@ -39,6 +42,9 @@ TEST(RobotDefTest, ValidateNamesTheProblem) {
       {[](RobotDef& d) { d.evolution.fixed_tau = 0; }, "fixed_tau must be >= 1"},
       {[](RobotDef& d) { d.evolution.sigma_floor = 0; }, "sigma_floor must be finite and > 0"},
       {[](RobotDef& d) { d.evolution.x_tau_step = -1; }, "x_tau_step"},
+      {[](RobotDef& d) { d.evolution.sigma_max = 0.0001; }, "sigma_max must be in [sigma_floor, 1e150]"},
+      {[](RobotDef& d) { d.evolution.weight_max = 0.5; }, "weight_max must be in [1, 1e150]"},
+      {[](RobotDef& d) { d.evolution.sigma_floor = 1e200; }, "sigma_floor must be < 1e150"},
       {[](RobotDef& d) { d.evolution.max_speed = 0; }, "max_speed"},
       {[](RobotDef& d) { d.newscast.cache_size = 0; }, "cache_size must be >= 1"},
       {[](RobotDef& d) { d.newscast.period = 0; }, "period must be >= 1"},
@@ -53,6 +59,21 @@ TEST(RobotDefTest, ValidateNamesTheProblem) {
     c.edit(d);
     EXPECT_THAT(validate(d), HasSubstr(c.reason));
   }
+}
+
+TEST(RobotDefTest, GeneSpaceFollowsTheBounds) {
+  EvolutionDef d;
+  GeneSpace s = gene_space(d);
+  EXPECT_EQ(s.weight_max, 10.0);
+  EXPECT_EQ(s.sigma_min, 0.001);
+  EXPECT_EQ(s.sigma_max, 1.0);
+  d.bounds = GeneBounds::kFloorOnly;
+  d.sigma_max = 3.0;  // ignored without bounds
+  s = gene_space(d);
+  EXPECT_EQ(s.weight_max, kGeneNumericLimit);
+  EXPECT_EQ(s.sigma_min, 0.001);
+  EXPECT_EQ(s.sigma_max, kGeneNumericLimit);
+  EXPECT_EQ(validate(d), "");
 }
 
 }  // namespace

@@ -193,3 +193,127 @@ TEST(MutationTest, ReflectionFoldsIntoTheUnitInterval) {
 
 }  // namespace
 }  // namespace swarm::robot
+
+namespace swarm::robot {
+namespace {
+
+EvolutionDef def_with(GeneBounds b) {
+  EvolutionDef def;
+  def.bounds = b;
+  return def;
+}
+
+class GeneSpaceTest : public ::testing::TestWithParam<GeneBounds> {};
+
+// DESIGN.md §1: an honest genome is never rejected. 10^6 generations along
+// one lineage (each child the previous one, crossed with itself: crossover of
+// equal parents is the identity) never leave the gene space that receivers
+// check, in either mode.
+TEST_P(GeneSpaceTest, AMillionMutationsAlongOneLineageStayInTheGeneSpace) {
+  const EvolutionDef def = def_with(GetParam());
+  const GeneSpace space = gene_space(def);
+  Rng rng(11, 3);
+  std::vector<double> g = random_genes(def, rng);
+  double max_weight = 0.0, max_sigma = 0.0;
+  for (int k = 0; k < 1'000'000; ++k) {
+    mutate(def, rng, g);
+    const GeneCheck c = check_genes(space, 1.0, g, 0.5);
+    ASSERT_EQ(c, GeneCheck::kGenesOk) << "generation " << k << ": " << to_string(c);
+    for (int i = 0; i < kWeightCount; ++i) max_weight = std::max(max_weight, std::fabs(g[i]));
+    for (int i = kSigmaFirst; i < kTauGene; ++i) max_sigma = std::max(max_sigma, g[i]);
+  }
+  if (GetParam() == GeneBounds::kBounded) {
+    // The lineage explores its whole box, reaching near its walls.
+    EXPECT_GT(max_weight, 0.9 * def.weight_max);
+    EXPECT_LE(max_weight, def.weight_max);
+    EXPECT_EQ(max_sigma, def.sigma_max);
+  } else {
+    // Unbounded: log(sigma) random-walks (sd ~0.3 a generation) far out.
+    EXPECT_GT(max_sigma, 1e6);
+  }
+}
+
+// Children of parents at every corner of the gene space (weights at +-limit,
+// step sizes at the floor and the ceiling, x_tau at 0 and 1) stay inside it.
+TEST_P(GeneSpaceTest, ChildrenOfExtremeParentsStayInTheGeneSpace) {
+  const EvolutionDef def = def_with(GetParam());
+  const GeneSpace space = gene_space(def);
+  Rng rng(12, 4);
+  auto corner = [&] {
+    std::vector<double> g(kGeneCount);
+    for (int i = 0; i < kWeightCount; ++i) g[i] = rng.bernoulli(0.5) ? space.weight_max : -space.weight_max;
+    for (int i = kSigmaFirst; i < kTauGene; ++i) g[i] = rng.bernoulli(0.5) ? space.sigma_max : space.sigma_min;
+    g[kTauGene] = rng.bernoulli(0.5) ? 1.0 : 0.0;
+    return g;
+  };
+  std::vector<double> child;
+  for (int k = 0; k < 20000; ++k) {
+    const std::vector<double> a = corner(), b = corner();
+    ASSERT_EQ(check_genes(space, 1.0, a, 1.0), GeneCheck::kGenesOk);
+    average_crossover(a, b, child);
+    ASSERT_EQ(check_genes(space, 1.0, child, 0.0), GeneCheck::kGenesOk) << "crossover " << k;
+    mutate(def, rng, child);
+    ASSERT_EQ(check_genes(space, 1.0, child, 0.0), GeneCheck::kGenesOk) << "mutation " << k;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, GeneSpaceTest,
+                         ::testing::Values(GeneBounds::kFloorOnly, GeneBounds::kBounded),
+                         [](const auto& info) { return std::string(to_string(info.param)); });
+
+// Floor-only is the paper's arithmetic: sigma' = max(floor, sigma e^...),
+// x' = x + sigma' N, nothing else (the numeric limit binds only past 1e150).
+TEST(GeneSpaceTest, FloorOnlyIsThePapersArithmetic) {
+  const EvolutionDef def = def_with(GeneBounds::kFloorOnly);
+  Rng init(13, 0);
+  std::vector<double> g = random_genes(def, init);
+  g[0] = 5e6;  // far past any bound of the bounded mode
+  std::vector<double> want = g;
+  Rng a(14, 1), b(14, 1);
+  mutate(def, a, g);
+  const double common = eta0() * b.normal();
+  for (int i = 0; i < kWeightCount; ++i) {
+    double& s = want[kSigmaFirst + i];
+    s = std::max(def.sigma_floor, s * std::exp(common + eta() * b.normal()));
+    want[i] += s * b.normal();
+  }
+  want[kTauGene] = reflect_unit(want[kTauGene] + def.x_tau_step * b.normal());
+  EXPECT_EQ(g, want);
+}
+
+TEST(GeneSpaceTest, BoundedReflectsWeightsAndClampsStepSizes) {
+  EvolutionDef def = def_with(GeneBounds::kBounded);
+  def.sigma_max = 50.0;  // steps far larger than the weight box
+  Rng rng(15, 2);
+  std::vector<double> g = random_genes(def, rng);
+  for (int i = kSigmaFirst; i < kTauGene; ++i) g[i] = 50.0;
+  int at_sigma_max = 0;
+  for (int k = 0; k < 1000; ++k) {
+    mutate(def, rng, g);
+    for (int i = 0; i < kWeightCount; ++i) ASSERT_LE(std::fabs(g[i]), def.weight_max);
+    for (int i = kSigmaFirst; i < kTauGene; ++i) at_sigma_max += g[i] == def.sigma_max;
+  }
+  EXPECT_GT(at_sigma_max, 0);  // clamped, so the ceiling itself is taken
+  EXPECT_DOUBLE_EQ(reflect_symmetric(12.0, 10.0), 8.0);
+  EXPECT_DOUBLE_EQ(reflect_symmetric(-13.0, 10.0), -7.0);
+  EXPECT_DOUBLE_EQ(reflect_symmetric(31.0, 10.0), -9.0);
+  EXPECT_EQ(reflect_symmetric(-4.25, 10.0), -4.25);  // inside: exact
+}
+
+TEST(GeneSpaceTest, CheckNamesWhatIsWrong) {
+  const GeneSpace space = gene_space(EvolutionDef{});
+  Rng rng(16, 0);
+  const std::vector<double> ok = random_genes(EvolutionDef{}, rng);
+  EXPECT_EQ(check_genes(space, 100.0, ok, 3.0), GeneCheck::kGenesOk);
+  EXPECT_EQ(check_genes(space, 100.0, ok, 100.5), GeneCheck::kOutOfRange);
+  EXPECT_EQ(check_genes(space, 100.0, ok, -0.1), GeneCheck::kOutOfRange);
+  EXPECT_EQ(check_genes(space, 100.0, std::vector<double>(3, 0.5), 1.0), GeneCheck::kWrongGeneCount);
+  std::vector<double> g = ok;
+  g[7] = 10.01;
+  EXPECT_EQ(check_genes(space, 100.0, g, 1.0), GeneCheck::kOutOfRange);
+  g[7] = std::nan("");
+  EXPECT_EQ(check_genes(space, 100.0, g, 1.0), GeneCheck::kNonFinite);
+}
+
+}  // namespace
+}  // namespace swarm::robot

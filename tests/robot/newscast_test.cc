@@ -29,7 +29,7 @@ class Overlay {
     def.max_robot_id = kN - 1;
     for (uint32_t i = 0; i < kN; ++i) {
       // Bootstrapping: everyone knows robot 0; robot 0 knows robot 1.
-      nodes_.push_back(std::make_unique<Newscast>(i, def, seed * 1000 + i,
+      nodes_.push_back(std::make_unique<Newscast>(i, def, GeneSpace{}, seed * 1000 + i,
                                                   std::vector<uint32_t>{i == 0 ? 1u : 0u}));
       pops_.push_back(testing::valid_population(i));
     }
@@ -325,7 +325,7 @@ TEST(NewscastTest, FirstExchangesAreStaggeredWithinThePeriod) {
 
 TEST(NewscastTest, ExchangeWithADeadPeerTimesOutAndNeverStalls) {
   NewscastDef def;
-  Newscast n(1, def, 3, {2});  // robot 2 never answers
+  Newscast n(1, def, GeneSpace{}, 3, {2});  // robot 2 never answers
   std::vector<GossipMessage> out;
   const auto pop = testing::valid_population(1);
   for (uint64_t t = 0; t < 1000; ++t) n.tick(t, pop, out);
@@ -342,8 +342,8 @@ TEST(NewscastTest, ExchangeWithADeadPeerTimesOutAndNeverStalls) {
 
 TEST(NewscastTest, RequestIsAnsweredWithTheCacheBeforeMerging) {
   NewscastDef def;
-  Newscast a(1, def, 3, {2});
-  Newscast b(2, def, 4, {});
+  Newscast a(1, def, GeneSpace{}, 3, {2});
+  Newscast b(2, def, GeneSpace{}, 4, {});
   const auto pa = testing::valid_population(1);
   const auto pb = testing::valid_population(2);
   std::vector<GossipMessage> to_b, to_a;
@@ -372,7 +372,7 @@ TEST(NewscastTest, MergeKeepsTheFreshestItemPerRobot) {
   NewscastDef def;
   def.cache_size = 3;
   def.max_message_items = 10;
-  Newscast n(0, def, 1, {});
+  Newscast n(0, def, GeneSpace{}, 1, {});
   const auto own = testing::valid_population(0);
   std::vector<GossipMessage> out;
   auto request = [&](uint32_t from, std::vector<CacheItem> items, uint64_t now) {

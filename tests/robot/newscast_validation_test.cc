@@ -38,7 +38,7 @@ GossipMessage valid_request(uint32_t from = 7) {
 Newscast make_receiver() {
   NewscastDef def;
   def.max_robot_id = 99;
-  Newscast n(kMe, def, 1, {});
+  Newscast n(kMe, def, gene_space(EvolutionDef{}), 1, {});
   GossipMessage m;
   m.kind = GossipKind::kRequest;
   m.sender = 1;
@@ -117,6 +117,13 @@ std::vector<Case> item_cases() {
        Reject::kNonFinite},
       {"huge gene", [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].genes[0] = 1e300; }); }, Reject::kOutOfRange},
       {"negative sigma", [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].genes[kSigmaFirst + 2] = -0.1; }); },
+       Reject::kOutOfRange},
+      // The default gene space (bounded): |weight| <= 10, sigma in [0.001, 1].
+      {"weight beyond weight_max", [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].genes[5] = -10.5; }); },
+       Reject::kOutOfRange},
+      {"sigma above sigma_max", [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].genes[kSigmaFirst + 1] = 1.5; }); },
+       Reject::kOutOfRange},
+      {"sigma below the floor", [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].genes[kSigmaFirst + 1] = 0.0009; }); },
        Reject::kOutOfRange},
       {"x_tau above 1", [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].genes[kTauGene] = 1.5; }); }, Reject::kOutOfRange},
       {"negative fitness", [](GossipMessage& m) { edit(m, [](Genomes& p) { p[1].fitness = -1; }); }, Reject::kOutOfRange},
