@@ -25,6 +25,7 @@ target_link_libraries(swarm_run PRIVATE swarm::launch)
 add_library(swarm_tools STATIC
   sweep.cc
   ../monitor/report.cc
+  ../monitor/lineage.cc
 )
 add_library(swarm::tools ALIAS swarm_tools)
 target_link_libraries(swarm_tools PUBLIC swarm::monitor swarm::common)

@@ -1,14 +1,19 @@
 // swarm_report: tables and figures (paper Fig. 3 and 4) from a grid of run
 // folders written by swarm_sweep / swarm_run.
+#include <fstream>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "common/flags.h"
+#include "common/text.h"
+#include "monitor/lineage.h"
 #include "monitor/report.h"
 
 namespace {
 
 constexpr const char* kUsage = R"(usage: swarm_report --runs DIR --out DIR [--gnuplot PROGRAM]
+       swarm_report --tau-selection RUN_DIR [--bin-ticks N]
 
 Reads every run folder DIR/<scenario>/tau-<label>/seed-<S>/ that has a
 summary.json (incomplete runs are used as far as they got, and listed) and
@@ -34,14 +39,44 @@ Figures need gnuplot; without it the tables are still written (exit 0).
   --gnuplot PROGRAM  gnuplot executable (default: gnuplot in PATH)
   --help             this text
 
+--tau-selection RUN_DIR prints, per bin of --bin-ticks (default 500000), the
+geometric-mean tau of the genomes evaluated in the bin (the pool), of the
+parents that tournaments picked and of the children, and parents - pool in
+octaves (< 0: selection favours short evaluations). It reads the run's
+evaluations.csv, which must hold every evaluation (output mode "all").
+
 Exit status: 0 report written, 1 no runs found or output not writable,
 2 bad arguments. Formulas: docs/tools.md.
 )";
 
+int tau_selection(const std::string& run_dir, const std::string& bin_text) {
+  uint64_t bin = 0;
+  if (!swarm::parse_u64(bin_text, &bin) || bin == 0) {
+    std::cerr << "swarm_report: --bin-ticks must be a whole number > 0, got '" << bin_text << "'\n";
+    return 2;
+  }
+  const std::string path = run_dir + "/evaluations.csv";
+  std::ifstream in(path);
+  if (!in) {
+    std::cerr << "swarm_report: cannot read " << path << "\n";
+    return 1;
+  }
+  std::vector<swarm::report::TauSelectionBin> bins;
+  const std::string err = swarm::report::tau_selection(
+      [&](std::string& line) { return static_cast<bool>(std::getline(in, line)); }, path, bin,
+      &bins);
+  if (!err.empty()) {
+    std::cerr << "swarm_report: " << err << "\n";
+    return 1;
+  }
+  std::cout << swarm::report::tau_selection_table(bins);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags({"runs", "out", "gnuplot"}, {});
+  swarm::Flags flags({"runs", "out", "gnuplot", "tau-selection", "bin-ticks"}, {});
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "swarm_report: " << err << "\n";
     return 2;
@@ -54,6 +89,9 @@ int main(int argc, char** argv) {
     std::cerr << "swarm_report: unexpected argument '" << flags.positional()[0]
               << "' (see --help)\n";
     return 2;
+  }
+  if (flags.has("tau-selection")) {
+    return tau_selection(flags.get("tau-selection"), flags.get("bin-ticks", "500000"));
   }
   if (!flags.has("runs") || !flags.has("out")) {
     std::cerr << "swarm_report: --runs DIR and --out DIR are required (see --help)\n";
