@@ -175,13 +175,13 @@ std::vector<ConfigError> ExperimentFile::parse(const std::string& text, const st
           "must be in [1, 100] (got " + std::to_string(v.mu()) + ")");
     prob(v.has_rho(), v.rho(), "evolution.rho");
     positive(v.has_sigma_floor(), v.sigma_floor(), "evolution.sigma_floor");
-    check(!v.has_sigma_floor() || v.sigma_floor() < 1e150, "evolution.sigma_floor",
-          "must be < 1e150");
+    check(!v.has_sigma_floor() || v.sigma_floor() < 1e30, "evolution.sigma_floor",
+          "must be < 1e30");
     positive(v.has_sigma_max(), v.sigma_max(), "evolution.sigma_max");
-    check(!v.has_sigma_max() || v.sigma_max() <= 1e150, "evolution.sigma_max", "must be <= 1e150");
+    check(!v.has_sigma_max() || v.sigma_max() <= 1e30, "evolution.sigma_max", "must be <= 1e30");
     check(!v.has_weight_max() || (finite(v.weight_max()) && v.weight_max() >= 1 &&
-                                  v.weight_max() <= 1e150),
-          "evolution.weight_max", "must be in [1, 1e150] (the initial weights are U[0,1])");
+                                  v.weight_max() <= 1e30),
+          "evolution.weight_max", "must be in [1, 1e30] (the initial weights are U[0,1])");
     const bool floor_only = v.bounds() == proto::Evolution::FLOOR_ONLY;
     check(!(floor_only && (v.has_sigma_max() || v.has_weight_max())), "evolution.bounds",
           "FLOOR_ONLY has no sigma_max or weight_max; remove them or use BOUNDED");

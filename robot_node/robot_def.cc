@@ -42,17 +42,17 @@ std::string validate(const EvolutionDef& d) {
     return "sigma_floor must be finite and > 0 (got " + num(d.sigma_floor) + ")";
   }
   if (!(d.sigma_floor < kGeneNumericLimit)) {
-    return "sigma_floor must be < 1e150 (got " + num(d.sigma_floor) + ")";
+    return "sigma_floor must be < 1e30 (got " + num(d.sigma_floor) + ")";
   }
   if (d.bounds == GeneBounds::kBounded) {
     if (!(std::isfinite(d.sigma_max) && d.sigma_max >= d.sigma_floor &&
           d.sigma_max <= kGeneNumericLimit)) {
-      return "sigma_max must be in [sigma_floor, 1e150] (got " + num(d.sigma_max) + ")";
+      return "sigma_max must be in [sigma_floor, 1e30] (got " + num(d.sigma_max) + ")";
     }
     if (!(std::isfinite(d.weight_max) && d.weight_max >= 1.0 &&
           d.weight_max <= kGeneNumericLimit)) {
       // >= 1: the initial weights are U[0,1] (paper §3.3).
-      return "weight_max must be in [1, 1e150] (got " + num(d.weight_max) + ")";
+      return "weight_max must be in [1, 1e30] (got " + num(d.weight_max) + ")";
     }
   } else if (d.bounds != GeneBounds::kFloorOnly) {
     return "bounds must be floor_only or bounded";

@@ -33,10 +33,11 @@ enum class GeneBounds : uint8_t {
 };
 const char* to_string(GeneBounds b);
 
-// The bound floor-only mode keeps (finite arithmetic: 12 inputs in [0,1]
-// times weights of 1e150 cannot overflow). Reached only by lineages whose
-// log(sigma) has random-walked past 345: no run we can make comes near it.
-inline constexpr double kGeneNumericLimit = 1e150;
+// The bound floor-only mode keeps so that arithmetic stays finite: the
+// controller computes in float (max 3.4e38), and 12 inputs in [0,1] times
+// weights of 1e30 cannot overflow it. A lineage gets there only after
+// log(sigma) has random-walked past 69, long after tanh saturated.
+inline constexpr double kGeneNumericLimit = 1e30;
 
 struct EvolutionDef {
   uint32_t mu = 3;                // local population size
