@@ -24,6 +24,9 @@ find_package(spdlog REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+# zstd ships no CMake package on Debian; pkg-config finds libzstd-dev.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 
 # Determinism: same seed, same bits. No fast-math, and no fused multiply-add
 # contraction, so results do not depend on what the optimiser fuses.

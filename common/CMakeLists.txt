@@ -13,6 +13,10 @@ target_sources(swarm_common PRIVATE config.cc)
 target_link_libraries(swarm_common PUBLIC swarm::proto)
 target_sources(swarm_common PRIVATE flags.cc)
 
+# Run files written plain or as zstd frames, and read back either way.
+target_sources(swarm_common PRIVATE output_file.cc line_reader.cc)
+target_link_libraries(swarm_common PRIVATE PkgConfig::ZSTD)
+
 # The DDS edge: the only library that touches Cyclone (with the three mains).
 add_library(swarm_dds STATIC
   dds_config.cc

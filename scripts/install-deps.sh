@@ -11,6 +11,7 @@ PACKAGES=(
   libspdlog-dev
   libgtest-dev libgmock-dev
   libbenchmark-dev
+  libzstd-dev pkgconf
   gnuplot-nox
   iproute2
 )
