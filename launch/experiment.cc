@@ -55,11 +55,34 @@ std::vector<ConfigError> apply_overrides(const Overrides& o, ExperimentFile* f) 
     }
   }
   if (!o.out.empty()) e.mutable_output()->set_dir(o.out);
+  monitor::EvaluationRows rows;
+  if (!o.evaluations.empty()) {
+    if (monitor::parse_evaluation_rows(o.evaluations, &rows)) {
+      e.mutable_output()->set_evaluations(o.evaluations);
+    } else {
+      errors.push_back(flag_error("evaluations", "must be all, children or none, got '" +
+                                                     o.evaluations + "'"));
+    }
+  }
+  Compression compress;
+  if (!o.compress.empty()) {
+    if (parse_compression(o.compress, &compress)) {
+      e.mutable_output()->set_compress(o.compress);
+    } else {
+      errors.push_back(flag_error("compress", "must be none or zstd, got '" + o.compress + "'"));
+    }
+  }
   return errors;
 }
 
 std::vector<std::string> experiment_flag_names() {
-  return {"config", "tau", "seed", "ticks", "robots", "seasons", "out"};
+  return {"config", "tau", "seed", "ticks", "robots", "seasons", "out", "evaluations", "compress"};
+}
+
+Overrides overrides_from(const Flags& flags) {
+  return {flags.get("tau"),    flags.get("seed"),    flags.get("ticks"),
+          flags.get("robots"), flags.get("seasons"), flags.get("out"),
+          flags.get("evaluations"), flags.get("compress")};
 }
 
 std::vector<ConfigError> load_setup(const std::string& config_path, const Overrides& o,
@@ -196,6 +219,16 @@ std::vector<ConfigError> make_setup(const ExperimentFile& f, Setup* out) {
     if (o.has_window()) s.metrics.window = o.window();
     if (o.has_checkpoint_every()) s.checkpoint_every = o.checkpoint_every();
     if (o.has_dir()) s.out_dir = o.dir();
+    if (o.has_evaluations() &&
+        !monitor::parse_evaluation_rows(o.evaluations(), &s.outputs.evaluations)) {
+      errors.push_back(f.error_at("output.evaluations", "must be \"all\", \"children\" or "
+                                                        "\"none\" (got \"" +
+                                                            o.evaluations() + "\")"));
+    }
+    if (o.has_compress() && !parse_compression(o.compress(), &s.outputs.compress)) {
+      errors.push_back(f.error_at("output.compress",
+                                  "must be \"none\" or \"zstd\" (got \"" + o.compress() + "\")"));
+    }
   }
   if (s.metrics.window % s.metrics.sample_step != 0) {
     errors.push_back(f.error_at("output.window",
@@ -276,6 +309,8 @@ proto::Experiment effective_experiment(const Setup& s) {
   o->set_sample_step(s.metrics.sample_step);
   o->set_window(s.metrics.window);
   o->set_checkpoint_every(s.checkpoint_every);
+  o->set_evaluations(monitor::evaluation_rows_name(s.outputs.evaluations));
+  o->set_compress(compression_name(s.outputs.compress));
   return e;
 }
 

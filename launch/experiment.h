@@ -11,6 +11,8 @@
 
 #include "common/config.h"
 #include "common/radio_faults.h"
+#include "common/flags.h"
+#include "monitor/run_outputs.h"
 #include "monitor/swarm_metrics.h"
 #include "robot_node/robot_def.h"
 #include "world_server/world_def.h"
@@ -29,6 +31,7 @@ struct Setup {
   std::vector<monitor::SeasonPhase> phases;  // = world.schedule, for the monitor
   std::string out_dir;           // default: runs/<name>/tau-<mode>/seed-<seed>
   uint64_t checkpoint_every = 1'000'000;
+  monitor::OutputDef outputs;    // which evaluation rows, compressed or not
 };
 
 // Command-line overrides, applied on top of the file.
@@ -39,11 +42,14 @@ struct Overrides {
   std::string robots;
   std::string seasons;  // e.g. "2,1,3"
   std::string out;
+  std::string evaluations;  // all | children | none
+  std::string compress;     // none | zstd
 };
 
 // The experiment flags every program takes (--config and the overrides):
 // names, for swarm::Flags, and loading a Setup from them.
 std::vector<std::string> experiment_flag_names();
+Overrides overrides_from(const Flags& flags);
 std::vector<ConfigError> load_setup(const std::string& config_path, const Overrides& o,
                                     Setup* out);
 

@@ -40,6 +40,7 @@ inline std::vector<std::string> process_bool_flag_names(std::vector<std::string>
 
 inline constexpr const char* kProcessFlagsHelp = R"(  --config FILE     experiment file (as for swarm_run); overrides: --tau --seed
                     --ticks --robots --seasons --out (the run folder)
+                    --evaluations --compress (what the monitor writes)
   --domain N        DDS domain id of the body; the radio uses N+1 (default 0,
                     or $SWARM_DOMAIN); every process of one swarm needs the same
   --dds-config FILE Cyclone XML to use instead of the built-in loopback one
@@ -57,9 +58,7 @@ struct ProcessSetup {
 
 // Parses the shared flags; on error prints it and returns false (exit 2).
 inline bool load_process_setup(const Flags& flags, const char* program, ProcessSetup* out) {
-  const Overrides o{flags.get("tau"),    flags.get("seed"),    flags.get("ticks"),
-                    flags.get("robots"), flags.get("seasons"), flags.get("out")};
-  const auto errors = load_setup(flags.get("config"), o, &out->setup);
+  const auto errors = load_setup(flags.get("config"), overrides_from(flags), &out->setup);
   if (!errors.empty()) {
     std::cerr << to_string(errors);
     return false;

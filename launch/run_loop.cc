@@ -120,6 +120,11 @@ RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::ato
       log << dir << "/" << kCheckpoint << ": cannot read the checkpoint\n";
       return kRunFailed;
     }
+    // Checkpoints from before output.evaluations and output.compress wrote
+    // every row, plain: such a run resumes with --evaluations all.
+    auto* made_with = cp.mutable_experiment()->mutable_output();
+    if (!made_with->has_evaluations()) made_with->set_evaluations("all");
+    if (!made_with->has_compress()) made_with->set_compress("none");
     if (!google::protobuf::util::MessageDifferencer::Equals(cp.experiment(),
                                                             effective_experiment(setup))) {
       log << dir << ": the checkpoint was made with another experiment setup; "
@@ -139,7 +144,7 @@ RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::ato
     return kRunRefused;
   }
   const monitor::OutputOffsets at{cp.timeseries_offset(), cp.evaluations_offset()};
-  if (auto why = out.open(dir, resuming, at); !why.empty()) {
+  if (auto why = out.open(dir, setup.outputs, resuming, at); !why.empty()) {
     log << why << "\n";
     return kRunFailed;
   }

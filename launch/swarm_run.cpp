@@ -16,8 +16,8 @@ constexpr const char* kUsage = R"(usage: swarm_run [--config FILE] [options]
 
 Runs one experiment: a world, N robots evolving their controllers with
 newscast gossip, and the monitor, all in this process, deterministic for a
-given seed. Writes timeseries.csv, evaluations.csv, summary.json and
-checkpoint.pb into the run folder. Ctrl-C stops cleanly (resumable).
+given seed. Writes timeseries.csv, evaluations.csv (or .csv.zst), summary.json
+and checkpoint.pb into the run folder. Ctrl-C stops cleanly (resumable).
 
   --config FILE     experiment file (protobuf text, idl/experiment.proto);
                     without one, the embedded defaults (DESIGN.md section 7)
@@ -27,6 +27,10 @@ checkpoint.pb into the run folder. Ctrl-C stops cleanly (resumable).
   --robots N        swarm size (default 50)
   --seasons LIST    e.g. 2,1,3: seasons in succession, a third of the run each
   --out DIR         run folder (default runs/<name>/tau-<mode>/seed-<seed>)
+  --evaluations M   rows of evaluations.csv: all, children (is_child = 1
+                    only; the default) or none (no file)
+  --compress C      evaluations.csv as none (plain, the default) or zstd
+                    (evaluations.csv.zst, a frame per checkpoint)
   --resume          continue a stopped run from its checkpoint
   --force           start over even if the run folder holds a run
   --quiet           no progress line
@@ -53,8 +57,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  const swarm::launch::Overrides o{flags.get("tau"),    flags.get("seed"),    flags.get("ticks"),
-                                   flags.get("robots"), flags.get("seasons"), flags.get("out")};
+  const auto o = swarm::launch::overrides_from(flags);
   swarm::launch::Setup setup;
   const auto errors = swarm::launch::load_setup(flags.get("config"), o, &setup);
   if (!errors.empty()) {

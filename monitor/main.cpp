@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
 
   try {
     swarm::monitor::RunOutputs out;
-    if (auto why = out.open(setup.out_dir, false, {}); !why.empty()) {
+    if (auto why = out.open(setup.out_dir, setup.outputs, false, {}); !why.empty()) {
       std::cerr << "monitor: " << why << "\n";
       return 1;
     }

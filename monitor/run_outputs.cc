@@ -1,39 +1,30 @@
 #include "monitor/run_outputs.h"
 
-#include <cerrno>
-#include <cstring>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
-
-#include <unistd.h>
 
 namespace swarm::monitor {
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string open_one(const fs::path& path, const std::string& header, bool resume,
-                     uint64_t offset, FILE** out) {
-  if (resume) {
-    std::error_code ec;
-    const auto size = fs::file_size(path, ec);
-    if (ec) return path.string() + ": cannot resume: " + ec.message();
-    if (size < offset) {
-      return path.string() + ": cannot resume: file is shorter (" + std::to_string(size) +
-             " bytes) than its checkpoint says (" + std::to_string(offset) + ")";
-    }
-    fs::resize_file(path, offset, ec);
-    if (ec) return path.string() + ": cannot truncate: " + ec.message();
-    *out = std::fopen(path.c_str(), "ab");
-  } else {
-    *out = std::fopen(path.c_str(), "wb");
-    if (*out) std::fputs(header.c_str(), *out);
+const char* evaluation_rows_name(EvaluationRows r) {
+  switch (r) {
+    case EvaluationRows::kAll: return "all";
+    case EvaluationRows::kChildren: return "children";
+    case EvaluationRows::kNone: return "none";
   }
-  if (*out == nullptr) return path.string() + ": " + std::strerror(errno);
-  return "";
+  return "?";
 }
 
-}  // namespace
+bool parse_evaluation_rows(const std::string& name, EvaluationRows* out) {
+  for (auto r : {EvaluationRows::kAll, EvaluationRows::kChildren, EvaluationRows::kNone}) {
+    if (name == evaluation_rows_name(r)) {
+      *out = r;
+      return true;
+    }
+  }
+  return false;
+}
 
 RunOutputs::~RunOutputs() { close(); }
 
@@ -50,59 +41,63 @@ std::string RunOutputs::evaluations_header() {
          "genome_fitness,genome_evaluations,cache_fill\n";
 }
 
-std::string RunOutputs::open(const std::string& dir, bool resume, const OutputOffsets& at) {
+std::string RunOutputs::open(const std::string& dir, const OutputDef& def, bool resume,
+                             const OutputOffsets& at) {
   close();
+  def_ = def;
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) return dir + ": cannot create folder: " + ec.message();
-  auto err = open_one(fs::path(dir) / "timeseries.csv", timeseries_header(), resume,
-                      at.timeseries, &timeseries_);
+  const fs::path d(dir);
+  auto err = timeseries_.open((d / "timeseries.csv").string(), Compression::kNone, resume, at.timeseries);
   if (!err.empty()) return err;
-  return open_one(fs::path(dir) / "evaluations.csv", evaluations_header(), resume,
-                  at.evaluations, &evaluations_);
+  if (!resume) timeseries_.write(timeseries_header());
+  const std::string ev = (d / "evaluations.csv").string();
+  if (def.evaluations == EvaluationRows::kNone) return resume ? "" : remove_output_file(ev);
+  err = evaluations_.open(ev, def.compress, resume, at.evaluations);
+  if (!err.empty()) return err;
+  if (!resume) evaluations_.write(evaluations_header());
+  return "";
 }
 
 void RunOutputs::write_sample(const Sample& s) {
-  if (!timeseries_) return;
-  std::fprintf(timeseries_, "%llu,%d,%.9g,%.9g,%.6g,%.6g,%u,%.4g,%llu,%llu,%llu,%llu",
-               static_cast<unsigned long long>(s.tick), s.season, s.fitness, s.fitness_w,
-               s.mean_tau, s.plants_per_tick, s.robots_present, s.mean_cache_fill,
-               static_cast<unsigned long long>(s.gossip_sent),
-               static_cast<unsigned long long>(s.gossip_received),
-               static_cast<unsigned long long>(s.gossip_rejected),
-               static_cast<unsigned long long>(s.evaluations));
-  for (uint32_t c : s.tau_hist) std::fprintf(timeseries_, ",%u", c);
-  std::fputc('\n', timeseries_);
+  if (!timeseries_.is_open()) return;
+  char row[512];
+  int n = std::snprintf(row, sizeof row, "%llu,%d,%.9g,%.9g,%.6g,%.6g,%u,%.4g,%llu,%llu,%llu,%llu",
+                        static_cast<unsigned long long>(s.tick), s.season, s.fitness,
+                        s.fitness_w, s.mean_tau, s.plants_per_tick, s.robots_present,
+                        s.mean_cache_fill, static_cast<unsigned long long>(s.gossip_sent),
+                        static_cast<unsigned long long>(s.gossip_received),
+                        static_cast<unsigned long long>(s.gossip_rejected),
+                        static_cast<unsigned long long>(s.evaluations));
+  std::string line(row, static_cast<size_t>(n));
+  for (uint32_t c : s.tau_hist) {
+    n = std::snprintf(row, sizeof row, ",%u", c);
+    line.append(row, static_cast<size_t>(n));
+  }
+  line += '\n';
+  timeseries_.write(line);
 }
 
 void RunOutputs::write_evaluation(const EvaluationReport& r) {
-  if (!evaluations_) return;
+  if (!evaluations_.is_open()) return;
+  if (def_.evaluations == EvaluationRows::kChildren && !r.is_child) return;
   // %.17g: fitness round-trips exactly, so two runs' files compare bit for bit.
-  std::fprintf(evaluations_, "%u,%llu,%u,%.17g,%u,%d,%llu,%llu,%llu,%.17g,%u,%u\n", r.robot_id,
-               static_cast<unsigned long long>(r.tick), r.tau, r.fitness, r.plants,
-               r.is_child ? 1 : 0, static_cast<unsigned long long>(r.genome_id),
-               static_cast<unsigned long long>(r.parent_a),
-               static_cast<unsigned long long>(r.parent_b), r.genome_fitness,
-               r.genome_evaluations, r.cache_fill);
+  char row[512];
+  const int n = std::snprintf(
+      row, sizeof row, "%u,%llu,%u,%.17g,%u,%d,%llu,%llu,%llu,%.17g,%u,%u\n", r.robot_id,
+      static_cast<unsigned long long>(r.tick), r.tau, r.fitness, r.plants, r.is_child ? 1 : 0,
+      static_cast<unsigned long long>(r.genome_id), static_cast<unsigned long long>(r.parent_a),
+      static_cast<unsigned long long>(r.parent_b), r.genome_fitness, r.genome_evaluations,
+      r.cache_fill);
+  evaluations_.write(std::string_view(row, static_cast<size_t>(n)));
 }
 
-OutputOffsets RunOutputs::flush() {
-  OutputOffsets o;
-  if (timeseries_) {
-    std::fflush(timeseries_);
-    o.timeseries = static_cast<uint64_t>(std::ftell(timeseries_));
-  }
-  if (evaluations_) {
-    std::fflush(evaluations_);
-    o.evaluations = static_cast<uint64_t>(std::ftell(evaluations_));
-  }
-  return o;
-}
+OutputOffsets RunOutputs::flush() { return {timeseries_.flush(), evaluations_.flush()}; }
 
 void RunOutputs::close() {
-  if (timeseries_) std::fclose(timeseries_);
-  if (evaluations_) std::fclose(evaluations_);
-  timeseries_ = evaluations_ = nullptr;
+  timeseries_.close();
+  evaluations_.close();
 }
 
 std::string write_file_atomically(const std::string& dir, const std::string& name,

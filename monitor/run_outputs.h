@@ -1,18 +1,39 @@
 #pragma once
 // The files of one run's folder (DESIGN.md §8): timeseries.csv (one row per
-// sample), evaluations.csv (one row per evaluation report). Rows are flushed
-// as they come, so a stopped run keeps everything written; a resumed run
+// sample), evaluations.csv (one row per evaluation report, or only the
+// children's, or none; plain or zstd-compressed: OutputDef). A resumed run
 // truncates each file back to the byte offset its checkpoint recorded, so no
-// row is lost or duplicated.
+// row is lost or duplicated (common/output_file.h).
 
 #include <cstdint>
-#include <cstdio>
 #include <string>
 
 #include "common/messages.h"
+#include "common/output_file.h"
 #include "monitor/swarm_metrics.h"
 
 namespace swarm::monitor {
+
+// Which evaluation reports get a row in evaluations.csv.
+enum class EvaluationRows {
+  kAll,       // every report: children and re-evaluations
+  kChildren,  // is_child = 1 only: the lineage, half the rows
+  kNone,      // no evaluations file
+};
+// "all", "children", "none".
+const char* evaluation_rows_name(EvaluationRows r);
+// false if `name` is none of them.
+bool parse_evaluation_rows(const std::string& name, EvaluationRows* out);
+
+// What a run writes (docs/experiments.md explains the defaults).
+struct OutputDef {
+  // Lineage (genome_id, parent_a, parent_b) needs only the children's rows;
+  // re-evaluations are about half the rows (rho = 0.5) and matter only to
+  // a study of the fitness noise, which can ask for "all".
+  EvaluationRows evaluations = EvaluationRows::kChildren;
+  // evaluations.csv only: timeseries.csv is small and read by people.
+  Compression compress = Compression::kNone;
+};
 
 struct OutputOffsets {
   uint64_t timeseries = 0;
@@ -26,12 +47,15 @@ class RunOutputs {
   RunOutputs(const RunOutputs&) = delete;
   RunOutputs& operator=(const RunOutputs&) = delete;
 
-  // Creates `dir` if needed and opens both files fresh (with headers), or,
-  // with `resume`, truncates them to `resume_at` and appends. "" on success.
-  std::string open(const std::string& dir, bool resume, const OutputOffsets& resume_at);
+  // Creates `dir` if needed and opens the files `def` asks for fresh (with
+  // headers), or, with `resume`, truncates them to `resume_at` and appends.
+  // "" on success.
+  std::string open(const std::string& dir, const OutputDef& def, bool resume,
+                   const OutputOffsets& resume_at);
   void write_sample(const Sample& s);
   void write_evaluation(const EvaluationReport& r);
-  // Flushes to the OS and returns the current offsets (for a checkpoint).
+  // Flushes to the OS (ending a zstd frame) and returns the current
+  // offsets (for a checkpoint).
   OutputOffsets flush();
   void close();
 
@@ -39,8 +63,9 @@ class RunOutputs {
   static std::string evaluations_header();
 
  private:
-  FILE* timeseries_ = nullptr;
-  FILE* evaluations_ = nullptr;
+  OutputDef def_;
+  OutputFile timeseries_;
+  OutputFile evaluations_;
 };
 
 // Writes `content` to dir/name atomically (temporary file, then rename), so a

@@ -88,10 +88,32 @@ TEST(BadConfigTest, BadOverridesNameTheFlag) {
   Overrides o;
   o.tau = "often";
   o.seasons = "1,5";
+  o.evaluations = "some";
+  o.compress = "xz";
   const auto errors = apply_overrides(o, &f);
-  ASSERT_EQ(errors.size(), 2u);
+  ASSERT_EQ(errors.size(), 4u);
   EXPECT_EQ(errors[0].field, "--tau");
   EXPECT_EQ(errors[1].field, "--seasons");
+  EXPECT_EQ(errors[2].field, "--evaluations");
+  EXPECT_EQ(errors[3].field, "--compress");
+}
+
+TEST(BadConfigTest, OutputDefaultsAndOverrides) {
+  ExperimentFile f;
+  ASSERT_TRUE(f.parse("output { evaluations: \"none\" }\n", "x").empty());
+  launch::Setup s;
+  ASSERT_TRUE(make_setup(f, &s).empty());
+  EXPECT_EQ(s.outputs.evaluations, monitor::EvaluationRows::kNone);
+  EXPECT_EQ(s.outputs.compress, Compression::kNone);
+  Overrides o;
+  o.evaluations = "all";
+  o.compress = "zstd";
+  ASSERT_TRUE(apply_overrides(o, &f).empty());
+  ASSERT_TRUE(make_setup(f, &s).empty());
+  EXPECT_EQ(s.outputs.evaluations, monitor::EvaluationRows::kAll);
+  EXPECT_EQ(s.outputs.compress, Compression::kZstd);
+  EXPECT_EQ(effective_experiment(s).output().compress(), "zstd");
+  EXPECT_EQ(launch::Setup{}.outputs.evaluations, monitor::EvaluationRows::kChildren);
 }
 
 TEST(BadConfigTest, DynamicScenarioSplitsRunInThirds) {

@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "common/line_reader.h"
+#include "common/text.h"
 #include "monitor/run_outputs.h"
 #include "monitor/summary.h"
 
@@ -30,12 +33,14 @@ class RunLoopTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(root_); }
 
-  launch::Setup setup(const std::string& dir, uint64_t ticks = 12000) {
+  // `output` adds fields to the output section, e.g. "compress: \"zstd\"".
+  launch::Setup setup(const std::string& dir, uint64_t ticks = 12000,
+                      const std::string& output = "") {
     ExperimentFile f;
     const std::string text = "robots: 8\nseasons: [2, 3]\nseed: 4\nticks: " +
                              std::to_string(ticks) +
                              "\noutput { sample_step: 500 window: 2000 checkpoint_every: 2500 dir: \"" +
-                             (root_ / dir).string() + "\" }\n";
+                             (root_ / dir).string() + "\" " + output + " }\n";
     EXPECT_TRUE(f.parse(text, "test").empty());
     launch::Setup s;
     EXPECT_TRUE(make_setup(f, &s).empty());
@@ -93,6 +98,65 @@ TEST_F(RunLoopTest, StopThenResumeGivesTheSameFilesAsOneRun) {
   }
   // Resuming a complete run does nothing and succeeds.
   EXPECT_EQ(run(s, resume), kRunComplete);
+}
+
+// Every line of a run file, plain or .zst, as one string.
+std::string read_lines(const fs::path& path) {
+  LineReader r;
+  if (auto e = r.open(path.string()); !e.empty()) return "open error: " + e;
+  std::string all, line;
+  while (r.next(&line)) all += line + "\n";
+  return r.error().empty() ? all : all + "read error: " + r.error();
+}
+
+// zstd frames end at every checkpoint and at the stop; resume cuts the file
+// back to the checkpoint's frame boundary. What it decodes to is the plain
+// file of an uninterrupted run, byte for byte.
+TEST_F(RunLoopTest, ZstdStopThenResumeReadsBackAsAPlainRun) {
+  ASSERT_EQ(run(setup("plain", 12000, "evaluations: \"all\"")), kRunComplete) << log_;
+  const auto s = setup("zstd", 12000, "evaluations: \"all\" compress: \"zstd\"");
+  RunOptions opt;
+  opt.stop_at_tick = 4321;
+  ASSERT_EQ(run(s, opt), kRunStopped) << log_;
+  // A kill -9 after the stop's checkpoint: an unfinished frame at the end.
+  {
+    std::ofstream junk(root_ / "zstd" / "evaluations.csv.zst", std::ios::binary | std::ios::app);
+    junk << std::string("\x28\xb5\x2f\xfd\x04\x58half a frame", 16);
+  }
+  RunOptions resume;
+  resume.resume = true;
+  ASSERT_EQ(run(s, resume), kRunComplete) << log_;
+  EXPECT_FALSE(fs::exists(root_ / "zstd" / "evaluations.csv"));
+  const auto plain = slurp(root_ / "plain" / "evaluations.csv");
+  EXPECT_GT(std::count(plain.begin(), plain.end(), '\n'), 100);
+  EXPECT_EQ(read_lines(root_ / "zstd" / "evaluations.csv"), plain);
+  EXPECT_EQ(slurp(root_ / "zstd" / "timeseries.csv"), slurp(root_ / "plain" / "timeseries.csv"));
+}
+
+// The same seed with all, children and none: children are exactly the
+// is_child = 1 rows of all; none writes no file.
+TEST_F(RunLoopTest, EvaluationsModeKeepsAllChildrenOrNoRows) {
+  ASSERT_EQ(run(setup("all", 6000, "evaluations: \"all\"")), kRunComplete) << log_;
+  ASSERT_EQ(run(setup("children", 6000, "evaluations: \"children\"")), kRunComplete) << log_;
+  ASSERT_EQ(run(setup("none", 6000, "evaluations: \"none\"")), kRunComplete) << log_;
+  std::istringstream all(slurp(root_ / "all" / "evaluations.csv"));
+  std::string line, children_of_all;
+  int rows = 0, children = 0;
+  std::getline(all, line);
+  children_of_all = line + "\n";
+  while (std::getline(all, line)) {
+    ++rows;
+    if (split(line, ',').at(5) == "1") {  // is_child
+      ++children;
+      children_of_all += line + "\n";
+    }
+  }
+  EXPECT_GT(children, 0);
+  EXPECT_LT(children, rows);
+  EXPECT_EQ(slurp(root_ / "children" / "evaluations.csv"), children_of_all);
+  EXPECT_FALSE(fs::exists(root_ / "none" / "evaluations.csv"));
+  EXPECT_FALSE(fs::exists(root_ / "none" / "evaluations.csv.zst"));
+  EXPECT_EQ(slurp(root_ / "none" / "timeseries.csv"), slurp(root_ / "all" / "timeseries.csv"));
 }
 
 TEST_F(RunLoopTest, ResumeRefusesAnotherSetup) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -17,6 +18,9 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
+// Every row, plain: the reports below are re-evaluations (is_child false).
+const OutputDef kAll{EvaluationRows::kAll, Compression::kNone};
+
 class RunOutputsTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -31,7 +35,7 @@ class RunOutputsTest : public ::testing::Test {
 
 TEST_F(RunOutputsTest, WritesHeadersAndRows) {
   RunOutputs out;
-  ASSERT_EQ(out.open(dir_.string(), false, {}), "");
+  ASSERT_EQ(out.open(dir_.string(), kAll, false, {}), "");
   Sample s;
   s.tick = 10;
   s.fitness = 1.25;
@@ -52,7 +56,7 @@ TEST_F(RunOutputsTest, ResumeTruncatesToCheckpointOffsets) {
   OutputOffsets at;
   {
     RunOutputs out;
-    ASSERT_EQ(out.open(dir_.string(), false, {}), "");
+    ASSERT_EQ(out.open(dir_.string(), kAll, false, {}), "");
     EvaluationReport r;
     r.robot_id = 1;
     out.write_evaluation(r);
@@ -61,7 +65,7 @@ TEST_F(RunOutputsTest, ResumeTruncatesToCheckpointOffsets) {
     out.write_evaluation(r);
   }
   RunOutputs out;
-  ASSERT_EQ(out.open(dir_.string(), true, at), "");
+  ASSERT_EQ(out.open(dir_.string(), kAll, true, at), "");
   EvaluationReport r;
   r.robot_id = 7;
   out.write_evaluation(r);
@@ -74,9 +78,52 @@ TEST_F(RunOutputsTest, ResumeTruncatesToCheckpointOffsets) {
 
 TEST_F(RunOutputsTest, ResumeRefusesFileShorterThanCheckpoint) {
   RunOutputs out;
-  ASSERT_EQ(out.open(dir_.string(), false, {}), "");
+  ASSERT_EQ(out.open(dir_.string(), kAll, false, {}), "");
   out.close();
-  EXPECT_NE(out.open(dir_.string(), true, {1000000, 1000000}), "");
+  EXPECT_NE(out.open(dir_.string(), kAll, true, {1000000, 1000000}), "");
+}
+
+// 10 reports, every third a child: all = 10 rows, children = 4, none = no file.
+TEST_F(RunOutputsTest, EvaluationsModeChoosesTheRows) {
+  for (auto mode : {EvaluationRows::kAll, EvaluationRows::kChildren, EvaluationRows::kNone}) {
+    const fs::path dir = dir_ / evaluation_rows_name(mode);
+    RunOutputs out;
+    ASSERT_EQ(out.open(dir.string(), {mode, Compression::kNone}, false, {}), "");
+    for (uint32_t i = 0; i < 10; ++i) {
+      EvaluationReport r;
+      r.robot_id = i;
+      r.is_child = i % 3 == 0;
+      out.write_evaluation(r);
+    }
+    out.close();
+    const auto ev = slurp(dir / "evaluations.csv");
+    const auto lines = std::count(ev.begin(), ev.end(), '\n');
+    switch (mode) {
+      case EvaluationRows::kAll: EXPECT_EQ(lines, 1 + 10); break;
+      case EvaluationRows::kChildren: EXPECT_EQ(lines, 1 + 4); break;
+      case EvaluationRows::kNone: EXPECT_FALSE(fs::exists(dir / "evaluations.csv")); break;
+    }
+    EXPECT_TRUE(fs::exists(dir / "timeseries.csv"));
+  }
+}
+
+TEST_F(RunOutputsTest, ZstdCompressesEvaluationsOnly) {
+  RunOutputs out;
+  ASSERT_EQ(out.open(dir_.string(), {EvaluationRows::kAll, Compression::kZstd}, false, {}), "");
+  out.close();
+  EXPECT_TRUE(fs::exists(dir_ / "evaluations.csv.zst"));
+  EXPECT_FALSE(fs::exists(dir_ / "evaluations.csv"));
+  EXPECT_EQ(slurp(dir_ / "timeseries.csv"), RunOutputs::timeseries_header());
+}
+
+TEST(EvaluationRowsTest, NamesRoundTrip) {
+  for (auto r : {EvaluationRows::kAll, EvaluationRows::kChildren, EvaluationRows::kNone}) {
+    EvaluationRows back;
+    ASSERT_TRUE(parse_evaluation_rows(evaluation_rows_name(r), &back));
+    EXPECT_EQ(back, r);
+  }
+  EvaluationRows r;
+  EXPECT_FALSE(parse_evaluation_rows("parents", &r));
 }
 
 TEST_F(RunOutputsTest, AtomicWriteReplacesWhole) {

@@ -8,7 +8,7 @@ seasons: [2]
 seed: 5
 tau { fixed: 64 }
 newscast { period: 20 }
-output { sample_step: 500 window: 1000 }
+output { sample_step: 500 window: 1000 evaluations: "all" }  # re-evaluations too
 CFG
 # A long deadline: a machine that stalls for 200 ms must not mark a robot
 # absent here (that is the frozen-robot test's subject); the count below

@@ -9,7 +9,7 @@ ticks: 1500
 seasons: [2]
 seed: 7
 tau { fixed: 64 }
-output { sample_step: 500 window: 1000 }
+output { sample_step: 500 window: 1000 evaluations: "all" }  # re-evaluations too
 CFG
 start_swarm "$WORK/exp.txtpb" "$WORK/run" --quiet
 ROBOTS=()

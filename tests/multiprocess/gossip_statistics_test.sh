@@ -15,7 +15,7 @@ seasons: [2]
 seed: $seed
 tau { fixed: 64 }
 newscast { period: 50 }
-output { sample_step: 1000 window: 5000 }
+output { sample_step: 1000 window: 5000 evaluations: "all" }  # re-evaluations too
 CFG
   start_swarm "$WORK/exp$seed.txtpb" "$WORK/dds$seed" --quiet
   ROBOTS=()

@@ -47,7 +47,7 @@ ticks: 30000
 seasons: [1]
 seed: $1
 tau { fixed: 64 }
-output { sample_step: 1000 window: 2000 }
+output { sample_step: 1000 window: 2000 evaluations: "all" }  # re-evaluations too
 CFG
   start_swarm "$WORK/exp.txtpb" "$WORK/run" --deadline-ms 50
   for i in 0 1 2; do start "robot$i" "$BIN/robot_node/robot_node" "${ARGS[@]}" --id $i; done

@@ -8,7 +8,7 @@ ticks: 4000
 seasons: [3]
 seed: 11
 newscast { enabled: false }
-output { sample_step: 500 window: 1000 }
+output { sample_step: 500 window: 1000 evaluations: "all" }  # re-evaluations too
 CFG
 # A long deadline: a robot marked absent after a stall of this machine
 # would stand still and change the run (absence is the frozen-robot test's).
