@@ -1,6 +1,7 @@
 #include "monitor/report.h"
 
 #include "common/file_io.h"
+#include "common/line_reader.h"
 #include "common/text.h"
 
 #include <fcntl.h>
@@ -84,16 +85,19 @@ int CsvTable::column(const std::string& name) const {
   return it == header.end() ? -1 : static_cast<int>(it - header.begin());
 }
 
-std::string parse_csv(const std::string& text, const std::string& file, CsvTable* out) {
+namespace {
+
+// parse_csv's rules over any source of lines: `next` gives a line (without
+// '\n') and whether it was terminated, false at the end.
+using NextLine = std::function<bool(std::string* line, bool* terminated)>;
+
+std::string parse_csv_lines(const NextLine& next, const std::string& file, CsvTable* out) {
   *out = CsvTable{};
-  size_t pos = 0;
   int line_no = 0;
   bool have_header = false;
-  while (pos < text.size()) {
-    const size_t nl = text.find('\n', pos);
-    const bool terminated = nl != std::string::npos;
-    std::string line = text.substr(pos, terminated ? nl - pos : std::string::npos);
-    pos = terminated ? nl + 1 : text.size();
+  std::string line;
+  bool terminated = true;
+  while (next(&line, &terminated)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::string where = file + ":" + std::to_string(line_no) + ": ";
@@ -132,10 +136,31 @@ std::string parse_csv(const std::string& text, const std::string& file, CsvTable
   return "";
 }
 
+}  // namespace
+
+std::string parse_csv(const std::string& text, const std::string& file, CsvTable* out) {
+  size_t pos = 0;
+  return parse_csv_lines(
+      [&](std::string* line, bool* terminated) {
+        if (pos >= text.size()) return false;
+        const size_t nl = text.find('\n', pos);
+        *terminated = nl != std::string::npos;
+        line->assign(text, pos, *terminated ? nl - pos : std::string::npos);
+        pos = *terminated ? nl + 1 : text.size();
+        return true;
+      },
+      file, out);
+}
+
+// X.csv or X.csv.zst, read line by line (common/line_reader.h).
 std::string read_csv(const std::string& path, CsvTable* out) {
-  std::string text;
-  if (!read_file(path, &text)) return path + ": cannot read: " + std::strerror(errno);
-  return parse_csv(text, path, out);
+  LineReader reader;
+  if (auto e = reader.open(path); !e.empty()) return e;
+  const auto err = parse_csv_lines(
+      [&](std::string* line, bool* terminated) { return reader.next(line, terminated); },
+      reader.path(), out);
+  // A damaged file ends the lines early: say why, not what that looked like.
+  return reader.error().empty() ? err : reader.error();
 }
 
 // ---------------------------------------------------------------- statistics

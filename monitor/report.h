@@ -39,6 +39,8 @@ struct CsvTable {
 // "" on success, else "<file>:<line>: <what is wrong>". Every row must have
 // as many fields as the header, each a number.
 std::string parse_csv(const std::string& text, const std::string& file, CsvTable* out);
+// Reads `path` or, if only that exists, `path`.zst (common/line_reader.h);
+// errors name the file actually read.
 std::string read_csv(const std::string& path, CsvTable* out);
 
 // ---------------------------------------------------------------- statistics

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/output_file.h"
 #include "monitor/run_outputs.h"
 #include "monitor/summary.h"
 
@@ -223,6 +224,30 @@ TEST_F(ReportTest, BadTimeseriesIsNotedWithFileAndLineAndLeftOut) {
   EXPECT_NE(set.notes[0].find(bad.string() + ":2: expected 20 fields"), std::string::npos)
       << set.notes[0];
   EXPECT_NE(set.notes[1].find("seed-3: no summary.json"), std::string::npos) << set.notes[1];
+}
+
+// Any run file may be X.csv.zst (common/output_file.h); the report reads
+// it as it reads X.csv, and names it when it is cut short.
+TEST_F(ReportTest, ReadsACompressedTimeseriesAndNamesATruncatedOne) {
+  write_run(runs_, "season1", "fixed-64", 1, 1.0, 1);
+  write_run(runs_, "season1", "fixed-64", 2, 1.0, 1);
+  for (uint64_t seed : {1, 2}) {
+    const fs::path ts =
+        runs_ / "season1" / "tau-fixed-64" / ("seed-" + std::to_string(seed)) / "timeseries.csv";
+    const std::string text = slurp(ts);
+    OutputFile f;
+    ASSERT_EQ(f.open(ts.string(), Compression::kZstd, false, 0), "");  // removes the plain one
+    f.write(text);
+    f.close();
+    if (seed == 2) fs::resize_file(ts.string() + ".zst", fs::file_size(ts.string() + ".zst") - 3);
+  }
+  const RunSet set = load_runs(runs_.string());
+  ASSERT_EQ(set.runs.size(), 1u);
+  EXPECT_EQ(set.runs[0].ticks.size(), 10u);
+  ASSERT_EQ(set.notes.size(), 1u);
+  EXPECT_NE(set.notes[0].find("seed-2/timeseries.csv.zst: ends inside a zstd frame"),
+            std::string::npos)
+      << set.notes[0];
 }
 
 TEST_F(ReportTest, IncompleteRunIsNotedAndAlignedToTheSharedTicks) {
