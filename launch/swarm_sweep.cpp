@@ -12,6 +12,7 @@
 
 #include "common/flags.h"
 #include "launch/sweep.h"
+#include "monitor/run_outputs.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -39,6 +40,10 @@ and the same command resumes the sweep later.
                       (default: 1-30, the paper's 30 trials)
   --ticks N           run length passed to swarm_run (default: swarm_run's,
                       15000000 as in the paper)
+  --evaluations M     passed to swarm_run: rows of evaluations.csv, all,
+                      children or none (default: swarm_run's, children)
+  --compress C        passed to swarm_run: none or zstd (default: swarm_run's,
+                      none; zstd makes evaluations.csv about 5x smaller)
   --jobs J            concurrent runs (default: number of online CPUs)
   --runner PATH       the swarm_run executable (default: swarm_run next to
                       this executable)
@@ -82,8 +87,8 @@ int refuse(const std::string& why) {
 
 int main(int argc, char** argv) {
   using namespace swarm::sweep;
-  swarm::Flags flags({"out", "scenarios", "taus", "seeds", "ticks", "jobs", "runner",
-                      "scenario-dir"},
+  swarm::Flags flags({"out", "scenarios", "taus", "seeds", "ticks", "evaluations", "compress",
+                      "jobs", "runner", "scenario-dir"},
                      {"print-commands", "slurm"});
   if (auto err = flags.parse(argc, argv); !err.empty()) return refuse(err);
   if (flags.help()) {
@@ -118,6 +123,17 @@ int main(int argc, char** argv) {
     } catch (const std::exception&) {
       return refuse("--ticks: '" + flags.get("ticks") + "' is not a positive number of ticks");
     }
+  }
+  // Checked here, so that a typo is not 1,890 failed runs.
+  swarm::monitor::EvaluationRows rows;
+  def.evaluations = flags.get("evaluations");
+  if (!def.evaluations.empty() && !swarm::monitor::parse_evaluation_rows(def.evaluations, &rows)) {
+    return refuse("--evaluations: '" + def.evaluations + "' is not all, children or none");
+  }
+  swarm::Compression compress;
+  def.compress = flags.get("compress");
+  if (!def.compress.empty() && !swarm::parse_compression(def.compress, &compress)) {
+    return refuse("--compress: '" + def.compress + "' is not none or zstd");
   }
   def.jobs = static_cast<int>(std::max(1L, ::sysconf(_SC_NPROCESSORS_ONLN)));
   if (flags.has("jobs")) {

@@ -207,6 +207,12 @@ std::vector<std::string> build_command(const SweepDef& def, const RunSpec& run, 
     argv.push_back("--ticks");
     argv.push_back(std::to_string(def.ticks));
   }
+  for (const auto& [flag, value] : {std::pair{"--evaluations", def.evaluations},
+                                    std::pair{"--compress", def.compress}}) {
+    if (value.empty()) continue;
+    argv.push_back(flag);
+    argv.push_back(value);
+  }
   argv.push_back("--out");
   argv.push_back(run.dir);
   argv.push_back("--quiet");

@@ -47,6 +47,8 @@ struct SweepDef {
   std::vector<std::string> taus;        // as given to swarm_run --tau
   std::vector<uint64_t> seeds;
   uint64_t ticks = 0;                   // 0: the runner's default
+  std::string evaluations;              // --evaluations for every run; "": the runner's
+  std::string compress;                 // --compress for every run; "": the runner's
   int jobs = 1;                         // concurrent children
   std::string runner;                   // path to swarm_run
   std::string scenario_dir;             // holds <scenario>.txtpb

@@ -224,6 +224,18 @@ TEST_F(SweepTest, CommandResumesOnlyPartialRuns) {
   EXPECT_NE(std::find(resumed.begin(), resumed.end(), "5000"), resumed.end());
 }
 
+TEST_F(SweepTest, CommandPassesTheOutputChoicesOn) {
+  const RunSpec r = expand_grid(def_)[0];
+  def_.evaluations = "none";
+  def_.compress = "zstd";
+  const auto argv = build_command(def_, r, false);
+  const auto at = std::find(argv.begin(), argv.end(), "--evaluations");
+  ASSERT_NE(at, argv.end());
+  EXPECT_EQ(*(at + 1), "none");
+  EXPECT_EQ(*(at + 2), "--compress");
+  EXPECT_EQ(*(at + 3), "zstd");
+}
+
 TEST(SweepShellTest, QuotesOnlyWhatNeedsIt) {
   EXPECT_EQ(shell_quote("/a/b-c_1.txt"), "/a/b-c_1.txt");
   EXPECT_EQ(shell_quote("a b"), "'a b'");
