@@ -12,8 +12,8 @@ namespace swarm {
 namespace fs = std::filesystem;
 namespace {
 
-// zstd's default level: about 5x smaller rows at a few per cent of the run's
-// speed (docs/tools.md has the measurements).
+// zstd's default level: rows 4.3x smaller for under 1% of a run's time
+// (docs/tools.md has the measurements; level 9: 5.4x, ~2%).
 constexpr int kZstdLevel = 3;
 // Rows are handed to the compressor in chunks of this size: one call per
 // row (~100 bytes) would cost more than the compression itself.
@@ -33,10 +33,10 @@ bool parse_compression(const std::string& name, Compression* out) {
 const char* compression_suffix(Compression c) { return c == Compression::kZstd ? ".zst" : ""; }
 
 std::string remove_output_file(const std::string& path) {
-  for (const fs::path p : {fs::path(path), fs::path(path + ".zst")}) {
+  for (const std::string& p : {path, path + ".zst"}) {
     std::error_code ec;
     fs::remove(p, ec);
-    if (ec) return p.string() + ": cannot remove the old file: " + ec.message();
+    if (ec) return p + ": cannot remove the old file: " + ec.message();
   }
   return "";
 }

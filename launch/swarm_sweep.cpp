@@ -43,7 +43,7 @@ and the same command resumes the sweep later.
   --evaluations M     passed to swarm_run: rows of evaluations.csv, all,
                       children or none (default: swarm_run's, children)
   --compress C        passed to swarm_run: none or zstd (default: swarm_run's,
-                      none; zstd makes evaluations.csv about 5x smaller)
+                      none; zstd makes evaluations.csv about 4x smaller)
   --jobs J            concurrent runs (default: number of online CPUs)
   --runner PATH       the swarm_run executable (default: swarm_run next to
                       this executable)
