@@ -1,11 +1,11 @@
 // swarm_report: tables and figures (paper Fig. 3 and 4) from a grid of run
 // folders written by swarm_sweep / swarm_run.
-#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "common/flags.h"
+#include "common/line_reader.h"
 #include "common/text.h"
 #include "monitor/lineage.h"
 #include "monitor/report.h"
@@ -43,7 +43,8 @@ Figures need gnuplot; without it the tables are still written (exit 0).
 geometric-mean tau of the genomes evaluated in the bin (the pool), of the
 parents that tournaments picked and of the children, and parents - pool in
 octaves (< 0: selection favours short evaluations). It reads the run's
-evaluations.csv, which must hold every evaluation (output mode "all").
+evaluations.csv (or .csv.zst), which must hold every evaluation (output
+evaluations "all").
 
 Exit status: 0 report written, 1 no runs found or output not writable,
 2 bad arguments. Formulas: docs/tools.md.
@@ -55,16 +56,15 @@ int tau_selection(const std::string& run_dir, const std::string& bin_text) {
     std::cerr << "swarm_report: --bin-ticks must be a whole number > 0, got '" << bin_text << "'\n";
     return 2;
   }
-  const std::string path = run_dir + "/evaluations.csv";
-  std::ifstream in(path);
-  if (!in) {
-    std::cerr << "swarm_report: cannot read " << path << "\n";
+  swarm::LineReader in;
+  if (const std::string err = in.open(run_dir + "/evaluations.csv"); !err.empty()) {
+    std::cerr << "swarm_report: " << err << "\n";
     return 1;
   }
   std::vector<swarm::report::TauSelectionBin> bins;
-  const std::string err = swarm::report::tau_selection(
-      [&](std::string& line) { return static_cast<bool>(std::getline(in, line)); }, path, bin,
-      &bins);
+  std::string err = swarm::report::tau_selection(
+      [&](std::string& line) { return in.next(&line); }, in.path(), bin, &bins);
+  if (err.empty()) err = in.error();
   if (!err.empty()) {
     std::cerr << "swarm_report: " << err << "\n";
     return 1;
