@@ -14,6 +14,7 @@
 // List order depends on history, so nothing observable may depend on it:
 // queries take minima, and the eat phase sorts what it eats.
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <span>
@@ -78,10 +79,13 @@ class Grid {
   int words_per_row() const { return words_per_row_; }
 
  private:
+  // Index of the cell holding coordinate v*inv_cell, clamped to [0, n-1];
+  // NaN gives 0. Branch-free (maxsd/minsd, then truncate): every query
+  // computes four of these, and the branches were 5% of the swarm's
+  // instructions. Same values as truncating first and clamping after.
   static int clamp_index(double v, int n) {
-    if (!(v > 0.0)) return 0;
-    const int i = static_cast<int>(v);
-    return i < n ? i : n - 1;
+    const double c = std::min(std::max(0.0, v), static_cast<double>(n - 1));
+    return static_cast<int>(c);
   }
   static void list_remove(int i, int32_t cell, std::vector<int32_t>& head,
                           std::vector<int32_t>& next, std::vector<int32_t>& prev);
@@ -93,6 +97,20 @@ class Grid {
     const int wlo = cr.cx0 >> 6, whi = cr.cx1 >> 6;
     const uint64_t lo = ~uint64_t{0} << (cr.cx0 & 63);
     const uint64_t hi = (cr.cx1 & 63) == 63 ? ~uint64_t{0} : (uint64_t{1} << ((cr.cx1 & 63) + 1)) - 1;
+    if (words_per_row_ == 1) {
+      // Arenas up to 64 cells wide (the default is 32): one word a row, one
+      // column mask for the whole query, no word loop. Same cells, same order.
+      const uint64_t cols = lo & hi;
+      for (int cy = cr.cy0; cy <= cr.cy1; ++cy) {
+        uint64_t m = mask[cy] & cols;
+        const int base = cy * cols_;
+        while (m) {
+          f(base + std::countr_zero(m));
+          m &= m - 1;
+        }
+      }
+      return;
+    }
     for (int cy = cr.cy0; cy <= cr.cy1; ++cy) {
       const uint64_t* row = mask.data() + cy * words_per_row_;
       for (int w = wlo; w <= whi; ++w) {
