@@ -68,6 +68,13 @@ struct Core {
   // Sense phase: each robot's nearest plant last tick. Speeds the search up,
   // never changes its result, so it is neither hashed nor saved.
   std::vector<int32_t> smell_hint;
+  // What the last sense saw, for the eat phase's shortcut (phase_eat.cc):
+  // each robot's position then and the squared distance to its nearest
+  // plant (capped at the smell reach squared). Derived: neither hashed nor
+  // saved; every path that sets a state ends with sense().
+  std::vector<Vec2> sensed_at;
+  std::vector<double> sensed_plant_d2;
+  std::vector<int32_t> respawned;  // eat phase: plants redrawn so far this tick
 };
 
 // Builds everything from the def (validated by the caller): walls, grid,

@@ -125,6 +125,8 @@ void sense(Core& c) {
   const double prox_reach2 = k.prox_reach * k.prox_reach;
   c.sensors.resize(n);
   c.smell_hint.resize(n, -1);
+  c.sensed_at.resize(n);
+  c.sensed_plant_d2.resize(n);
   for (int i = 0; i < n; ++i) {
     const Vec2 p{c.poses[i].x, c.poses[i].y};
     const Vec2 h = c.dirs[i];
@@ -159,6 +161,8 @@ void sense(Core& c) {
 
     // Smell, first: its nearest plant tells whether any plant ray can hit.
     const double d2 = nearest_plant2(c, p, k.smell_reach, &c.smell_hint[i]);
+    c.sensed_at[i] = p;
+    c.sensed_plant_d2[i] = d2;
     out[kSmell] = d2 >= k.smell_reach * k.smell_reach ? 1.0f : normalise(std::sqrt(d2), r, inv_smell);
 
     // Plant rays.
