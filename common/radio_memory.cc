@@ -6,15 +6,27 @@
 
 namespace swarm {
 
+std::vector<InMemoryRadio::Entry>& InMemoryRadio::queue(uint32_t node) {
+  if (node >= kDense) return sparse_[node];
+  if (node >= dense_.size()) dense_.resize(node + 1);
+  return dense_[node];
+}
+
+std::vector<InMemoryRadio::Entry>* InMemoryRadio::find_queue(uint32_t node) {
+  if (node < kDense) return node < dense_.size() ? &dense_[node] : nullptr;
+  auto it = sparse_.find(node);
+  return it == sparse_.end() ? nullptr : &it->second;
+}
+
 void InMemoryRadio::send(const GossipMessage& msg, uint64_t now) {
-  queues_[msg.destination].push_back(Entry{now, seq_++, msg});
+  queue(msg.destination).push_back(Entry{now, seq_++, msg});
   ++sent_;
 }
 
 void InMemoryRadio::receive(uint32_t node, uint64_t now, std::vector<GossipMessage>& out) {
-  auto it = queues_.find(node);
-  if (it == queues_.end() || it->second.empty()) return;
-  std::vector<Entry>& q = it->second;
+  std::vector<Entry>* found = find_queue(node);
+  if (found == nullptr || found->empty()) return;
+  std::vector<Entry>& q = *found;
   // Ready = sent strictly before `now`. Keep the others in their order.
   ready_.clear();
   size_t keep = 0;
@@ -36,22 +48,25 @@ void InMemoryRadio::receive(uint32_t node, uint64_t now, std::vector<GossipMessa
 
 InMemoryRadio::State InMemoryRadio::state() const {
   State s;
-  for (const auto& [node, q] : queues_) s.pending.insert(s.pending.end(), q.begin(), q.end());
+  for (const auto& q : dense_) s.pending.insert(s.pending.end(), q.begin(), q.end());
+  for (const auto& [node, q] : sparse_) s.pending.insert(s.pending.end(), q.begin(), q.end());
   s.seq = seq_;
   s.sent = sent_;
   return s;
 }
 
 void InMemoryRadio::restore(State s) {
-  queues_.clear();
-  for (Entry& e : s.pending) queues_[e.msg.destination].push_back(std::move(e));
+  dense_.clear();
+  sparse_.clear();
+  for (Entry& e : s.pending) queue(e.msg.destination).push_back(std::move(e));
   seq_ = s.seq;
   sent_ = s.sent;
 }
 
 size_t InMemoryRadio::in_flight() const {
   size_t n = 0;
-  for (const auto& [node, q] : queues_) n += q.size();
+  for (const auto& q : dense_) n += q.size();
+  for (const auto& [node, q] : sparse_) n += q.size();
   return n;
 }
 

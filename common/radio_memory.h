@@ -43,7 +43,15 @@ class InMemoryRadio : public Radio {
   void restore(State s);
 
  private:
-  std::map<uint32_t, std::vector<Entry>> queues_;  // by destination
+  std::vector<Entry>& queue(uint32_t node);
+  std::vector<Entry>* find_queue(uint32_t node);
+
+  // By destination: ids below kDense (every swarm's robots) index a vector,
+  // since every robot looks up its queue every tick and a map walk cost 2%
+  // of the one-process swarm; any larger id goes to the map.
+  static constexpr uint32_t kDense = 4096;
+  std::vector<std::vector<Entry>> dense_;
+  std::map<uint32_t, std::vector<Entry>> sparse_;
   std::vector<Entry> ready_;                       // scratch for receive()
   uint64_t seq_ = 0;
   uint64_t sent_ = 0;
