@@ -12,11 +12,13 @@
 namespace swarm::robot {
 namespace {
 
-// Freshest first; robot ids are unique in a cache, so this is a total order.
-bool fresher(const CacheItem& a, const CacheItem& b) {
+// Freshest first; robot ids are unique in a cache, so this is a total order
+// (any sort gives the same result). A function object rather than a
+// function, so that std::sort inlines it.
+constexpr auto fresher = [](const CacheItem& a, const CacheItem& b) {
   if (a.timestamp != b.timestamp) return a.timestamp > b.timestamp;
   return a.robot_id < b.robot_id;
-}
+};
 
 // Log the 1st, 10th, 100th, ... occurrence of a reason: once per reason in
 // practice, with a reminder of the count if it keeps happening.
