@@ -30,17 +30,17 @@ inline float normalise(double along_from_centre, double radius, double inv_range
 // Squared distance from p to the nearest plant centre within `reach`
 // (reach^2 if none). *hint is the plant found last tick: its current
 // distance bounds the answer from above whatever happened since, so the
-// search starts small and prunes hard. The hint changes only the work done,
+// search box shrinks to that distance. The hint changes only the work done,
 // never the result (a minimum is a minimum), so it is not part of the state.
 //
 // Within a row only cells flagged in the plant bitmask are opened, and only
-// if they could hold something nearer than the best so far.
+// if they could hold something nearer than the best so far. Rows are walked
+// in order over the box: an empty row costs one masked load, which is
+// cheaper than the alternating walk out from the robot's row used before
+// (the same plants can win either way: any order finds the same minimum).
 double nearest_plant2(const Core& c, Vec2 p, double reach, int32_t* hint) {
   const Grid& g = c.grid;
   const double cs = g.cell_size();
-  const CellRange cr = g.range(p, reach);
-  const int home = g.row_of(p.y);
-  const int wlo = cr.cx0 >> 6, whi = cr.cx1 >> 6;
   double best2 = reach * reach;
   int32_t best_k = -1;
   if (*hint >= 0 && *hint < static_cast<int32_t>(c.plants.size())) {
@@ -50,10 +50,18 @@ double nearest_plant2(const Core& c, Vec2 p, double reach, int32_t* hint) {
       best_k = *hint;
     }
   }
-  // Column masks of the search square, once per robot (usually one word).
+  // A plant nearer than sqrt(best2) lies within that of p along each axis;
+  // the hair added covers rounding (a larger box only costs time).
+  constexpr double kBoxSlack = 1e-6;
+  const CellRange cr = g.range(p, std::sqrt(best2) + kBoxSlack);
+  const int wlo = cr.cx0 >> 6, whi = cr.cx1 >> 6;
   const uint64_t lo_mask = ~uint64_t{0} << (cr.cx0 & 63);
   const uint64_t hi_mask = (cr.cx1 & 63) == 63 ? ~uint64_t{0} : (uint64_t{1} << ((cr.cx1 & 63) + 1)) - 1;
-  auto scan_word = [&](int row, int w, uint64_t m, double dy2) {
+  auto scan_word = [&](int row, int w, uint64_t m) {
+    // Distance from p to the row's band: 0 inside it.
+    const double y0 = row * cs;
+    const double dy = p.y < y0 ? y0 - p.y : (p.y > y0 + cs ? p.y - y0 - cs : 0.0);
+    const double dy2 = dy * dy;
     while (m) {
       const int cx = w * 64 + std::countr_zero(m);
       m &= m - 1;
@@ -69,36 +77,20 @@ double nearest_plant2(const Core& c, Vec2 p, double reach, int32_t* hint) {
       }
     }
   };
-  auto scan_row = [&](int row, double dy2) {
-    const uint64_t* mask = g.plant_row_mask(row);
-    if (wlo == whi) {
-      if (const uint64_t m = mask[wlo] & lo_mask & hi_mask) scan_word(row, wlo, m, dy2);
-      return;
+  if (wlo == whi) {
+    const uint64_t cols = lo_mask & hi_mask;
+    for (int row = cr.cy0; row <= cr.cy1; ++row) {
+      if (const uint64_t m = g.plant_row_mask(row)[wlo] & cols) scan_word(row, wlo, m);
     }
-    for (int w = wlo; w <= whi; ++w) {
-      uint64_t m = mask[w];
-      if (w == wlo) m &= lo_mask;
-      if (w == whi) m &= hi_mask;
-      if (m) scan_word(row, w, m, dy2);
-    }
-  };
-  // Outwards from the robot's row, alternating up and down so that each side
-  // prunes with the nearest hit of both; a side stops at its first row
-  // farther than the best so far (farther rows are farther still).
-  scan_row(home, 0.0);
-  bool up_open = true, down_open = true;
-  for (int step = 1; up_open || down_open; ++step) {
-    if (up_open) {
-      const int row = home + step;
-      const double dy = row * cs - p.y;
-      up_open = row <= cr.cy1 && dy * dy < best2;
-      if (up_open) scan_row(row, dy * dy);
-    }
-    if (down_open) {
-      const int row = home - step;
-      const double dy = p.y - (row + 1) * cs;
-      down_open = row >= cr.cy0 && dy * dy < best2;
-      if (down_open) scan_row(row, dy * dy);
+  } else {
+    for (int row = cr.cy0; row <= cr.cy1; ++row) {
+      const uint64_t* mask = g.plant_row_mask(row);
+      for (int w = wlo; w <= whi; ++w) {
+        uint64_t m = mask[w];
+        if (w == wlo) m &= lo_mask;
+        if (w == whi) m &= hi_mask;
+        if (m) scan_word(row, w, m);
+      }
     }
   }
   *hint = best_k;
