@@ -26,6 +26,10 @@ struct Derived {
   double smell_reach = 0;
   double eat_dist2 = 0;       // (radius + plant radius)^2
   double wall_margin = 0;     // how far from a cell its wall list reaches
+  // The move phase may take its candidates from the last sense's lists (see
+  // Core::sensed_walls): true when one move of the mover plus one of any
+  // other body stays well inside the proximity reach.
+  bool move_from_sense = false;
 };
 
 // Walls and bodies that one move could touch, gathered once and used twice
@@ -75,6 +79,12 @@ struct Core {
   std::vector<Vec2> sensed_at;
   std::vector<double> sensed_plant_d2;
   std::vector<int32_t> respawned;  // eat phase: plants redrawn so far this tick
+  // The walls (segment ids) and bodies (robot ids) each robot's proximity
+  // rays considered at the last sense, robot i's in [start[i], start[i+1]).
+  // Until a robot moves, everything its next move could touch is among them
+  // (phase_move.cc), so the move phase walks no grid. Derived, like the above.
+  std::vector<int32_t> sensed_wall_start, sensed_walls;
+  std::vector<int32_t> sensed_body_start, sensed_bodies;
 };
 
 // Builds everything from the def (validated by the caller): walls, grid,

@@ -26,7 +26,7 @@ namespace {
 // Largest t in [0, 1] for robot i moving from p along d; `reach` bounds how
 // far from p anything touched can be (radius + |d| for walls, twice that for
 // body centres).
-double first_contact(const Core& c, int i, Vec2 p, Vec2 d, double wall_reach, double body_reach, int cell,
+double first_contact(const Core& c, int i, Vec2 p, Vec2 d, double wall_reach, double body_reach,
                      Nearby* near) {
   const double r = c.k.radius;
   double t = 1.0;
@@ -34,22 +34,34 @@ double first_contact(const Core& c, int i, Vec2 p, Vec2 d, double wall_reach, do
   const double wall_reach2 = wall_reach * wall_reach;
   near->segs.clear();
   near->bodies.clear();
-  for (int32_t s : c.grid.segs_near(cell)) {
+  auto wall = [&](int32_t s) {
     const geom::Seg& seg = c.segs[s];
-    if (geom::dist2_point_seg(p, seg) >= wall_reach2) continue;  // out of reach this tick
+    if (geom::dist2_point_seg(p, seg) >= wall_reach2) return;  // out of reach this tick
     near->segs.push_back(s);
     t = std::min(t, geom::sweep_point_capsule(p, d, seg, wall_rho));
-  }
+  };
   const double body_rho = 2.0 * r + c.k.skin;
   const double body_reach2 = body_reach * body_reach;
+  auto body = [&](int32_t j) {
+    const Vec2 q{c.poses[j].x, c.poses[j].y};
+    if (geom::norm2(q - p) >= body_reach2) return;
+    near->bodies.push_back(q);
+    t = std::min(t, geom::sweep_point_circle(p, d, q, body_rho));
+  };
+  // Candidates from the last sense's lists when they provably hold every
+  // wall and body within reach (Derived::move_from_sense; the mover has not
+  // moved since), else from the grid. The filters are the same, so are the
+  // walls and bodies kept, and t is a minimum: the same either way.
+  if (c.k.move_from_sense) {
+    for (int32_t x = c.sensed_wall_start[i]; x < c.sensed_wall_start[i + 1]; ++x) wall(c.sensed_walls[x]);
+    for (int32_t x = c.sensed_body_start[i]; x < c.sensed_body_start[i + 1]; ++x) body(c.sensed_bodies[x]);
+    return t;
+  }
+  for (int32_t s : c.grid.segs_near(c.grid.cell_of(p))) wall(s);
   const CellRange cr = c.grid.range(p, body_reach);
   c.grid.for_robot_cells(cr, [&](int cell_id) {
     for (int32_t j = c.grid.robot_head(cell_id); j >= 0; j = c.grid.robot_next(j)) {
-      if (j == i) continue;
-      const Vec2 q{c.poses[j].x, c.poses[j].y};
-      if (geom::norm2(q - p) >= body_reach2) continue;
-      near->bodies.push_back(q);
-      t = std::min(t, geom::sweep_point_circle(p, d, q, body_rho));
+      if (j != i) body(j);
     }
   });
   return t;
@@ -91,11 +103,10 @@ void move_and_collide(Core& c) {
     if (v == 0.0) continue;
     const Vec2 p{ps.x, ps.y};
     const Vec2 d = v * c.dirs[i];
-    const int cell = c.grid.cell_of(p);
     // Anything this move could touch lies within these of p.
     const double wall_reach = r + std::abs(v) + 2.0 * c.k.skin + kReachSlack;
     const double body_reach = 2.0 * r + std::abs(v) + 2.0 * c.k.skin + kReachSlack;
-    const double t = first_contact(c, i, p, d, wall_reach, body_reach, cell, &c.near);
+    const double t = first_contact(c, i, p, d, wall_reach, body_reach, &c.near);
     if (t < 1.0) {
       ++c.collisions[i];
       ++c.total_collisions;

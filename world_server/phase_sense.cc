@@ -119,7 +119,13 @@ void sense(Core& c) {
   c.smell_hint.resize(n, -1);
   c.sensed_at.resize(n);
   c.sensed_plant_d2.resize(n);
+  c.sensed_wall_start.resize(n + 1);
+  c.sensed_body_start.resize(n + 1);
+  c.sensed_walls.clear();
+  c.sensed_bodies.clear();
   for (int i = 0; i < n; ++i) {
+    c.sensed_wall_start[i] = static_cast<int32_t>(c.sensed_walls.size());
+    c.sensed_body_start[i] = static_cast<int32_t>(c.sensed_bodies.size());
     const Vec2 p{c.poses[i].x, c.poses[i].y};
     const Vec2 h = c.dirs[i];
     // Ray directions: the heading rotated by -90, -45, 0, +45, +90 degrees
@@ -134,6 +140,7 @@ void sense(Core& c) {
     for (int32_t s : g.segs_near(g.cell_of(p))) {
       const geom::Seg& seg = c.segs[s];
       if (geom::dist2_point_seg(p, seg) >= prox_reach2) continue;  // out of every ray's reach
+      c.sensed_walls.push_back(s);
       for (int j = 0; j < kRayCount; ++j) best[j] = geom::ray_seg(p, u[j], seg, best[j]);
     }
     {
@@ -145,6 +152,7 @@ void sense(Core& c) {
           if (j2 == i) continue;
           const Vec2 q{c.poses[j2].x, c.poses[j2].y};
           if (geom::norm2(q - p) >= reach2) continue;
+          c.sensed_bodies.push_back(j2);
           for (int j = 0; j < kRayCount; ++j) best[j] = geom::ray_circle(p, u[j], q, r, best[j]);
         }
       });
@@ -173,6 +181,8 @@ void sense(Core& c) {
     }
     for (int j = 0; j < kRayCount; ++j) out[kPlantRayFirst + j] = normalise(best[j], r, inv_plant);
   }
+  c.sensed_wall_start[n] = static_cast<int32_t>(c.sensed_walls.size());
+  c.sensed_body_start[n] = static_cast<int32_t>(c.sensed_bodies.size());
 }
 
 }  // namespace swarm::world::detail

@@ -97,6 +97,12 @@ Derived derive(const WorldDef& def) {
   // sweep of one move, a proximity ray, and the plant/body placement tests.
   k.wall_margin = std::max({k.radius + b.max_speed + 2.0 * k.skin, k.prox_reach, def.plants.radius,
                             def.plants.band_width, k.radius + k.skin});
+  // A body the mover could touch is within 2r + max_speed + 2 skin of it
+  // now, and so, having moved at most max_speed since, within 2r + 2
+  // max_speed + 2 skin of it at the last sense, where the proximity rays
+  // took every body within 2r + proximity_range (walls: r + max_speed + 2
+  // skin against r + proximity_range). 1e-6 covers rounding.
+  k.move_from_sense = 2.0 * b.max_speed + 2.0 * k.skin + 1e-6 < b.proximity_range;
   return k;
 }
 
