@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <utility>
 
 #include <spdlog/spdlog.h>
@@ -112,11 +113,21 @@ Reject Newscast::check_envelope(const GossipMessage& m, uint64_t now) {
   if (m.kind != GossipKind::kRequest && m.kind != GossipKind::kReply) return Reject::kBadKind;
   if (m.sent_tick > now + def_.future_tolerance) return Reject::kFromFuture;
   if (m.items.size() > def_.max_message_items) return Reject::kTooManyItems;
-  ids_scratch_.clear();
-  for (const CacheItem& it : m.items) ids_scratch_.push_back(it.robot_id);
-  std::sort(ids_scratch_.begin(), ids_scratch_.end());
-  if (std::adjacent_find(ids_scratch_.begin(), ids_scratch_.end()) != ids_scratch_.end()) {
-    return Reject::kDuplicateItem;
+  // Duplicate robot ids: pairwise for the usual few dozen items (cheaper
+  // than sorting a copy), by sorting beyond.
+  if (m.items.size() <= 32) {
+    for (size_t a = 1; a < m.items.size(); ++a) {
+      for (size_t b = 0; b < a; ++b) {
+        if (m.items[a].robot_id == m.items[b].robot_id) return Reject::kDuplicateItem;
+      }
+    }
+  } else {
+    ids_scratch_.clear();
+    for (const CacheItem& it : m.items) ids_scratch_.push_back(it.robot_id);
+    std::sort(ids_scratch_.begin(), ids_scratch_.end());
+    if (std::adjacent_find(ids_scratch_.begin(), ids_scratch_.end()) != ids_scratch_.end()) {
+      return Reject::kDuplicateItem;
+    }
   }
   if (m.kind == GossipKind::kReply &&
       !(pending_ && m.exchange_id == pending_exchange_id_ && m.sender == pending_peer_)) {
@@ -155,6 +166,8 @@ Reject Newscast::check_population_genes(const CacheItem& item) const {
 
 void Newscast::merge(std::vector<CacheItem>& items, uint64_t now) {
   bool changed = false;
+  const size_t old_n = cache_.size();
+  replaced_scratch_.assign(old_n, 0);
   for (CacheItem& it : items) {
     Reject r = kOk;
     if (it.robot_id == self_) {
@@ -179,6 +192,7 @@ void Newscast::merge(std::vector<CacheItem>& items, uint64_t now) {
     }
     if (same != cache_.end()) {
       *same = std::move(it);
+      replaced_scratch_[same - cache_.begin()] = 1;
     } else {
       cache_.push_back(std::move(it));
     }
@@ -186,8 +200,31 @@ void Newscast::merge(std::vector<CacheItem>& items, uint64_t now) {
     changed = true;
   }
   if (!changed) return;
-  std::sort(cache_.begin(), cache_.end(), fresher);
-  if (cache_.size() > def_.cache_size) cache_.resize(def_.cache_size);
+  // The cache was sorted before this merge; its items not replaced still
+  // are. Sort only the new and replaced ones and merge the two runs: the
+  // order is total, so this is exactly what sorting the whole cache gives,
+  // at a fraction of the cost (sorting was a third of newscast's time).
+  fresh_scratch_.clear();
+  size_t kept = 0;
+  for (size_t x = 0; x < cache_.size(); ++x) {
+    if (x >= old_n || replaced_scratch_[x]) {
+      fresh_scratch_.push_back(std::move(cache_[x]));
+    } else {
+      if (kept != x) cache_[kept] = std::move(cache_[x]);
+      ++kept;
+    }
+  }
+  cache_.resize(kept);
+  std::sort(fresh_scratch_.begin(), fresh_scratch_.end(), fresher);
+  merged_scratch_.clear();
+  std::merge(std::make_move_iterator(cache_.begin()), std::make_move_iterator(cache_.end()),
+             std::make_move_iterator(fresh_scratch_.begin()),
+             std::make_move_iterator(fresh_scratch_.end()), std::back_inserter(merged_scratch_),
+             fresher);
+  if (merged_scratch_.size() > def_.cache_size) merged_scratch_.resize(def_.cache_size);
+  cache_.swap(merged_scratch_);
+  fresh_scratch_.clear();
+  merged_scratch_.clear();
 }
 
 void Newscast::build(GossipKind kind, uint32_t to, uint64_t exchange_id, uint64_t now,

@@ -130,6 +130,9 @@ class Newscast {
   uint64_t pending_deadline_ = 0;
   NewscastStats stats_;
   std::vector<uint32_t> ids_scratch_;
+  // merge(): which cache items were replaced, and the runs it merges.
+  std::vector<uint8_t> replaced_scratch_;
+  std::vector<CacheItem> fresh_scratch_, merged_scratch_;
 };
 
 }  // namespace swarm::robot
