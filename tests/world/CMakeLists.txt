@@ -3,6 +3,7 @@
 swarm_add_test(world_tests
   SOURCES
     geometry_test.cc
+    grid_test.cc
     sensor_test.cc
     motion_test.cc
     property_test.cc

@@ -4,9 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
+#include "world_server/geometry.h"
+#include "world_server/trig.h"
 #include "world_server/world.h"
 #include "world_test_util.h"
 
@@ -114,6 +118,99 @@ TEST(WorldPropertyTest, HighSpeedBodiesStillNeverPassThinWalls) {
     w.step(testing::random_motors(rng, def.robot_count, 25.0));
     ASSERT_EQ(check_invariants(w), "") << "after tick " << w.tick();
   }
+}
+
+// The smell sensor and the eat phase take shortcuts through the grid and
+// through what the last tick saw; both must give exactly what a scan of
+// every plant gives: the same smell bits, and no plant left under a body.
+TEST(WorldPropertyTest, SmellAndEatingMatchAScanOfEveryPlant) {
+  WorldDef def;
+  def.seed = 17;
+  def.schedule = {{0, 1}, {1000, 2}, {2000, 3}};
+  World w(def);
+  const double r = def.body.diameter / 2.0;
+  const double reach = r + def.body.smell_range;
+  const double eat = r + def.plants.radius;
+  Rng rng(17, 5);
+  for (int t = 0; t < 3000; ++t) {
+    w.step(testing::random_motors(rng, def.robot_count, 2.5));
+    for (size_t i = 0; i < w.poses().size(); ++i) {
+      const Vec2 p{w.poses()[i].x, w.poses()[i].y};
+      double d2 = reach * reach;
+      for (const Vec2& q : w.plants()) {
+        const double e = geom::norm2(q - p);
+        d2 = std::min(d2, e);
+        ASSERT_GE(e, eat * eat) << "a plant left under robot " << i << " after tick " << w.tick();
+      }
+      const float want =
+          d2 >= reach * reach
+              ? 1.0f
+              : static_cast<float>(std::min(std::max((std::sqrt(d2) - r) * (1.0 / def.body.smell_range), 0.0), 1.0));
+      ASSERT_EQ(w.sensors()[i][kSmell], want) << "robot " << i << " after tick " << w.tick();
+    }
+  }
+  EXPECT_GT(w.total_plants_eaten(), 0u);
+}
+
+// The move phase takes its candidate walls and bodies from the last sense's
+// lists; a sweep against every wall and every body must give the same bits.
+TEST(WorldPropertyTest, MovesMatchASweepAgainstEveryWallAndBody) {
+  WorldDef def;
+  def.seed = 21;
+  def.robot_count = 150;  // crowded: many contacts
+  World w(def);
+  const BodyDef& b = def.body;
+  const double r = b.diameter / 2.0, skin = b.contact_skin;
+  const double wmax = b.max_turn_deg * std::numbers::pi / 180.0;
+  const double inv_axle = 1.0 / b.diameter;
+  std::vector<geom::Seg> segs;
+  for (const WallSegment& s : all_segments(def.arena)) segs.push_back(geom::make_seg(s.a, s.b, false));
+  Rng rng(21, 3);
+  uint64_t contacts = 0;
+  for (int t = 0; t < 1500; ++t) {
+    const std::vector<Motor> motors = testing::random_motors(rng, def.robot_count, 2.5);
+    std::vector<Pose> want = w.poses();
+    for (size_t i = 0; i < want.size(); ++i) {
+      const double left = std::clamp(static_cast<double>(motors[i].left), -b.max_speed, b.max_speed);
+      const double right = std::clamp(static_cast<double>(motors[i].right), -b.max_speed, b.max_speed);
+      const double v = 0.5 * (left + right);
+      const double turn = std::clamp((right - left) * inv_axle, -wmax, wmax);
+      Pose& ps = want[i];
+      if (turn != 0.0) {
+        double h = ps.heading + turn;
+        if (h >= std::numbers::pi) h -= 2.0 * std::numbers::pi;
+        if (h < -std::numbers::pi) h += 2.0 * std::numbers::pi;
+        ps.heading = h;
+      }
+      if (v == 0.0) continue;
+      const Vec2 p{ps.x, ps.y};
+      const Vec2 d = v * geom::cos_sin(ps.heading);
+      double tc = 1.0;
+      for (const geom::Seg& s : segs) tc = std::min(tc, geom::sweep_point_capsule(p, d, s, r + skin));
+      for (size_t j = 0; j < want.size(); ++j) {
+        if (j != i) tc = std::min(tc, geom::sweep_point_circle(p, d, {want[j].x, want[j].y}, 2.0 * r + skin));
+      }
+      if (tc < 1.0) ++contacts;
+      if (tc <= 0.0) continue;
+      const Vec2 np = p + tc * d;
+      bool clear = true;
+      for (const geom::Seg& s : segs) clear &= geom::dist2_point_seg(np, s) >= r * r;
+      for (size_t j = 0; j < want.size(); ++j) {
+        if (j != i) clear &= geom::norm2(Vec2{want[j].x, want[j].y} - np) >= 4.0 * r * r;
+      }
+      if (!clear) continue;
+      ps.x = np.x;
+      ps.y = np.y;
+    }
+    w.step(motors);
+    for (size_t i = 0; i < want.size(); ++i) {
+      ASSERT_EQ(w.poses()[i].x, want[i].x) << "robot " << i << " at tick " << w.tick();
+      ASSERT_EQ(w.poses()[i].y, want[i].y) << "robot " << i << " at tick " << w.tick();
+      ASSERT_EQ(w.poses()[i].heading, want[i].heading) << "robot " << i << " at tick " << w.tick();
+    }
+  }
+  EXPECT_EQ(contacts, w.total_collisions());
+  EXPECT_GT(contacts, 1000u);
 }
 
 }  // namespace
