@@ -127,8 +127,9 @@ int main(int argc, char** argv) {
         spdlog::info("{}", line);
       }
     }
-    // Whatever is still on its way (reports sent just before the end).
-    for (int i = 0; i < 5 && bus.poll(DDS_MSECS(50)) > 0;) {}
+    // Whatever is still on its way (reports sent just before the end): at
+    // most 5 polls of 50 ms, stopping at the first that brings nothing.
+    for (int i = 0; i < 5 && bus.poll(DDS_MSECS(50)) > 0; ++i) {}
     const uint64_t ticks_done = watch.finished ? watch.last.tick + 1 : watch.last.tick;
     node.finish(ticks_done);
     const double wall = since(t0);
