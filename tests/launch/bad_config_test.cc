@@ -80,7 +80,7 @@ TEST(BadConfigTest, EveryShippedScenarioIsValid) {
     EXPECT_TRUE(errors.empty()) << to_string(errors);
     ++n;
   }
-  EXPECT_EQ(n, 14);  // 3 static + 6 dynamic (paper §4) + 2 gene-space and 3 tau-drift tests
+  EXPECT_EQ(n, 20);  // 3 static + 6 dynamic (paper §4) + 8 gene-space and 3 tau-drift tests
 }
 
 TEST(BadConfigTest, BadOverridesNameTheFlag) {
