@@ -72,6 +72,13 @@ struct Core {
   // Sense phase: each robot's nearest plant last tick. Speeds the search up,
   // never changes its result, so it is neither hashed nor saved.
   std::vector<int32_t> smell_hint;
+  // Sense phase: where each robot's last full smell search was made, and a
+  // lower bound on the distance from there to every plant except its hint
+  // (0: no bound, search). Lowered as plants are redrawn, cleared when the
+  // plants are replaced (redraw_plants, refresh_derived). Speeds the search
+  // up, never changes its result: derived, neither hashed nor saved.
+  std::vector<Vec2> smell_from;
+  std::vector<double> smell_clear;
   // What the last sense saw, for the eat phase's shortcut (phase_eat.cc):
   // each robot's position then and the squared distance to its nearest
   // plant (capped at the smell reach squared). Derived: neither hashed nor

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 
 #include "world_server/core.h"
 
@@ -27,18 +28,34 @@ inline float normalise(double along_from_centre, double radius, double inv_range
   return static_cast<float>(std::min(std::max(v, 0.0), 1.0));  // branch-free min/max
 }
 
+// How far beyond its nearest plant a full smell search looks, so that the
+// gap to the next plant lets later ticks skip the search (see
+// nearest_plant2). Changes only the work done: a larger skin makes each
+// search dearer and the skips longer.
+constexpr double kSmellSkin = 8.0;
+// Rounding allowance of the skip's distance bound (distances here are below
+// 10^4, their rounding errors below 10^-11).
+constexpr double kSmellSlack = 1e-6;
+
 // Squared distance from p to the nearest plant centre within `reach`
-// (reach^2 if none). *hint is the plant found last tick: its current
-// distance bounds the answer from above whatever happened since, so the
-// search box shrinks to that distance. The hint changes only the work done,
-// never the result (a minimum is a minimum), so it is not part of the state.
+// (reach^2 if none): min(reach^2, |plant - p|^2 over every plant), the same
+// value however it is found. *hint is the plant found by the last search:
+// its current distance bounds the answer from above whatever happened since,
+// so the search box shrinks to that distance.
+//
+// Skip: a full search also looks kSmellSkin beyond the nearest plant and
+// records in *clear a lower bound on the distance from p (*from) to every
+// other plant (the second nearest, or the edge of what it looked at). A
+// robot that has since moved `moved` still has every such plant at least
+// *clear - moved away (plants redrawn since lower *clear, see sense()); if
+// the hint is nearer than that, it is the nearest and no search is needed.
+// The hint, *from and *clear change only the work done, never the result,
+// so they are not part of the state.
 //
 // Within a row only cells flagged in the plant bitmask are opened, and only
-// if they could hold something nearer than the best so far. Rows are walked
-// in order over the box: an empty row costs one masked load, which is
-// cheaper than the alternating walk out from the robot's row used before
-// (the same plants can win either way: any order finds the same minimum).
-double nearest_plant2(const Core& c, Vec2 p, double reach, int32_t* hint) {
+// if they could hold something within the skin of the best so far. Rows
+// are walked in order over the box: an empty row costs one masked load.
+double nearest_plant2(const Core& c, Vec2 p, double reach, int32_t* hint, Vec2* from, double* clear) {
   const Grid& g = c.grid;
   const double cs = g.cell_size();
   double best2 = reach * reach;
@@ -50,10 +67,19 @@ double nearest_plant2(const Core& c, Vec2 p, double reach, int32_t* hint) {
       best_k = *hint;
     }
   }
-  // A plant nearer than sqrt(best2) lies within that of p along each axis;
-  // the hair added covers rounding (a larger box only costs time).
+  if (*clear > 0.0) {
+    const double moved = std::sqrt(geom::norm2(p - *from));
+    if (std::sqrt(best2) + kSmellSlack < *clear - moved) return best2;
+  }
+  // Every plant not examined below is at least sqrt(best2) + kSmellSkin from
+  // p (best2 only falls); second2 is the nearest examined plant but best_k.
+  double second2 = std::numeric_limits<double>::infinity();
+  double look = std::sqrt(best2) + kSmellSkin;
+  double look2 = look * look;
+  // A plant within `look` lies within it of p along each axis; the hair
+  // added covers rounding (a larger box only costs time).
   constexpr double kBoxSlack = 1e-6;
-  const CellRange cr = g.range(p, std::sqrt(best2) + kBoxSlack);
+  const CellRange cr = g.range(p, look + kBoxSlack);
   const int wlo = cr.cx0 >> 6, whi = cr.cx1 >> 6;
   const uint64_t lo_mask = ~uint64_t{0} << (cr.cx0 & 63);
   const uint64_t hi_mask = (cr.cx1 & 63) == 63 ? ~uint64_t{0} : (uint64_t{1} << ((cr.cx1 & 63) + 1)) - 1;
@@ -67,12 +93,18 @@ double nearest_plant2(const Core& c, Vec2 p, double reach, int32_t* hint) {
       m &= m - 1;
       const double x0 = cx * cs;
       const double dx = p.x < x0 ? x0 - p.x : (p.x > x0 + cs ? p.x - x0 - cs : 0.0);
-      if (dx * dx + dy2 >= best2) continue;
+      if (dx * dx + dy2 >= look2) continue;
       for (int32_t k = g.plant_head(row * g.cols() + cx); k >= 0; k = g.plant_next(k)) {
+        if (k == best_k) continue;  // already counted (the hint)
         const double d2 = geom::norm2(c.plants[k] - p);
         if (d2 < best2) {
+          if (best_k >= 0) second2 = std::min(second2, best2);
           best2 = d2;
           best_k = k;
+          look = std::sqrt(best2) + kSmellSkin;
+          look2 = look * look;
+        } else {
+          second2 = std::min(second2, d2);
         }
       }
     }
@@ -94,6 +126,8 @@ double nearest_plant2(const Core& c, Vec2 p, double reach, int32_t* hint) {
     }
   }
   *hint = best_k;
+  *from = p;
+  *clear = std::min(std::sqrt(second2), look);
   return best2;
 }
 
@@ -117,6 +151,17 @@ void sense(Core& c) {
   const double prox_reach2 = k.prox_reach * k.prox_reach;
   c.sensors.resize(n);
   c.smell_hint.resize(n, -1);
+  c.smell_from.resize(n);
+  c.smell_clear.resize(n, 0.0);  // 0 after a clear(): search
+  // Plants redrawn this tick may now be nearer than a robot's bound: lower
+  // it to their distance (the hint's own distance is computed afresh).
+  for (int32_t q : c.respawned) {
+    const Vec2 pl = c.plants[q];
+    for (int i = 0; i < n; ++i) {
+      if (c.smell_hint[i] == q) continue;
+      c.smell_clear[i] = std::min(c.smell_clear[i], std::sqrt(geom::norm2(pl - c.smell_from[i])));
+    }
+  }
   c.sensed_at.resize(n);
   c.sensed_plant_d2.resize(n);
   c.sensed_wall_start.resize(n + 1);
@@ -160,7 +205,7 @@ void sense(Core& c) {
     for (int j = 0; j < kRayCount; ++j) out[kProximityFirst + j] = normalise(best[j], r, inv_prox);
 
     // Smell, first: its nearest plant tells whether any plant ray can hit.
-    const double d2 = nearest_plant2(c, p, k.smell_reach, &c.smell_hint[i]);
+    const double d2 = nearest_plant2(c, p, k.smell_reach, &c.smell_hint[i], &c.smell_from[i], &c.smell_clear[i]);
     c.sensed_at[i] = p;
     c.sensed_plant_d2[i] = d2;
     out[kSmell] = d2 >= k.smell_reach * k.smell_reach ? 1.0f : normalise(std::sqrt(d2), r, inv_smell);

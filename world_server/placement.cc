@@ -77,6 +77,8 @@ void refresh_derived(Core& c) {
   const int m = static_cast<int>(c.plants.size());
   c.grid.clear_plants(m);
   for (int i = 0; i < m; ++i) c.grid.plant_place(i, c.grid.cell_of(c.plants[i]));
+  c.smell_clear.clear();  // plants and poses may all have changed
+  c.respawned.clear();    // indices of plants that may no longer exist
   sense(c);
 }
 

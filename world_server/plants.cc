@@ -55,6 +55,8 @@ void redraw_plants(Core& c, int season) {
   const int n = plant_count(c.def.plants, season);
   c.plants.assign(n, Vec2{});
   c.grid.clear_plants(n);
+  c.smell_clear.clear();  // every plant moved: no robot's bound holds
+  c.respawned.clear();    // indices of plants that may no longer exist
   for (int i = 0; i < n; ++i) {
     c.plants[i] = draw_plant(c, season);
     c.grid.plant_place(i, c.grid.cell_of(c.plants[i]));

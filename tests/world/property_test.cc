@@ -152,6 +152,61 @@ TEST(WorldPropertyTest, SmellAndEatingMatchAScanOfEveryPlant) {
   EXPECT_GT(w.total_plants_eaten(), 0u);
 }
 
+// Every robot's smell value must be the one a scan of every plant gives.
+::testing::AssertionResult SmellMatchesAScan(const World& w) {
+  const WorldDef& def = w.def();
+  const double r = def.body.diameter / 2.0;
+  const double reach = r + def.body.smell_range;
+  for (size_t i = 0; i < w.poses().size(); ++i) {
+    const Vec2 p{w.poses()[i].x, w.poses()[i].y};
+    double d2 = reach * reach;
+    for (const Vec2& q : w.plants()) d2 = std::min(d2, geom::norm2(q - p));
+    const float want =
+        d2 >= reach * reach
+            ? 1.0f
+            : static_cast<float>(std::min(std::max((std::sqrt(d2) - r) * (1.0 / def.body.smell_range), 0.0), 1.0));
+    if (w.sensors()[i][kSmell] != want) {
+      return ::testing::AssertionFailure() << "robot " << i << " after tick " << w.tick() << ": smell "
+                                           << w.sensors()[i][kSmell] << ", a scan gives " << want;
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+// The smell search is skipped while a robot's nearest plant provably stays
+// nearest (a bound kept from its last search, lowered as plants are
+// redrawn). Plants and poses replaced from outside, copies, crowds, fast
+// bodies and every season must still give the bits of a scan.
+TEST(WorldPropertyTest, SmellSkipMatchesAScanAfterReplacementsAndCopies) {
+  WorldDef def;
+  def.seed = 29;
+  def.robot_count = 100;
+  def.schedule = {{0, 2}, {700, 1}, {1400, 3}};
+  World w(def);
+  WorldDef other_def = def;
+  other_def.seed = 31;
+  const World other(other_def);  // a source of valid plant spots
+  Rng rng(29, 7);
+  for (int t = 0; t < 2100; ++t) {
+    w.step(testing::random_motors(rng, def.robot_count, 2.5));
+    ASSERT_TRUE(SmellMatchesAScan(w));
+    if (t % 500 == 250) {
+      // Fewer plants, elsewhere: indices the last searches kept vanish.
+      std::vector<Vec2> plants(other.plants().begin(), other.plants().begin() + other.plants().size() / 3);
+      ASSERT_EQ(w.set_plants(plants), "");
+      ASSERT_TRUE(SmellMatchesAScan(w));
+    }
+    if (t % 500 == 400) {
+      ASSERT_EQ(w.set_poses(other.poses()), "");  // everyone jumps
+      ASSERT_TRUE(SmellMatchesAScan(w));
+      World copy = w;  // a copy carries the bounds along
+      copy.step(testing::random_motors(rng, def.robot_count, 2.5));
+      ASSERT_TRUE(SmellMatchesAScan(copy));
+    }
+  }
+  EXPECT_GT(w.total_plants_eaten(), 0u);
+}
+
 // The move phase takes its candidate walls and bodies from the last sense's
 // lists; a sweep against every wall and every body must give the same bits.
 TEST(WorldPropertyTest, MovesMatchASweepAgainstEveryWallAndBody) {
