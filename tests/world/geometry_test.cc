@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "common/rng.h"
@@ -24,6 +26,58 @@ TEST(WorldGeometryTest, CosSinAgreesWithLibmWithinAnUlp) {
   }
   EXPECT_EQ(geom::cos_sin(0.0).x, 1.0);
   EXPECT_EQ(geom::cos_sin(0.0).y, 0.0);
+}
+
+// cos_sin as it was written first, with a switch on the quadrant: the
+// branch-free selection must give exactly its bits.
+Vec2 cos_sin_switch(double x) {
+  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
+  constexpr double kPio2Hi = 1.57079632673412561417e+00;
+  constexpr double kPio2Lo = 6.07710050650619224932e-11;
+  constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
+                   S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
+                   S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
+  constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
+                   C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
+                   C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
+  const double k = std::floor(x * kTwoOverPi + 0.5);
+  const double r = (x - k * kPio2Hi) - k * kPio2Lo;
+  const double z = r * r;
+  const double s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+  const double c = 1.0 - (0.5 * z - z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
+  switch (static_cast<long long>(k) & 3) {
+    case 0: return {c, s};
+    case 1: return {-s, c};
+    case 2: return {-c, -s};
+    default: return {s, -c};
+  }
+}
+
+TEST(WorldGeometryTest, CosSinQuadrantSelectionGivesTheSwitchsBits) {
+  auto same = [](double x) {
+    const Vec2 a = geom::cos_sin(x), b = cos_sin_switch(x);
+    return std::bit_cast<uint64_t>(a.x) == std::bit_cast<uint64_t>(b.x) &&
+           std::bit_cast<uint64_t>(a.y) == std::bit_cast<uint64_t>(b.y);
+  };
+  Rng rng(3, 11);
+  for (int i = 0; i < 200000; ++i) {
+    const double x = rng.uniform(-std::numbers::pi, std::numbers::pi);
+    ASSERT_TRUE(same(x)) << x;
+    const double big = rng.uniform(-1e5, 1e5);
+    ASSERT_TRUE(same(big)) << big;
+  }
+  // Quadrant edges (odd multiples of pi/4) and their neighbours, signed zeros
+  // and the heading range's ends.
+  for (int m = -41; m <= 41; m += 2) {
+    double x = m * std::numbers::pi / 4;
+    for (int u = 0; u < 4; ++u) {
+      ASSERT_TRUE(same(x)) << x;
+      x = std::nextafter(x, 1e9);
+    }
+  }
+  for (double x : {0.0, -0.0, std::numbers::pi, -std::numbers::pi, std::numbers::pi / 2, -std::numbers::pi / 2}) {
+    ASSERT_TRUE(same(x)) << x;
+  }
 }
 
 TEST(WorldGeometryTest, SweptDiscHitsWallFaceAtKnownTime) {
