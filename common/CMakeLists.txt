@@ -2,6 +2,8 @@
 # the fault-injecting wrapper. Nothing here includes a DDS header except dds_*.
 add_library(swarm_common STATIC
   radio_memory.cc
+  file_io.cc
+  stop.cc
   radio_faults.cc
 )
 add_library(swarm::common ALIAS swarm_common)

@@ -1,22 +1,18 @@
 #pragma once
-// Reading a whole file, shared by config loading, the runner, the mains,
-// the sweep and the report.
+// Whole files: reading one (config loading, the runner, the programs, the
+// sweep and the report) and writing one atomically (summaries, checkpoints,
+// report files), so that a reader or a crash never leaves half a file.
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 namespace swarm {
 
 // The whole file at `path` into `out`; false if it cannot be opened or read.
-inline bool read_file(const std::string& path, std::string* out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return false;
-  *out = ss.str();
-  return true;
-}
+bool read_file(const std::string& path, std::string* out);
+
+// Writes `content` to dir/name through dir/name.tmp and a rename. "" on
+// success, else what failed, naming the path.
+std::string write_file_atomically(const std::string& dir, const std::string& name,
+                                  const std::string& content);
 
 }  // namespace swarm

@@ -1,9 +1,11 @@
 #pragma once
-// Small text helpers shared by config overrides, flags, the sweep and the
-// report: trimming, splitting a list, parsing a whole unsigned number.
+// Small text helpers shared by config overrides, flags, the programs, the
+// sweep and the report: trimming, splitting a list, parsing a whole unsigned
+// number, a duration for people.
 
 #include <charconv>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,18 @@ inline bool parse_u64(const std::string& s, uint64_t* out) {
   if (s.empty()) return false;
   const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), *out);
   return ec == std::errc() && p == s.data() + s.size();
+}
+
+// "41s", "3m05s", "2h01m"; "?" for a negative, NaN or absurd value (an ETA
+// before the first tick is measured).
+inline std::string format_duration(double seconds) {
+  if (!(seconds >= 0) || seconds > 1e8) return "?";
+  const auto s = static_cast<long long>(seconds + 0.5);
+  char buf[32];
+  if (s < 60) std::snprintf(buf, sizeof buf, "%llds", s);
+  else if (s < 3600) std::snprintf(buf, sizeof buf, "%lldm%02llds", s / 60, s % 60);
+  else std::snprintf(buf, sizeof buf, "%lldh%02lldm", s / 3600, (s % 3600) / 60);
+  return buf;
 }
 
 }  // namespace swarm

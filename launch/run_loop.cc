@@ -17,6 +17,7 @@
 
 #include "checkpoint.pb.h"
 #include "common/file_io.h"
+#include "common/text.h"
 #include "launch/one_process.h"
 #include "monitor/run_outputs.h"
 #include "monitor/summary.h"
@@ -45,7 +46,7 @@ std::string write_checkpoint(const OneProcessSwarm& swarm, monitor::RunOutputs& 
   cp.set_wall_seconds(wall_seconds);
   std::string bytes;
   if (!cp.SerializeToString(&bytes)) return "cannot serialise the checkpoint";
-  return monitor::write_file_atomically(dir, kCheckpoint, bytes);
+  return write_file_atomically(dir, kCheckpoint, bytes);
 }
 
 // Nearest-rank quantiles. REQUIRES: !v.empty().
@@ -111,16 +112,6 @@ proto::RunSummary make_summary(const Setup& s, const monitor::SwarmMetrics& m, u
   sum.set_plants_eaten(plants);
   sum.set_collisions(collisions);
   return sum;
-}
-
-std::string format_duration(double seconds) {
-  if (!(seconds >= 0) || seconds > 1e8) return "?";
-  const auto s = static_cast<long long>(seconds + 0.5);
-  std::ostringstream os;
-  if (s >= 3600) os << s / 3600 << "h" << std::setw(2) << std::setfill('0') << (s / 60) % 60 << "m";
-  else if (s >= 60) os << s / 60 << "m" << std::setw(2) << std::setfill('0') << s % 60 << "s";
-  else os << s << "s";
-  return os.str();
 }
 
 RunFolder inspect_run_folder(const std::string& dir) {
@@ -249,7 +240,7 @@ RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::ato
   const double tps = elapsed > 0 ? (swarm->tick() - start_tick) / elapsed : 0.0;
   const auto summary = make_summary(*swarm, wall_before + elapsed, tps);
   out.close();
-  if (auto why = monitor::write_file_atomically(dir, kSummary, monitor::to_json(summary));
+  if (auto why = write_file_atomically(dir, kSummary, monitor::to_json(summary));
       !why.empty()) {
     log << why << "\n";
     return kRunFailed;

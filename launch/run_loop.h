@@ -46,7 +46,4 @@ const char* git_revision();
 proto::RunSummary make_summary(const Setup& s, const monitor::SwarmMetrics& m, uint64_t ticks_done,
                                double wall, double tps, uint64_t plants, uint64_t collisions);
 
-// "1m05s", "3h02m", "12s".
-std::string format_duration(double seconds);
-
 }  // namespace swarm::launch

@@ -60,7 +60,7 @@ done
 case "$robots" in ''|*[!0-9]*) echo "swarm_launch: --robots takes a number" >&2; exit 2 ;; esac
 if [ -z "$domain" ]; then domain=$(( (RANDOM % 110) * 2 + 10 )); fi
 if [ -z "$out" ]; then out="runs/distributed/$(date +%Y%m%d-%H%M%S)"; fi
-for p in world_server/world_server robot_node/robot_node monitor/monitor; do
+for p in bin/world_server bin/robot_node bin/monitor; do
   if [ ! -x "$bin/$p" ]; then echo "swarm_launch: $bin/$p not built (bash scripts/build.sh)" >&2; exit 2; fi
 done
 mkdir -p "$out/logs"
@@ -102,11 +102,11 @@ interrupted=0
 trap 'interrupted=1; stop_all' INT TERM
 
 echo "swarm_launch: $robots robots on DDS domain $domain${netns:+ in network namespace $netns}, run folder $out" >&2
-start monitor "$bin/monitor/monitor" "${common[@]}"
-start world_server "$bin/world_server/world_server" "${common[@]}"
+start monitor "$bin/bin/monitor" "${common[@]}"
+start world_server "$bin/bin/world_server" "${common[@]}"
 world_pid="${pids[1]}"
 for i in $(seq 0 $((robots - 1))); do
-  start "robot-$i" "$bin/robot_node/robot_node" "${common[@]}" --id "$i" --radio-loss-permille "$radio_loss"
+  start "robot-$i" "$bin/bin/robot_node" "${common[@]}" --id "$i" --radio-loss-permille "$radio_loss"
 done
 
 # The world's progress line is the run's; show it while it runs.

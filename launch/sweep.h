@@ -133,7 +133,5 @@ struct SweepResult {
 SweepResult run_sweep(const SweepDef& def, const Plan& plan, const std::atomic<bool>& stop,
                       std::ostream& progress, const std::string& resume_hint = "");
 
-// "41s", "3m05s", "2h01m".
-std::string format_duration(double seconds);
 
 }  // namespace swarm::sweep

@@ -1,4 +1,4 @@
-# Swarm metrics, run outputs, reports. No DDS here; main.cpp (later) is the edge.
+# Swarm metrics, run outputs, summaries. No DDS here; apps/monitor.cpp is the edge.
 add_library(swarm_monitor STATIC
   swarm_metrics.cc
   run_outputs.cc
@@ -9,6 +9,11 @@ add_library(swarm::monitor ALIAS swarm_monitor)
 target_link_libraries(swarm_monitor PUBLIC swarm::common)
 target_link_libraries(swarm_monitor PUBLIC swarm::proto)
 
-# The monitor process of the distributed swarm (the DDS edge).
-add_executable(monitor main.cpp)
-target_link_libraries(monitor PRIVATE swarm::launch swarm::dds)
+# Reports over run folders (grid tables, figures, tau selection): they read
+# files only and do not link the simulation.
+add_library(swarm_report_lib STATIC
+  report.cc
+  lineage.cc
+)
+add_library(swarm::report ALIAS swarm_report_lib)
+target_link_libraries(swarm_report_lib PUBLIC swarm::monitor swarm::common)

@@ -972,7 +972,7 @@ int write_report(const ReportOptions& opt, std::ostream& log) {
   if (!gnuplot.empty()) fs::remove(gp_log, ec);
   for (const Figure& f : figs) {
     for (const auto& [ext, content] : {std::pair{".dat", &f.data}, {".gp", &f.script}}) {
-      if (auto e = monitor::write_file_atomically(opt.out, f.name + ext, *content); !e.empty()) {
+      if (auto e = write_file_atomically(opt.out, f.name + ext, *content); !e.empty()) {
         log << "swarm_report: " << e << "\n";
         return 1;
       }
@@ -1003,7 +1003,7 @@ int write_report(const ReportOptions& opt, std::ostream& log) {
   const std::string md = render_markdown(res, drawn, figure_note);
   const std::string csv = render_csv(res);
   for (const auto& [name, content] : {std::pair{"results.md", &md}, {"results.csv", &csv}}) {
-    if (auto e = monitor::write_file_atomically(opt.out, name, *content); !e.empty()) {
+    if (auto e = write_file_atomically(opt.out, name, *content); !e.empty()) {
       log << "swarm_report: " << e << "\n";
       return 1;
     }

@@ -100,21 +100,4 @@ void RunOutputs::close() {
   evaluations_.close();
 }
 
-std::string write_file_atomically(const std::string& dir, const std::string& name,
-                                  const std::string& content) {
-  const fs::path final_path = fs::path(dir) / name;
-  const fs::path tmp = fs::path(dir) / (name + ".tmp");
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return tmp.string() + ": cannot write";
-    out << content;
-    out.flush();
-    if (!out) return tmp.string() + ": write failed";
-  }
-  std::error_code ec;
-  fs::rename(tmp, final_path, ec);
-  if (ec) return final_path.string() + ": cannot rename: " + ec.message();
-  return "";
-}
-
 }  // namespace swarm::monitor

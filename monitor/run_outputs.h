@@ -68,9 +68,4 @@ class RunOutputs {
   OutputFile evaluations_;
 };
 
-// Writes `content` to dir/name atomically (temporary file, then rename), so a
-// reader never sees half a file.
-std::string write_file_atomically(const std::string& dir, const std::string& name,
-                                  const std::string& content);
-
 }  // namespace swarm::monitor

@@ -1,5 +1,5 @@
 # A robot's mind: controller, genome, evolution, newscast. No DDS here
-# (DESIGN.md §2); the robot_node main (a later issue) adds the DDS edge.
+# (DESIGN.md §2); apps/robot_node.cpp adds the DDS edge.
 add_library(swarm_robot STATIC
   robot_def.cc
   genome.cc
@@ -10,7 +10,3 @@ add_library(swarm_robot STATIC
 )
 add_library(swarm::robot ALIAS swarm_robot)
 target_link_libraries(swarm_robot PUBLIC swarm::common swarm::proto Eigen3::Eigen spdlog::spdlog)
-
-# The robot process of the distributed swarm (the DDS edge).
-add_executable(robot_node main.cpp)
-target_link_libraries(robot_node PRIVATE swarm::launch swarm::dds)

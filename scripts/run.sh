@@ -7,4 +7,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
-exec ./build/launch/swarm_run "$@"
+exec ./build/bin/swarm_run "$@"

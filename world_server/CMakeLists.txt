@@ -18,7 +18,3 @@ add_library(swarm::world ALIAS swarm_world)
 target_include_directories(swarm_world PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swarm_world PUBLIC swarm::common swarm::proto)
 
-
-# The world server process of the distributed swarm (the DDS edge).
-add_executable(world_server main.cpp)
-target_link_libraries(world_server PRIVATE swarm::launch swarm::dds)

@@ -126,13 +126,5 @@ TEST(EvaluationRowsTest, NamesRoundTrip) {
   EXPECT_FALSE(parse_evaluation_rows("parents", &r));
 }
 
-TEST_F(RunOutputsTest, AtomicWriteReplacesWhole) {
-  fs::create_directories(dir_);
-  ASSERT_EQ(write_file_atomically(dir_.string(), "s.json", "{\"a\": 1}"), "");
-  ASSERT_EQ(write_file_atomically(dir_.string(), "s.json", "{}"), "");
-  EXPECT_EQ(slurp(dir_ / "s.json"), "{}");
-  EXPECT_FALSE(fs::exists(dir_ / "s.json.tmp"));
-}
-
 }  // namespace
 }  // namespace swarm::monitor

@@ -14,7 +14,7 @@ CFG
 # absent here (that is the frozen-robot test's subject); the count below
 # assumes every robot answers every frame.
 start_swarm "$WORK/exp.txtpb" "$WORK/run" --quiet --deadline-ms 10000
-for i in 0 1 2 3 4; do start "robot$i" "$BIN/robot_node/robot_node" "${ARGS[@]}" --id $i; done
+for i in 0 1 2 3 4; do start "robot$i" "$BIN/bin/robot_node" "${ARGS[@]}" --id $i; done
 wait_pid "$WORLD" 120 || fail "world_server exited $? ($(cat "$WORK/world.err"))"
 wait_pid "$MON" 30 || fail "monitor exited $?"
 for p in "${PIDS[@]}"; do wait_pid "$p" 30 || fail "a robot exited $?"; done

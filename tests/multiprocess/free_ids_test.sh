@@ -13,7 +13,7 @@ output { sample_step: 500 window: 1000 evaluations: "all" }  # re-evaluations to
 CFG
 start_swarm "$WORK/exp.txtpb" "$WORK/run" --quiet
 ROBOTS=()
-for i in 0 1 2 3; do start "robot$i" "$BIN/robot_node/robot_node" "${ARGS[@]}"; ROBOTS+=("$LAST_PID"); done
+for i in 0 1 2 3; do start "robot$i" "$BIN/bin/robot_node" "${ARGS[@]}"; ROBOTS+=("$LAST_PID"); done
 wait_pid "$WORLD" 120 || fail "world_server exited $? ($(cat "$WORK/world.err"))"
 wait_pid "$MON" 30 || fail "monitor exited $?"
 ok=0; refused=0

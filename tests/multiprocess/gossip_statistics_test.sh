@@ -20,13 +20,13 @@ CFG
   start_swarm "$WORK/exp$seed.txtpb" "$WORK/dds$seed" --quiet
   ROBOTS=()
   for i in 0 1 2 3 4; do
-    start "robot$i" "$BIN/robot_node/robot_node" "${ARGS[@]}" --id $i
+    start "robot$i" "$BIN/bin/robot_node" "${ARGS[@]}" --id $i
     ROBOTS+=("$LAST_PID")
   done
   wait_pid "$WORLD" 120 || fail "world_server exited $?"
   wait_pid "$MON" 30 || fail "monitor exited $?"
   for p in "${ROBOTS[@]}"; do wait_pid "$p" 30 || fail "a robot exited $?"; done
-  "$BIN/launch/swarm_run" --config "$WORK/exp$seed.txtpb" --out "$WORK/one$seed" --quiet || fail "swarm_run"
+  "$BIN/bin/swarm_run" --config "$WORK/exp$seed.txtpb" --out "$WORK/one$seed" --quiet || fail "swarm_run"
   fill=$(tail -1 "$WORK/dds$seed/evaluations.csv" | cut -d, -f12)
   [ "$fill" -ge 3 ] || fail "seed $seed: gossip did not spread over DDS (cache fill $fill)"
   echo "$(mean_fitness "$WORK/dds$seed/evaluations.csv") $(mean_fitness "$WORK/one$seed/evaluations.csv")" >>"$WORK/means"

@@ -12,7 +12,7 @@ for _ in $(seq 300); do
   sleep 0.1
 done
 [ "$(awk -F, 'NR > 1 && $1 != 3' "$ev" | wc -l)" -ge $((before + 10)) ] || fail "the world stalled"
-start robot3b "$BIN/robot_node/robot_node" "${ARGS[@]}" --id 3
+start robot3b "$BIN/bin/robot_node" "${ARGS[@]}" --id 3
 wait_pid "$WORLD" 180 || fail "world_server exited $?"
 wait_pid "$MON" 30 || fail "monitor exited $?"
 for p in "${PIDS[@]}"; do [ "$p" = "$VICTIM" ] || wait_pid "$p" 30 || fail "a robot exited $?"; done

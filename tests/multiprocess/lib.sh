@@ -34,8 +34,8 @@ col() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
 start_swarm() {
   ARGS=(--config "$1" --out "$2" --domain "$DOMAIN")
   shift 2
-  start monitor "$BIN/monitor/monitor" "${ARGS[@]}" --quiet; MON=$LAST_PID
-  start world "$BIN/world_server/world_server" "${ARGS[@]}" "$@"; WORLD=$LAST_PID
+  start monitor "$BIN/bin/monitor" "${ARGS[@]}" --quiet; MON=$LAST_PID
+  start world "$BIN/bin/world_server" "${ARGS[@]}" "$@"; WORLD=$LAST_PID
 }
 # four_robots SEED: a 4-robot, 30,000-tick run (tau 64, deadline 50 ms) with a
 # monitor; sets MON, WORLD, ROBOT3 (robot 3's pid), ARGS, EV and WLOG, and
@@ -50,8 +50,8 @@ tau { fixed: 64 }
 output { sample_step: 1000 window: 2000 evaluations: "all" }  # re-evaluations too
 CFG
   start_swarm "$WORK/exp.txtpb" "$WORK/run" --deadline-ms 50
-  for i in 0 1 2; do start "robot$i" "$BIN/robot_node/robot_node" "${ARGS[@]}" --id $i; done
-  start robot3 "$BIN/robot_node/robot_node" "${ARGS[@]}" --id 3; ROBOT3=$LAST_PID
+  for i in 0 1 2; do start "robot$i" "$BIN/bin/robot_node" "${ARGS[@]}" --id $i; done
+  start robot3 "$BIN/bin/robot_node" "${ARGS[@]}" --id 3; ROBOT3=$LAST_PID
   EV="$WORK/run/evaluations.csv"
   WLOG="$WORK/run/world_server.log"
   for _ in $(seq 600); do

@@ -376,11 +376,5 @@ TEST_F(SweepTest, StopForwardsSigtermAndWaitsForCheckpoints) {
   EXPECT_EQ(next.resumed, 2);
 }
 
-TEST(SweepFormatTest, DurationsReadNaturally) {
-  EXPECT_EQ(format_duration(41.2), "41s");
-  EXPECT_EQ(format_duration(185), "3m05s");
-  EXPECT_EQ(format_duration(7260), "2h01m");
-}
-
 }  // namespace
 }  // namespace swarm::sweep

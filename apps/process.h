@@ -2,14 +2,14 @@
 // What the three processes of the distributed swarm (world_server,
 // robot_node, monitor) share on their command lines: the experiment flags
 // of swarm_run, the DDS domain, the Cyclone configuration, and logging into
-// the run folder. Header-only; used by the mains only.
+// the run folder. Header-only; the programs' own glue, included by nothing
+// outside apps/.
 
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <charconv>
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -20,13 +20,14 @@
 #include "common/dds_config.h"
 #include "common/file_io.h"
 #include "common/flags.h"
+#include "common/stop.h"
 #include "common/text.h"
 #include "launch/experiment.h"
 
-namespace swarm::launch {
+namespace swarm::apps {
 
 inline std::vector<std::string> process_flag_names(std::vector<std::string> extra) {
-  auto names = experiment_flag_names();
+  auto names = launch::experiment_flag_names();
   names.insert(names.end(), {"domain", "dds-config", "log"});
   names.insert(names.end(), extra.begin(), extra.end());
   return names;
@@ -51,14 +52,14 @@ inline constexpr const char* kProcessFlagsHelp = R"(  --config FILE     experime
 )";
 
 struct ProcessSetup {
-  Setup setup;
+  launch::Setup setup;
   uint32_t domain = 0;
   dds::NetworkDef net;
 };
 
 // Parses the shared flags; on error prints it and returns false (exit 2).
 inline bool load_process_setup(const Flags& flags, const char* program, ProcessSetup* out) {
-  const auto errors = load_setup(flags.get("config"), overrides_from(flags), &out->setup);
+  const auto errors = launch::load_setup(flags.get("config"), launch::overrides_from(flags), &out->setup);
   if (!errors.empty()) {
     std::cerr << to_string(errors);
     return false;
@@ -105,14 +106,4 @@ inline void setup_logging(const Flags& flags, const std::string& out_dir, const 
   }
 }
 
-// SIGINT and SIGTERM set the flag; the loops poll it between waits.
-inline volatile std::sig_atomic_t g_stop = 0;
-inline void install_stop_handlers() {
-  struct sigaction sa {};
-  sa.sa_handler = [](int) { g_stop = 1; };
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-}
-
-}  // namespace swarm::launch
+}  // namespace swarm::apps

@@ -9,7 +9,7 @@
 #include <unistd.h>
 
 #include "common/dds_bus.h"
-#include "launch/process_common.h"
+#include "apps/process.h"
 #include "launch/run_loop.h"
 #include "monitor/monitor_node.h"
 #include "monitor/run_outputs.h"
@@ -18,7 +18,6 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using swarm::launch::g_stop;
 
 constexpr const char* kUsage = R"(usage: monitor [options]
 
@@ -48,26 +47,26 @@ struct Watch : swarm::StatusHandler {
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags(swarm::launch::process_flag_names({"wait-reports-ms"}),
-                     swarm::launch::process_bool_flag_names({"quiet"}));
+  swarm::Flags flags(swarm::apps::process_flag_names({"wait-reports-ms"}),
+                     swarm::apps::process_bool_flag_names({"quiet"}));
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "monitor: " << err << "\n";
     return 2;
   }
   if (flags.help()) {
-    std::cout << kUsage << swarm::launch::kProcessFlagsHelp << kUsageTail;
+    std::cout << kUsage << swarm::apps::kProcessFlagsHelp << kUsageTail;
     return 0;
   }
-  swarm::launch::ProcessSetup ps;
-  if (!swarm::launch::load_process_setup(flags, "monitor", &ps)) return 2;
+  swarm::apps::ProcessSetup ps;
+  if (!swarm::apps::load_process_setup(flags, "monitor", &ps)) return 2;
   uint64_t wait_ms = 2000;
   if (!swarm::parse_u64(flags.get("wait-reports-ms", "2000"), &wait_ms)) {
     std::cerr << "monitor: --wait-reports-ms takes a whole number\n";
     return 2;
   }
   const auto& setup = ps.setup;
-  swarm::launch::setup_logging(flags, setup.out_dir, "monitor");
-  swarm::launch::install_stop_handlers();
+  swarm::apps::setup_logging(flags, setup.out_dir, "monitor");
+  swarm::install_stop_handlers();
   const auto robots = static_cast<uint32_t>(setup.world.robot_count);
 
   try {
@@ -92,7 +91,7 @@ int main(int argc, char** argv) {
     uint64_t last_tick = 0, last_gossip = 0;
     auto last_rate = t0;
     double tps = 0, gps = 0;
-    while (!g_stop && !watch.finished) {
+    while (!swarm::stop_requested() && !watch.finished) {
       bus.poll(DDS_MSECS(100));
       // A tick whose reports do not all come is taken without them, late.
       const size_t waiting = node.statuses_waiting();
@@ -137,7 +136,7 @@ int main(int argc, char** argv) {
         setup, node.metrics(), ticks_done, wall, wall > 0 ? ticks_done / wall : 0,
         watch.last.plants_eaten_total, watch.last.collisions_total);
     out.close();
-    if (auto why = swarm::monitor::write_file_atomically(setup.out_dir, "summary.json",
+    if (auto why = swarm::write_file_atomically(setup.out_dir, "summary.json",
                                                          swarm::monitor::to_json(summary));
         !why.empty()) {
       std::cerr << "monitor: " << why << "\n";

@@ -9,7 +9,7 @@
 #include <unistd.h>
 
 #include "common/dds_bus.h"
-#include "launch/process_common.h"
+#include "apps/process.h"
 #include "launch/run_loop.h"
 #include "world_server/lockstep.h"
 #include "world_server/world.h"
@@ -18,7 +18,6 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using swarm::launch::g_stop;
 
 constexpr const char* kUsage = R"(usage: world_server [options]
 
@@ -46,18 +45,18 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags(swarm::launch::process_flag_names({"deadline-ms", "start-timeout"}),
-                     swarm::launch::process_bool_flag_names({"quiet"}));
+  swarm::Flags flags(swarm::apps::process_flag_names({"deadline-ms", "start-timeout"}),
+                     swarm::apps::process_bool_flag_names({"quiet"}));
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "world_server: " << err << "\n";
     return 2;
   }
   if (flags.help()) {
-    std::cout << kUsage << swarm::launch::kProcessFlagsHelp << kUsageTail;
+    std::cout << kUsage << swarm::apps::kProcessFlagsHelp << kUsageTail;
     return 0;
   }
-  swarm::launch::ProcessSetup ps;
-  if (!swarm::launch::load_process_setup(flags, "world_server", &ps)) return 2;
+  swarm::apps::ProcessSetup ps;
+  if (!swarm::apps::load_process_setup(flags, "world_server", &ps)) return 2;
   uint64_t deadline_ms = 200, start_timeout = 120;
   if (!swarm::parse_u64(flags.get("deadline-ms", "200"), &deadline_ms) || deadline_ms == 0 ||
       !swarm::parse_u64(flags.get("start-timeout", "120"), &start_timeout)) {
@@ -65,8 +64,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const auto& setup = ps.setup;
-  swarm::launch::setup_logging(flags, setup.out_dir, "world_server");
-  swarm::launch::install_stop_handlers();
+  swarm::apps::setup_logging(flags, setup.out_dir, "world_server");
+  swarm::install_stop_handlers();
   const auto robots = static_cast<uint32_t>(setup.world.robot_count);
 
   try {
@@ -99,17 +98,17 @@ int main(int argc, char** argv) {
     spdlog::info("world_server: {} robots, {} ticks, domain {}, waiting for robots", robots,
                  setup.ticks, ps.domain);
     const auto t_join = Clock::now();
-    while (!g_stop && node.present_count() < robots && since(t_join) < start_timeout) {
+    while (!swarm::stop_requested() && node.present_count() < robots && since(t_join) < start_timeout) {
       bus.poll(DDS_MSECS(50));
     }
     // A robot's join travels on a topic of its own: our frame writer and motor
     // reader may not know it yet, and a robot the first frames miss is marked
     // absent at once. So we also wait (within the same bound) for those.
-    while (!g_stop && bus.lockstep_matched() < node.present_count() &&
+    while (!swarm::stop_requested() && bus.lockstep_matched() < node.present_count() &&
            since(t_join) < start_timeout) {
       bus.poll(DDS_MSECS(10));
     }
-    if (g_stop) return 0;
+    if (swarm::stop_requested()) return 0;
     spdlog::info("starting with {} of {} robots after {:.2f}s", node.present_count(), robots,
                  since(t_join));
 
@@ -132,7 +131,7 @@ int main(int argc, char** argv) {
     bus.set_wake_when([&] { return step.finished(); });
     std::unique_lock<std::mutex> lock(bus.mutex());
     step.start();
-    while (!g_stop && !step.finished()) {
+    while (!swarm::stop_requested() && !step.finished()) {
       int64_t wait = step.on_timer();
       if (step.finished()) break;
       const uint64_t tick = world.tick();
@@ -144,7 +143,7 @@ int main(int argc, char** argv) {
                       static_cast<unsigned long long>(tick),
                       static_cast<unsigned long long>(setup.ticks), tick / el,
                       node.present_count(), robots,
-                      swarm::launch::format_duration((setup.ticks - tick) / (tick / el)).c_str());
+                      swarm::format_duration((setup.ticks - tick) / (tick / el)).c_str());
         if (tty) std::fprintf(stderr, "\r%s\x1b[K", line);
         else std::fprintf(stderr, "%s\n", line);
         spdlog::info("{}", line);
@@ -154,7 +153,7 @@ int main(int argc, char** argv) {
       bus.poll(0);
       lock.lock();
       if (wait > 0) {
-        bus.wait_until(lock, [&] { return step.finished() || g_stop; },
+        bus.wait_until(lock, [&] { return step.finished() || swarm::stop_requested(); },
                        std::min<int64_t>(wait, DDS_MSECS(100)));
       }
     }
@@ -176,7 +175,7 @@ int main(int argc, char** argv) {
     bus.publish(fin);
     if (tty) std::fprintf(stderr, "\n");
     const std::string done = "world_server: " + std::to_string(world.tick()) + " ticks in " +
-                             swarm::launch::format_duration(el) + " (" +
+                             swarm::format_duration(el) + " (" +
                              std::to_string(static_cast<long long>(world.tick() / el)) +
                              " ticks/s), deadlines missed " + std::to_string(deadlines_missed) +
                              ", frames republished " + std::to_string(republished) +

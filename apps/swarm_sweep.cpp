@@ -1,6 +1,5 @@
 // swarm_sweep: the paper's grid (scenario x tau x seed) as swarm_run child
 // processes, a few at a time; skips complete runs, resumes partial ones.
-#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,14 +10,12 @@
 #include <vector>
 
 #include "common/flags.h"
+#include "common/stop.h"
 #include "launch/sweep.h"
 #include "monitor/run_outputs.h"
 
 namespace {
 namespace fs = std::filesystem;
-
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop.store(true); }
 
 constexpr const char* kUsage = R"(usage: swarm_sweep --out DIR [options]
 
@@ -179,17 +176,13 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  swarm::install_stop_handlers();
 
   std::cout << "swarm_sweep: " << plan.total << " runs in the grid: " << plan.skipped
             << " complete (skipped), " << plan.resumed << " to resume, "
             << plan.pending.size() - plan.resumed << " to start; " << def.jobs
             << " at a time; runner " << def.runner << std::endl;
   std::vector<std::string> args(argv, argv + argc);
-  const SweepResult r = run_sweep(def, plan, g_stop, std::cout, shell_join(args));
+  const SweepResult r = run_sweep(def, plan, swarm::stop_flag(), std::cout, shell_join(args));
   return r.exit_status();
 }

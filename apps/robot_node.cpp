@@ -11,8 +11,8 @@
 #include "checkpoint.pb.h"
 #include "common/dds_bus.h"
 #include "common/dds_radio.h"
-#include "launch/process_common.h"
-#include "monitor/run_outputs.h"
+#include "apps/process.h"
+#include "common/file_io.h"
 #include "robot_node/robot.h"
 #include "robot_node/robot_node.h"
 #include "robot_state.pb.h"
@@ -20,7 +20,6 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using swarm::launch::g_stop;
 
 constexpr const char* kUsage = R"(usage: robot_node [--id N] [options]
 
@@ -83,19 +82,19 @@ swarm::EvaluationReport from_state(const swarm::proto::EvaluationReportState& s)
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags(swarm::launch::process_flag_names(
+  swarm::Flags flags(swarm::apps::process_flag_names(
                          {"id", "checkpoint-every", "radio-loss-permille", "idle-timeout", "discovery-timeout"}),
-                     swarm::launch::process_bool_flag_names({}));
+                     swarm::apps::process_bool_flag_names({}));
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "robot_node: " << err << "\n";
     return 2;
   }
   if (flags.help()) {
-    std::cout << kUsage << swarm::launch::kProcessFlagsHelp << kUsageTail;
+    std::cout << kUsage << swarm::apps::kProcessFlagsHelp << kUsageTail;
     return 0;
   }
-  swarm::launch::ProcessSetup ps;
-  if (!swarm::launch::load_process_setup(flags, "robot_node", &ps)) return 2;
+  swarm::apps::ProcessSetup ps;
+  if (!swarm::apps::load_process_setup(flags, "robot_node", &ps)) return 2;
   const auto& setup = ps.setup;
   const auto robots = static_cast<uint32_t>(setup.world.robot_count);
   uint64_t every = 1, loss = 0, idle = 30, discovery = 90, id_flag = 0;
@@ -113,7 +112,7 @@ int main(int argc, char** argv) {
               << "'\n";
     return 2;
   }
-  swarm::launch::install_stop_handlers();
+  swarm::install_stop_handlers();
 
   try {
     swarm::dds::DdsBus bus(swarm::dds::Role::kRobot,
@@ -135,7 +134,7 @@ int main(int argc, char** argv) {
     auto join = [&](bool ready) {
       const auto t_join = Clock::now();
       auto last_join = t_join - std::chrono::seconds(1);
-      while (!replied[ready ? 1 : 0] && !g_stop) {
+      while (!replied[ready ? 1 : 0] && !swarm::stop_requested()) {
         if (since(last_join) >= 0.5) {
           bus.publish_join(nonce, id, ready);
           last_join = Clock::now();
@@ -146,15 +145,15 @@ int main(int argc, char** argv) {
           return false;
         }
       }
-      return !g_stop;
+      return !swarm::stop_requested();
     };
-    if (!have_id && !join(false)) return g_stop ? 0 : 1;
+    if (!have_id && !join(false)) return swarm::stop_requested() ? 0 : 1;
     if (id == swarm::dds::DdsBus::kAnyId) {
       std::cerr << "robot_node: the world has no free robot id\n";
       return 1;
     }
     const std::string name = "robot-" + std::to_string(id);
-    swarm::launch::setup_logging(flags, setup.out_dir + "/robots", name);
+    swarm::apps::setup_logging(flags, setup.out_dir + "/robots", name);
 
     std::unique_ptr<swarm::dds::DdsRadio> radio;
     if (setup.gossip) {
@@ -171,7 +170,7 @@ int main(int argc, char** argv) {
       const uint64_t writers = static_cast<uint64_t>(robots) *
                                std::min<uint64_t>(robots - 1, rdef.max_writers);
       const auto t_disc = Clock::now();
-      while (!g_stop && since(t_disc) < static_cast<double>(discovery) &&
+      while (!swarm::stop_requested() && since(t_disc) < static_cast<double>(discovery) &&
              !(radio->discovered() && radio->gossip_writers_known() >= writers)) {
         bus.poll(DDS_MSECS(20));
       }
@@ -184,11 +183,11 @@ int main(int argc, char** argv) {
     // before we say ready (the world checks its side too).
     {
       const auto t_match = Clock::now();
-      while (!g_stop && bus.lockstep_matched() < 1 && since(t_match) < static_cast<double>(idle)) {
+      while (!swarm::stop_requested() && bus.lockstep_matched() < 1 && since(t_match) < static_cast<double>(idle)) {
         bus.poll(DDS_MSECS(10));
       }
     }
-    if (!join(true)) return g_stop ? 0 : 1;
+    if (!join(true)) return swarm::stop_requested() ? 0 : 1;
     // Newscast learns its first peers as DDS discovery would: every id.
     std::vector<uint32_t> peers;
     for (uint32_t i = 0; i < robots; ++i) {
@@ -231,7 +230,7 @@ int main(int argc, char** argv) {
       }
       std::string bytes;
       cp.SerializeToString(&bytes);
-      if (auto why = swarm::monitor::write_file_atomically(dir, ckpt, bytes); !why.empty()) {
+      if (auto why = swarm::write_file_atomically(dir, ckpt, bytes); !why.empty()) {
         spdlog::error("checkpoint: {}", why);
       }
     };
@@ -253,7 +252,7 @@ int main(int argc, char** argv) {
     spdlog::info("robot {} running", id);
     auto last_frame = Clock::now();
     uint64_t frames = 0;
-    while (!g_stop && !finished) {
+    while (!swarm::stop_requested() && !finished) {
       // Frames come through the listener; this thread only watches for the end
       // (50 robots polling at 10 Hz were 1,000 wakeups a second).
       bus.poll(DDS_MSECS(500));

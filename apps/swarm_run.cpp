@@ -1,16 +1,12 @@
 // swarm_run: one experiment, the whole swarm in one process (DESIGN.md §1 (b)).
-#include <atomic>
-#include <csignal>
 #include <iostream>
 
 #include "common/flags.h"
+#include "common/stop.h"
 #include "launch/experiment.h"
 #include "launch/run_loop.h"
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop.store(true); }
 
 constexpr const char* kUsage = R"(usage: swarm_run [--config FILE] [options]
 
@@ -65,15 +61,11 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  swarm::install_stop_handlers();
 
   swarm::launch::RunOptions opt;
   opt.resume = flags.has("resume");
   opt.force = flags.has("force");
   opt.progress = !flags.has("quiet");
-  return swarm::launch::run_experiment(setup, opt, g_stop, std::cerr);
+  return swarm::launch::run_experiment(setup, opt, swarm::stop_flag(), std::cerr);
 }

@@ -1,0 +1,35 @@
+#include "common/text.h"
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+namespace swarm {
+namespace {
+
+TEST(FormatDurationTest, DurationsReadNaturally) {
+  EXPECT_EQ(format_duration(41.2), "41s");
+  EXPECT_EQ(format_duration(185), "3m05s");
+  EXPECT_EQ(format_duration(7260), "2h01m");
+}
+
+// An ETA before the first tick divides by a rate of 0.
+TEST(FormatDurationTest, NonsenseIsAQuestionMark) {
+  EXPECT_EQ(format_duration(std::numeric_limits<double>::infinity()), "?");
+  EXPECT_EQ(format_duration(std::nan("")), "?");
+  EXPECT_EQ(format_duration(-1), "?");
+}
+
+TEST(ParseU64Test, OnlyWholeNumbers) {
+  uint64_t v = 0;
+  EXPECT_TRUE(parse_u64("42", &v));
+  EXPECT_EQ(v, 42u);
+  EXPECT_FALSE(parse_u64("", &v));
+  EXPECT_FALSE(parse_u64("12x", &v));
+  EXPECT_FALSE(parse_u64("-1", &v));
+  EXPECT_FALSE(parse_u64("99999999999999999999999", &v));
+}
+
+}  // namespace
+}  // namespace swarm
