@@ -4,13 +4,14 @@
 // marked absent and stands still; it rejoins by answering a later frame.
 #include <chrono>
 #include <cstdio>
-#include <map>
 
 #include <unistd.h>
 
 #include "common/dds_bus.h"
 #include "apps/process.h"
-#include "launch/run_loop.h"
+#include "common/text.h"
+#include "launch/experiment.h"
+#include "world_server/join_desk.h"
 #include "world_server/lockstep.h"
 #include "world_server/world.h"
 #include "world_server/world_node.h"
@@ -74,24 +75,15 @@ int main(int argc, char** argv) {
                            {swarm::dds::body_domain(ps.domain), ps.net, robots});
     swarm::world::WorldNode node(&world, &bus, /*all_present=*/false);
 
-    // Joining: a robot announces itself with an id, or asks for a free one.
-    std::map<uint64_t, uint32_t> ids_by_nonce;
-    std::vector<bool> taken(robots, false);
+    // Joining (world_server/join_desk.h): asks come through the waitset.
+    swarm::world::JoinDesk desk(&node, robots);
     bus.on_join = [&](uint64_t nonce, uint32_t id, bool ready) {
-      auto it = ids_by_nonce.find(nonce);
-      if (it == ids_by_nonce.end()) {
-        if (id == swarm::dds::DdsBus::kAnyId) {
-          for (uint32_t i = 0; i < robots && id == swarm::dds::DdsBus::kAnyId; ++i) {
-            if (!taken[i]) id = i;
-          }
-        }
-        it = ids_by_nonce.emplace(nonce, id).first;
-        if (id != swarm::dds::DdsBus::kAnyId) taken[id] = true;
-      }
-      bus.publish_join_reply(nonce, it->second, ready);
-      if (ready && it->second != swarm::dds::DdsBus::kAnyId && !node.present(it->second)) {
-        node.set_present(it->second, true);
-        spdlog::info("robot {} joined", it->second);
+      const auto a = desk.on_join(nonce, id, ready);
+      bus.publish_join_reply(nonce, a.id, ready);
+      if (a.joined) spdlog::info("robot {} joined", a.id);
+      if (!a.why.empty()) {
+        spdlog::warn("join refused (asked for {}): {}",
+                     id == swarm::world::JoinDesk::kAnyId ? "any id" : std::to_string(id), a.why);
       }
     };
 
@@ -163,27 +155,14 @@ int main(int argc, char** argv) {
     const uint64_t republished = step.republished(), deadlines_missed = step.deadlines_missed();
     const double el = since(t0);
     // The last status says the run is over: robots and the monitor exit.
-    swarm::WorldStatus fin;
-    fin.tick = world.tick() == 0 ? 0 : world.tick() - 1;
-    fin.season = world.season();
-    fin.robots = robots;
-    fin.robots_present = node.present_count();
-    fin.plants_eaten_total = world.total_plants_eaten();
-    fin.collisions_total = world.total_collisions();
-    fin.reports_total = node.reports_total();
-    fin.finished = true;
-    bus.publish(fin);
+    node.publish_final_status();
     if (tty) std::fprintf(stderr, "\n");
     const std::string done = "world_server: " + std::to_string(world.tick()) + " ticks in " +
                              swarm::format_duration(el) + " (" +
                              std::to_string(static_cast<long long>(world.tick() / el)) +
                              " ticks/s), deadlines missed " + std::to_string(deadlines_missed) +
                              ", frames republished " + std::to_string(republished) +
-                             ", motors rejected " +
-                             std::to_string(node.rejected(swarm::world::MotorReject::kUnknownRobot) +
-                                            node.rejected(swarm::world::MotorReject::kWrongTick) +
-                                            node.rejected(swarm::world::MotorReject::kNotFinite) +
-                                            node.rejected(swarm::world::MotorReject::kDuplicate)) +
+                             ", motors rejected " + std::to_string(node.rejected_total()) +
                              ", late motors " + std::to_string(node.late());
     spdlog::info("{}", done);
     std::fprintf(stderr, "%s\n", done.c_str());

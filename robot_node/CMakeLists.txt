@@ -7,6 +7,9 @@ add_library(swarm_robot STATIC
   newscast.cc
   robot.cc
   robot_node.cc
+  state_codec.cc
+  joiner.cc
+  robot_checkpoint.cc
 )
 add_library(swarm::robot ALIAS swarm_robot)
 target_link_libraries(swarm_robot PUBLIC swarm::common swarm::proto Eigen3::Eigen spdlog::spdlog)

@@ -1,30 +1,23 @@
 #pragma once
-// GenomeRecord <-> proto::GenomeState, shared by the robot's and newscast's
-// save/restore and by the one-process runner's checkpoint of gossip in flight.
+// The robot's plain structs <-> their protobuf states (idl/robot_state.proto,
+// idl/checkpoint.proto): genomes (the robot's and newscast's save/restore),
+// gossip messages (the one-process runner's checkpoint of gossip in flight)
+// and evaluation reports (the robot process's checkpoint of its last one).
 
+#include "checkpoint.pb.h"
 #include "common/gossip.h"
+#include "common/messages.h"
 #include "robot_state.pb.h"
 
 namespace swarm::robot {
 
-inline void save_genome(const GenomeRecord& g, proto::GenomeState* out) {
-  out->set_id(g.id);
-  out->set_parent_a(g.parent_a);
-  out->set_parent_b(g.parent_b);
-  out->mutable_genes()->Assign(g.genes.begin(), g.genes.end());
-  out->set_fitness(g.fitness);
-  out->set_evaluations(g.evaluations);
-}
+void save_genome(const GenomeRecord& g, proto::GenomeState* out);
+GenomeRecord load_genome(const proto::GenomeState& in);
 
-inline GenomeRecord load_genome(const proto::GenomeState& in) {
-  GenomeRecord g;
-  g.id = in.id();
-  g.parent_a = in.parent_a();
-  g.parent_b = in.parent_b();
-  g.genes.assign(in.genes().begin(), in.genes().end());
-  g.fitness = in.fitness();
-  g.evaluations = in.evaluations();
-  return g;
-}
+void save_message(const GossipMessage& m, proto::GossipMessageState* out);
+GossipMessage load_message(const proto::GossipMessageState& in);
+
+void save_report(const EvaluationReport& r, proto::EvaluationReportState* out);
+EvaluationReport load_report(const proto::EvaluationReportState& in);
 
 }  // namespace swarm::robot

@@ -13,6 +13,7 @@ add_library(swarm_world STATIC
   phase_sense.cc
   world_node.cc
   lockstep.cc
+  join_desk.cc
 )
 add_library(swarm::world ALIAS swarm_world)
 target_include_directories(swarm_world PUBLIC ${PROJECT_SOURCE_DIR})

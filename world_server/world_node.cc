@@ -84,19 +84,35 @@ void WorldNode::finish_tick() {
     }
   }
   world_->step(motors_);
+  const WorldStatus s = status(t);
+  std::fill(answered_.begin(), answered_.end(), 0);
+  answered_count_ = 0;
+  answered_present_ = 0;
+  bus_->publish(s);
+}
 
+uint64_t WorldNode::rejected_total() const {
+  uint64_t n = 0;
+  for (uint64_t r : rejected_) n += r;
+  return n;
+}
+
+void WorldNode::publish_final_status() {
+  WorldStatus s = status(world_->tick() == 0 ? 0 : world_->tick() - 1);
+  s.finished = true;
+  bus_->publish(s);
+}
+
+WorldStatus WorldNode::status(uint64_t tick) const {
   WorldStatus s;
-  s.tick = t;
+  s.tick = tick;
   s.season = world_->season();
   s.robots = static_cast<uint32_t>(motors_.size());
   s.robots_present = present_count_;
   s.plants_eaten_total = world_->total_plants_eaten();
   s.collisions_total = world_->total_collisions();
   s.reports_total = reports_total_;
-  std::fill(answered_.begin(), answered_.end(), 0);
-  answered_count_ = 0;
-  answered_present_ = 0;
-  bus_->publish(s);
+  return s;
 }
 
 }  // namespace swarm::world

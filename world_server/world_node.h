@@ -35,6 +35,9 @@ class WorldNode : public MotorHandler {
   // Applies the motors (silent robots stand still and become absent), steps,
   // publishes WorldStatus(t).
   void finish_tick();
+  // The last status, `finished` set, for the last tick stepped: it tells the
+  // robots and the monitor that the run is over.
+  void publish_final_status();
 
   void set_present(uint32_t robot, bool present);
   bool present(uint32_t robot) const { return present_[robot] != 0; }
@@ -45,8 +48,12 @@ class WorldNode : public MotorHandler {
   uint64_t reports_total() const { return reports_total_; }
   // Motors that came after their tick's deadline from a robot then absent.
   uint64_t late() const { return late_; }
+  // Motors dropped, for every reason.
+  uint64_t rejected_total() const;
 
  private:
+  WorldStatus status(uint64_t tick) const;
+
   World* world_;
   Bus* bus_;
   Frame frame_;

@@ -7,4 +7,6 @@ swarm_add_test(robot_tests
     newscast_test.cc
     newscast_validation_test.cc
     snapshot_test.cc
+    joiner_test.cc
+    robot_checkpoint_test.cc
   LIBS swarm::robot GTest::gmock)

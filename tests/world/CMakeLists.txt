@@ -12,5 +12,6 @@ swarm_add_test(world_tests
     def_test.cc
     world_node_test.cc
     lockstep_test.cc
+    join_desk_test.cc
   LIBS swarm::world
 )
