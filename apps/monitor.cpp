@@ -6,10 +6,9 @@
 #include <chrono>
 #include <cstdio>
 
-#include <unistd.h>
-
-#include "common/dds_bus.h"
 #include "apps/process.h"
+#include "apps/progress_line.h"
+#include "common/dds_bus.h"
 #include "launch/run_loop.h"
 #include "monitor/monitor_node.h"
 #include "monitor/run_outputs.h"
@@ -18,6 +17,7 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using swarm::dds::DdsBus;
 
 constexpr const char* kUsage = R"(usage: monitor [options]
 
@@ -43,6 +43,51 @@ struct Watch : swarm::StatusHandler {
     if (s.finished) finished = true;
   }
 };
+
+// Until the world says the run is over (or we are stopped): metrics and
+// files come from the handlers; this loop takes ticks whose reports do not
+// all come, late, and keeps the live line.
+void watch_run(DdsBus& bus, swarm::monitor::MonitorNode& node, const Watch& watch,
+               uint32_t robots, uint64_t wait_ms, swarm::apps::ProgressLine& progress) {
+  auto waiting_since = Clock::now();
+  size_t last_waiting = 0;
+  uint64_t last_tick = 0, last_gossip = 0;
+  auto last_rate = Clock::now();
+  while (!swarm::stop_requested() && !watch.finished) {
+    bus.poll(DDS_MSECS(100));
+    // A robot died with a report in flight: its tick is taken without it.
+    const size_t waiting = node.statuses_waiting();
+    if (waiting == 0 || waiting < last_waiting) waiting_since = Clock::now();
+    last_waiting = waiting;
+    if (waiting > 0 && since(waiting_since) * 1000 > static_cast<double>(wait_ms)) {
+      spdlog::warn("took {} ticks without all their reports", waiting);
+      node.force_pending();
+    }
+    if (progress.due()) {
+      const double dt = since(last_rate);
+      // From the latest reports, not the time series: its rows are
+      // output.sample_step apart, and the rate read 0 between them.
+      const uint64_t gossip = node.metrics().gossip_sent_total();
+      const double tps = (watch.last.tick - last_tick) / dt;
+      const double gps = gossip >= last_gossip ? (gossip - last_gossip) / dt : 0;
+      last_tick = watch.last.tick;
+      last_gossip = gossip;
+      last_rate = Clock::now();
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "tick %llu  %.0f ticks/s  robots present %u/%u  F=%.3f  mean tau=%.0f  "
+                    "gossip %.0f msg/s  reports %llu",
+                    static_cast<unsigned long long>(watch.last.tick), tps,
+                    watch.last.robots_present, robots, node.metrics().current_fitness(),
+                    node.metrics().current_mean_tau(), gps,
+                    static_cast<unsigned long long>(node.counters().reports));
+      progress.show(line);
+    }
+  }
+  // Whatever is still on its way (reports sent just before the end): at
+  // most 5 polls of 50 ms, stopping at the first that brings nothing.
+  for (int i = 0; i < 5 && bus.poll(DDS_MSECS(50)) > 0; ++i) {}
+}
 
 }  // namespace
 
@@ -76,59 +121,15 @@ int main(int argc, char** argv) {
       return 1;
     }
     swarm::monitor::MonitorNode node(robots, setup.metrics, setup.phases, &out);
-    swarm::dds::DdsBus bus(swarm::dds::Role::kMonitor,
-                           {swarm::dds::body_domain(ps.domain), ps.net, robots});
+    DdsBus bus(swarm::dds::Role::kMonitor, {swarm::dds::body_domain(ps.domain), ps.net, robots});
     Watch watch;
     bus.add(static_cast<swarm::ReportHandler*>(&node));
     bus.add(static_cast<swarm::StatusHandler*>(&node));
     bus.add(static_cast<swarm::StatusHandler*>(&watch));
 
-    const bool tty = isatty(STDERR_FILENO) && !flags.has("quiet");
+    swarm::apps::ProgressLine progress(flags.has("quiet"));
     const auto t0 = Clock::now();
-    auto last_line = t0;
-    auto waiting_since = Clock::now();
-    size_t last_waiting = 0;
-    uint64_t last_tick = 0, last_gossip = 0;
-    auto last_rate = t0;
-    double tps = 0, gps = 0;
-    while (!swarm::stop_requested() && !watch.finished) {
-      bus.poll(DDS_MSECS(100));
-      // A tick whose reports do not all come is taken without them, late.
-      const size_t waiting = node.statuses_waiting();
-      if (waiting == 0 || waiting < last_waiting) waiting_since = Clock::now();
-      last_waiting = waiting;
-      if (waiting > 0 && since(waiting_since) * 1000 > static_cast<double>(wait_ms)) {
-        spdlog::warn("took {} ticks without all their reports", waiting);
-        node.force_pending();
-      }
-      if (since(last_line) >= (tty ? 1.0 : 10.0)) {
-        const double dt = since(last_rate);
-        // From the latest reports, not the time series: its rows are
-        // output.sample_step apart, and the rate read 0 between them.
-        const uint64_t gossip = node.metrics().gossip_sent_total();
-        tps = (watch.last.tick - last_tick) / dt;
-        gps = gossip >= last_gossip ? (gossip - last_gossip) / dt : 0;
-        last_tick = watch.last.tick;
-        last_gossip = gossip;
-        last_rate = last_line = Clock::now();
-        char line[256];
-        std::snprintf(line, sizeof line,
-                      "tick %llu  %.0f ticks/s  robots present %u/%u  F=%.3f  mean tau=%.0f  "
-                      "gossip %.0f msg/s  reports %llu",
-                      static_cast<unsigned long long>(watch.last.tick), tps,
-                      watch.last.robots_present, robots, node.metrics().current_fitness(),
-                      node.metrics().current_mean_tau(), gps,
-                      static_cast<unsigned long long>(node.counters().reports));
-        if (!flags.has("quiet")) {
-          if (tty) std::fprintf(stderr, "\r%s\x1b[K", line);
-          else std::fprintf(stderr, "%s\n", line);
-        }
-        spdlog::info("{}", line);
-      }
-    }
-    // Whatever is still on its way (reports sent just before the end): at
-    // most 5 polls of 50 ms, stopping at the first that brings nothing.
-    for (int i = 0; i < 5 && bus.poll(DDS_MSECS(50)) > 0; ++i) {}
+    watch_run(bus, node, watch, robots, wait_ms, progress);
     const uint64_t ticks_done = watch.finished ? watch.last.tick + 1 : watch.last.tick;
     node.finish(ticks_done);
     const double wall = since(t0);
@@ -143,7 +144,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     const auto& c = node.counters();
-    if (tty) std::fprintf(stderr, "\n");
+    progress.end();
     std::fprintf(stderr,
                  "monitor: %llu ticks, %llu reports (%llu duplicates dropped, %llu late, %llu "
                  "samples dropped), plateau F_W=%.4f -> %s\n",

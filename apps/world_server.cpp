@@ -5,12 +5,10 @@
 #include <chrono>
 #include <cstdio>
 
-#include <unistd.h>
-
-#include "common/dds_bus.h"
 #include "apps/process.h"
+#include "apps/progress_line.h"
+#include "common/dds_bus.h"
 #include "common/text.h"
-#include "launch/experiment.h"
 #include "world_server/join_desk.h"
 #include "world_server/lockstep.h"
 #include "world_server/world.h"
@@ -19,6 +17,8 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using swarm::dds::DdsBus;
+using swarm::world::JoinDesk;
 
 constexpr const char* kUsage = R"(usage: world_server [options]
 
@@ -43,6 +43,105 @@ constexpr int64_t kRepublishMs = 100;
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+struct Options {
+  uint64_t deadline_ms = 200, start_timeout = 120;
+};
+
+bool parse_options(const swarm::Flags& flags, Options* o) {
+  if (!swarm::parse_u64(flags.get("deadline-ms", "200"), &o->deadline_ms) || o->deadline_ms == 0 ||
+      !swarm::parse_u64(flags.get("start-timeout", "120"), &o->start_timeout)) {
+    std::cerr << "world_server: --deadline-ms and --start-timeout take whole numbers (ms >= 1)\n";
+    return false;
+  }
+  return true;
+}
+
+// Answers joins (world_server/join_desk.h); they are read through the
+// waitset, in poll().
+void answer_joins(DdsBus& bus, JoinDesk& desk) {
+  bus.on_join = [&bus, &desk](uint64_t nonce, uint32_t id, bool ready) {
+    const auto a = desk.on_join(nonce, id, ready);
+    bus.publish_join_reply(nonce, a.id, ready);
+    if (a.joined) spdlog::info("robot {} joined", a.id);
+    if (!a.why.empty()) {
+      spdlog::warn("join refused (asked for {}): {}",
+                   id == JoinDesk::kAnyId ? "any id" : std::to_string(id), a.why);
+    }
+  };
+}
+
+// Until every robot has joined, or the timeout (then we start with those
+// present). A robot's join travels on a topic of its own: our frame writer
+// and motor reader may not know it yet, and a robot the first frames miss is
+// marked absent at once. So we also wait (within the same bound) for those.
+void wait_for_robots(DdsBus& bus, const swarm::world::WorldNode& node, uint32_t robots,
+                     const Options& o) {
+  const auto t0 = Clock::now();
+  const auto open = [&] {
+    return !swarm::stop_requested() && since(t0) < static_cast<double>(o.start_timeout);
+  };
+  while (open() && node.present_count() < robots) bus.poll(DDS_MSECS(50));
+  while (open() && bus.lockstep_matched() < node.present_count()) bus.poll(DDS_MSECS(10));
+  if (!swarm::stop_requested()) {
+    spdlog::info("starting with {} of {} robots after {:.2f}s", node.present_count(), robots,
+                 since(t0));
+  }
+}
+
+struct RunStats {
+  double seconds = 0;
+  uint64_t republished = 0, deadlines_missed = 0;
+};
+
+// The lockstep to the last tick or a stop. The motor listener advances the
+// ticks (world_server/lockstep.h); this thread keeps time: deadline,
+// republishing, joins, the progress line.
+RunStats run_lockstep(DdsBus& bus, swarm::world::WorldNode& node, uint64_t ticks,
+                      const Options& o, swarm::apps::ProgressLine& progress) {
+  const auto robots = static_cast<uint32_t>(node.world().def().robot_count);
+  swarm::world::Lockstep::Def ldef;
+  ldef.ticks = ticks;
+  ldef.deadline_ns = static_cast<int64_t>(o.deadline_ms) * 1'000'000;
+  ldef.republish_ns = kRepublishMs * 1'000'000;
+  swarm::world::Lockstep step(&node, &bus, ldef, [] {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
+        .count();
+  });
+  step.on_presence = [&](uint32_t present, uint64_t tick) {
+    spdlog::info("robots present {}/{} at tick {}", present, robots, tick);
+  };
+  bus.add(static_cast<swarm::MotorHandler*>(&step));
+  bus.set_wake_when([&] { return step.finished(); });
+  const auto t0 = Clock::now();
+  std::unique_lock<std::mutex> lock(bus.mutex());
+  step.start();
+  while (!swarm::stop_requested() && !step.finished()) {
+    const int64_t wait = step.on_timer();
+    if (step.finished()) break;
+    if (progress.due()) {
+      const uint64_t tick = node.world().tick();
+      const double rate = tick / since(t0);
+      char line[200];
+      std::snprintf(line, sizeof line, "tick %llu/%llu  %.0f ticks/s  robots present %u/%u  ETA %s",
+                    static_cast<unsigned long long>(tick), static_cast<unsigned long long>(ticks),
+                    rate, node.present_count(), robots,
+                    swarm::format_duration((ticks - tick) / rate).c_str());
+      progress.show(line);
+    }
+    lock.unlock();
+    bus.poll(0);  // joins
+    lock.lock();
+    if (wait > 0) {
+      bus.wait_until(lock, [&] { return step.finished() || swarm::stop_requested(); },
+                     std::min<int64_t>(wait, DDS_MSECS(100)));
+    }
+  }
+  lock.unlock();
+  bus.set_wake_when(nullptr);
+  bus.remove(static_cast<swarm::MotorHandler*>(&step));
+  return {since(t0), step.republished(), step.deadlines_missed()};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -57,11 +156,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   swarm::apps::ProcessSetup ps;
-  if (!swarm::apps::load_process_setup(flags, "world_server", &ps)) return 2;
-  uint64_t deadline_ms = 200, start_timeout = 120;
-  if (!swarm::parse_u64(flags.get("deadline-ms", "200"), &deadline_ms) || deadline_ms == 0 ||
-      !swarm::parse_u64(flags.get("start-timeout", "120"), &start_timeout)) {
-    std::cerr << "world_server: --deadline-ms and --start-timeout take whole numbers (ms >= 1)\n";
+  Options o;
+  if (!swarm::apps::load_process_setup(flags, "world_server", &ps) || !parse_options(flags, &o)) {
     return 2;
   }
   const auto& setup = ps.setup;
@@ -71,103 +167,31 @@ int main(int argc, char** argv) {
 
   try {
     swarm::world::World world(setup.world);
-    swarm::dds::DdsBus bus(swarm::dds::Role::kWorld,
-                           {swarm::dds::body_domain(ps.domain), ps.net, robots});
+    DdsBus bus(swarm::dds::Role::kWorld, {swarm::dds::body_domain(ps.domain), ps.net, robots});
     swarm::world::WorldNode node(&world, &bus, /*all_present=*/false);
-
-    // Joining (world_server/join_desk.h): asks come through the waitset.
-    swarm::world::JoinDesk desk(&node, robots);
-    bus.on_join = [&](uint64_t nonce, uint32_t id, bool ready) {
-      const auto a = desk.on_join(nonce, id, ready);
-      bus.publish_join_reply(nonce, a.id, ready);
-      if (a.joined) spdlog::info("robot {} joined", a.id);
-      if (!a.why.empty()) {
-        spdlog::warn("join refused (asked for {}): {}",
-                     id == swarm::world::JoinDesk::kAnyId ? "any id" : std::to_string(id), a.why);
-      }
-    };
-
+    JoinDesk desk(&node, robots);
+    answer_joins(bus, desk);
     spdlog::info("world_server: {} robots, {} ticks, domain {}, waiting for robots", robots,
                  setup.ticks, ps.domain);
-    const auto t_join = Clock::now();
-    while (!swarm::stop_requested() && node.present_count() < robots && since(t_join) < start_timeout) {
-      bus.poll(DDS_MSECS(50));
-    }
-    // A robot's join travels on a topic of its own: our frame writer and motor
-    // reader may not know it yet, and a robot the first frames miss is marked
-    // absent at once. So we also wait (within the same bound) for those.
-    while (!swarm::stop_requested() && bus.lockstep_matched() < node.present_count() &&
-           since(t_join) < start_timeout) {
-      bus.poll(DDS_MSECS(10));
-    }
+    wait_for_robots(bus, node, robots, o);
     if (swarm::stop_requested()) return 0;
-    spdlog::info("starting with {} of {} robots after {:.2f}s", node.present_count(), robots,
-                 since(t_join));
 
-    const bool tty = isatty(STDERR_FILENO) && !flags.has("quiet");
-    const auto t0 = Clock::now();
-    auto last_line = t0;
-    // The motor listener advances the ticks (world_server/lockstep.h); this
-    // thread keeps time: deadline, republishing, joins, progress lines.
-    swarm::world::Lockstep::Def ldef;
-    ldef.ticks = setup.ticks;
-    ldef.deadline_ns = static_cast<int64_t>(deadline_ms) * 1'000'000;
-    ldef.republish_ns = kRepublishMs * 1'000'000;
-    swarm::world::Lockstep step(&node, &bus, ldef, [] {
-      return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
-    });
-    step.on_presence = [&](uint32_t present, uint64_t tick) {
-      spdlog::info("robots present {}/{} at tick {}", present, robots, tick);
-    };
-    bus.add(static_cast<swarm::MotorHandler*>(&step));
-    bus.set_wake_when([&] { return step.finished(); });
-    std::unique_lock<std::mutex> lock(bus.mutex());
-    step.start();
-    while (!swarm::stop_requested() && !step.finished()) {
-      int64_t wait = step.on_timer();
-      if (step.finished()) break;
-      const uint64_t tick = world.tick();
-      if (!flags.has("quiet") && since(last_line) >= (tty ? 1.0 : 10.0)) {
-        last_line = Clock::now();
-        const double el = since(t0);
-        char line[200];
-        std::snprintf(line, sizeof line, "tick %llu/%llu  %.0f ticks/s  robots present %u/%u  ETA %s",
-                      static_cast<unsigned long long>(tick),
-                      static_cast<unsigned long long>(setup.ticks), tick / el,
-                      node.present_count(), robots,
-                      swarm::format_duration((setup.ticks - tick) / (tick / el)).c_str());
-        if (tty) std::fprintf(stderr, "\r%s\x1b[K", line);
-        else std::fprintf(stderr, "%s\n", line);
-        spdlog::info("{}", line);
-      }
-      // Joins (a robot asking for an id) are read through the waitset.
-      lock.unlock();
-      bus.poll(0);
-      lock.lock();
-      if (wait > 0) {
-        bus.wait_until(lock, [&] { return step.finished() || swarm::stop_requested(); },
-                       std::min<int64_t>(wait, DDS_MSECS(100)));
-      }
-    }
-    lock.unlock();
-    bus.set_wake_when(nullptr);
-    bus.remove(static_cast<swarm::MotorHandler*>(&step));
-    const uint64_t republished = step.republished(), deadlines_missed = step.deadlines_missed();
-    const double el = since(t0);
+    swarm::apps::ProgressLine progress(flags.has("quiet"));
+    const RunStats run = run_lockstep(bus, node, setup.ticks, o, progress);
     // The last status says the run is over: robots and the monitor exit.
     node.publish_final_status();
-    if (tty) std::fprintf(stderr, "\n");
-    const std::string done = "world_server: " + std::to_string(world.tick()) + " ticks in " +
-                             swarm::format_duration(el) + " (" +
-                             std::to_string(static_cast<long long>(world.tick() / el)) +
-                             " ticks/s), deadlines missed " + std::to_string(deadlines_missed) +
-                             ", frames republished " + std::to_string(republished) +
-                             ", motors rejected " + std::to_string(node.rejected_total()) +
-                             ", late motors " + std::to_string(node.late());
+    progress.end();
+    const std::string done =
+        "world_server: " + std::to_string(world.tick()) + " ticks in " +
+        swarm::format_duration(run.seconds) + " (" +
+        std::to_string(static_cast<long long>(world.tick() / run.seconds)) +
+        " ticks/s), deadlines missed " + std::to_string(run.deadlines_missed) +
+        ", frames republished " + std::to_string(run.republished) + ", motors rejected " +
+        std::to_string(node.rejected_total()) + ", late motors " + std::to_string(node.late());
     spdlog::info("{}", done);
     std::fprintf(stderr, "%s\n", done.c_str());
-    // Give the final status time to reach everyone before the writer goes:
-    // wait until the readers have acknowledged it (bounded).
+    // The final status must reach everyone before the writer goes: wait
+    // until the readers have acknowledged it (bounded).
     bus.wait_for_acks(DDS_SECS(2));
     return 0;
   } catch (const std::exception& e) {
