@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
       std::cerr << "monitor: " << why << "\n";
       return 1;
     }
-    swarm::monitor::MonitorNode node(robots, setup.metrics, setup.phases, &out);
+    swarm::monitor::MonitorNode node(robots, setup.metrics, setup.world.schedule, &out);
     DdsBus bus(swarm::dds::Role::kMonitor, {swarm::dds::body_domain(ps.domain), ps.net, robots});
     Watch watch;
     bus.add(static_cast<swarm::ReportHandler*>(&node));

@@ -3,6 +3,7 @@
 add_library(swarm_common STATIC
   radio_memory.cc
   file_io.cc
+  body_def.cc
   stop.cc
   radio_faults.cc
 )

@@ -13,6 +13,40 @@ ConfigError flag_error(const std::string& flag, const std::string& reason) {
   return {"command line", 0, 0, "--" + flag, reason};
 }
 
+// A Def's error as a config error at the line of the file that set that
+// field: `in_file` maps the Def's field path to the file's.
+ConfigError def_error(const ExperimentFile& f, const DefError& e,
+                      std::string (*in_file)(const std::string&)) {
+  const std::string field = in_file(e.field);
+  // Renamed or indexed ("arena.boxes[2]" is "arena.obstacle"): say which.
+  const std::string reason = field == e.field ? e.reason : to_string(e);
+  return f.error_at(field, reason);
+}
+
+std::string world_field_in_file(const std::string& field) {
+  static const std::pair<const char*, const char*> kRenamed[] = {
+      {"robot_count", "robots"},
+      {"schedule", "seasons"},
+      {"arena.boxes", "arena.obstacle"},
+      {"arena.walls", "arena.wall"},
+      {"plants.count_season1", "plants.season1_count"},
+      {"plants.count_season2", "plants.season2_count"},
+      {"plants.count_season3", "plants.season3_count"},
+      {"grid_cell", "arena"},  // not in the file: the arena decides it
+  };
+  for (const auto& [def, file] : kRenamed) {
+    if (field.rfind(def, 0) == 0) return file;
+  }
+  return field;  // arena.width, body.*, plants.*: the same names
+}
+
+std::string robot_field_in_file(const std::string& field) {
+  if (field == "evolution.fixed_tau") return "tau.fixed";
+  if (field == "evolution.tau_min") return "tau.self_adaptive.min";
+  if (field == "evolution.tau_max") return "tau.self_adaptive.max";
+  return field;  // evolution.*, newscast.*, body.*: the same names
+}
+
 }  // namespace
 
 std::vector<ConfigError> apply_overrides(const Overrides& o, ExperimentFile* f) {
@@ -153,19 +187,13 @@ std::vector<ConfigError> make_setup(const ExperimentFile& f, Setup* out) {
       w.schedule.push_back({s.ticks * i / k, static_cast<int>(e.seasons(static_cast<int>(i)))});
     }
   }
-  for (const auto& ph : w.schedule) s.phases.push_back({ph.start_tick, ph.season});
-  if (auto why = world::validate(w); !why.empty()) {
-    const char* field = "arena";
-    if (why.find("robot") != std::string::npos) field = "robots";
-    if (why.find("season") != std::string::npos || why.find("schedule") != std::string::npos) {
-      field = "seasons";
-    }
-    errors.push_back(f.error_at(field, why));
+  if (DefError e = world::validate(w); !e.ok()) {
+    errors.push_back(def_error(f, e, world_field_in_file));
   }
 
   // Robots.
+  s.robot.body = w.body;  // the robot drives the body the world moves
   auto& ev = s.robot.evolution;
-  ev.max_speed = w.body.max_speed;
   if (e.has_tau()) {
     if (e.tau().has_fixed()) {
       ev.self_adaptive_tau = false;
@@ -187,8 +215,8 @@ std::vector<ConfigError> make_setup(const ExperimentFile& f, Setup* out) {
     if (v.has_sigma_max()) ev.sigma_max = v.sigma_max();
     if (v.has_weight_max()) ev.weight_max = v.weight_max();
   }
-  if (auto why = robot::validate(ev); !why.empty()) {
-    errors.push_back(f.error_at(why.find("tau") != std::string::npos ? "tau" : "evolution", why));
+  if (DefError e = robot::validate(ev); !e.ok()) {
+    errors.push_back(def_error(f, e.within("evolution"), robot_field_in_file));
   }
   auto& nc = s.robot.newscast;
   // Gossip from ids outside the swarm is refused (robot ids are 0..N-1).
@@ -204,7 +232,9 @@ std::vector<ConfigError> make_setup(const ExperimentFile& f, Setup* out) {
     if (n.has_period()) nc.period = n.period();
     if (n.has_reply_timeout()) nc.reply_timeout = n.reply_timeout();
   }
-  if (auto why = robot::validate(nc); !why.empty()) errors.push_back(f.error_at("newscast", why));
+  if (DefError e = robot::validate(nc); !e.ok()) {
+    errors.push_back(def_error(f, e.within("newscast"), robot_field_in_file));
+  }
 
   // Radio faults.
   if (e.has_radio()) {

@@ -28,7 +28,6 @@ struct Setup {
   bool gossip = true;
   FaultDef faults;
   monitor::MetricsDef metrics;
-  std::vector<monitor::SeasonPhase> phases;  // = world.schedule, for the monitor
   std::string out_dir;           // default: runs/<name>/tau-<mode>/seed-<seed>
   uint64_t checkpoint_every = 1'000'000;
   monitor::OutputDef outputs;    // which evaluation rows, compressed or not

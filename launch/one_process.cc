@@ -35,7 +35,7 @@ OneProcessSwarm::OneProcessSwarm(const Setup& setup, monitor::RunOutputs* out)
     : setup_(setup),
       world_(setup.world),
       world_node_(&world_, &bus_, /*all_present=*/true),
-      monitor_(static_cast<uint32_t>(setup.world.robot_count), setup.metrics, setup.phases, out) {
+      monitor_(static_cast<uint32_t>(setup.world.robot_count), setup.metrics, setup.world.schedule, out) {
   const auto& f = setup.faults;
   const bool faults = f.loss > 0 || f.gilbert_elliott || f.delay > 0 || f.duplicate > 0;
   if (faults) faulty_ = std::make_unique<FaultyRadio>(radio_, f, setup.seed);

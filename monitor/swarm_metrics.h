@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "common/season.h"
 #include "common/messages.h"
 
 namespace swarm::monitor {
@@ -45,11 +46,6 @@ struct Sample {
   uint64_t gossip_received = 0;
   uint64_t gossip_rejected = 0;
   uint64_t evaluations = 0;       // total reports so far
-};
-
-struct SeasonPhase {
-  uint64_t start_tick = 0;
-  int season = 1;
 };
 
 struct PhaseResult {

@@ -15,7 +15,7 @@ namespace {
 constexpr uint32_t kFormatVersion = 1;
 
 const RobotDef& checked(const RobotDef& def, uint32_t id) {
-  if (std::string e = validate(def); !e.empty()) throw std::invalid_argument("RobotDef: " + e);
+  if (DefError e = validate(def); !e.ok()) throw std::invalid_argument("RobotDef: " + to_string(e));
   if (id > def.newscast.max_robot_id) {
     throw std::invalid_argument("robot id " + std::to_string(id) + " > newscast.max_robot_id " +
                                 std::to_string(def.newscast.max_robot_id));
@@ -46,7 +46,7 @@ Robot::Robot(uint32_t id, const RobotDef& def, uint64_t seed, Radio* radio,
       rng_(seed, Rng::kRobotStreamBase + id),
       radio_(radio),
       newscast_(id, def.newscast, gene_space(def.evolution), rng_.next(), std::move(seed_peers)),
-      controller_(def.evolution.max_speed) {
+      controller_(def.body.max_speed) {
   // paper §3.3 initialisation: every gene U[0,1].
   population_.reserve(def_.evolution.mu);
   for (uint32_t i = 0; i < def_.evolution.mu; ++i) {

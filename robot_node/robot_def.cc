@@ -29,68 +29,66 @@ GeneSpace gene_space(const EvolutionDef& d) {
   return s;
 }
 
-std::string validate(const EvolutionDef& d) {
-  if (d.mu < 1) return "mu must be >= 1 (got " + std::to_string(d.mu) + ")";
-  if (!(d.rho >= 0.0 && d.rho <= 1.0)) return "rho must be in [0,1] (got " + num(d.rho) + ")";
-  if (d.fixed_tau < 1) return "fixed_tau must be >= 1";
-  if (d.tau_min < 1) return "tau_min must be >= 1";
+DefError validate(const EvolutionDef& d) {
+  if (d.mu < 1) return {"mu", "must be >= 1 (got " + std::to_string(d.mu) + ")"};
+  if (!(d.rho >= 0.0 && d.rho <= 1.0)) return {"rho", "must be in [0,1] (got " + num(d.rho) + ")"};
+  if (d.fixed_tau < 1) return {"fixed_tau", "must be >= 1"};
+  if (d.tau_min < 1) return {"tau_min", "must be >= 1"};
   if (d.tau_min > d.tau_max) {
-    return "tau_min must be <= tau_max (got " + std::to_string(d.tau_min) + " > " +
-           std::to_string(d.tau_max) + ")";
+    return {"tau_min", "must be <= tau_max (got " + std::to_string(d.tau_min) + " > " +
+                           std::to_string(d.tau_max) + ")"};
   }
   if (!(std::isfinite(d.sigma_floor) && d.sigma_floor > 0.0)) {
-    return "sigma_floor must be finite and > 0 (got " + num(d.sigma_floor) + ")";
+    return {"sigma_floor", "must be finite and > 0 (got " + num(d.sigma_floor) + ")"};
   }
   if (!(d.sigma_floor < kGeneNumericLimit)) {
-    return "sigma_floor must be < 1e30 (got " + num(d.sigma_floor) + ")";
+    return {"sigma_floor", "must be < 1e30 (got " + num(d.sigma_floor) + ")"};
   }
   if (d.bounds == GeneBounds::kBounded) {
     if (!(std::isfinite(d.sigma_max) && d.sigma_max >= d.sigma_floor &&
           d.sigma_max <= kGeneNumericLimit)) {
-      return "sigma_max must be in [sigma_floor, 1e30] (got " + num(d.sigma_max) + ")";
+      return {"sigma_max", "must be in [sigma_floor, 1e30] (got " + num(d.sigma_max) + ")"};
     }
     if (!(std::isfinite(d.weight_max) && d.weight_max >= 1.0 &&
           d.weight_max <= kGeneNumericLimit)) {
       // >= 1: the initial weights are U[0,1] (paper §3.3).
-      return "weight_max must be in [1, 1e30] (got " + num(d.weight_max) + ")";
+      return {"weight_max", "must be in [1, 1e30] (got " + num(d.weight_max) + ")"};
     }
   } else if (d.bounds != GeneBounds::kFloorOnly) {
-    return "bounds must be floor_only or bounded";
+    return {"bounds", "must be floor_only or bounded"};
   }
   if (!(std::isfinite(d.x_tau_step) && d.x_tau_step >= 0.0)) {
-    return "x_tau_step must be finite and >= 0 (got " + num(d.x_tau_step) + ")";
+    return {"x_tau_step", "must be finite and >= 0 (got " + num(d.x_tau_step) + ")"};
   }
-  if (!(std::isfinite(d.max_speed) && d.max_speed > 0.0)) {
-    return "max_speed must be finite and > 0 (got " + num(d.max_speed) + ")";
-  }
-  return "";
+  return {};
 }
 
-std::string validate(const NewscastDef& d) {
-  if (d.cache_size < 1) return "cache_size must be >= 1";
-  if (d.period < 1) return "period must be >= 1";
-  if (d.reply_timeout < 1) return "reply_timeout must be >= 1";
+DefError validate(const NewscastDef& d) {
+  if (d.cache_size < 1) return {"cache_size", "must be >= 1"};
+  if (d.period < 1) return {"period", "must be >= 1"};
+  if (d.reply_timeout < 1) return {"reply_timeout", "must be >= 1"};
   if (d.max_robot_id >= (1u << 24)) {
-    return "max_robot_id must be < 2^24 (genome ids are robot id << 40 | serial)";
+    return {"max_robot_id", "must be < 2^24 (genome ids are robot id << 40 | serial)"};
   }
   if (d.max_message_items < d.cache_size + 1) {
-    return "max_message_items must be >= cache_size + 1 (a cache plus the sender's own item)";
+    return {"max_message_items", "must be >= cache_size + 1 (a cache plus the sender's own item)"};
   }
-  if (d.max_population < 1) return "max_population must be >= 1";
+  if (d.max_population < 1) return {"max_population", "must be >= 1"};
   if (d.max_item_age != 0 && d.max_item_age < d.period) {
-    return "max_item_age must be 0 (off) or >= period";
+    return {"max_item_age", "must be 0 (off) or >= period"};
   }
-  if (!(d.max_fitness > 0.0)) return "max_fitness must be > 0";
-  return "";
+  if (!(d.max_fitness > 0.0)) return {"max_fitness", "must be > 0"};
+  return {};
 }
 
-std::string validate(const RobotDef& d) {
-  if (std::string e = validate(d.evolution); !e.empty()) return "evolution: " + e;
-  if (std::string e = validate(d.newscast); !e.empty()) return "newscast: " + e;
+DefError validate(const RobotDef& d) {
+  if (DefError e = validate(d.body); !e.ok()) return e.within("body");
+  if (DefError e = validate(d.evolution); !e.ok()) return e.within("evolution");
+  if (DefError e = validate(d.newscast); !e.ok()) return e.within("newscast");
   if (d.newscast.max_population < d.evolution.mu) {
-    return "newscast: max_population must be >= evolution.mu (peers advertise mu genomes)";
+    return {"newscast.max_population", "must be >= evolution.mu (peers advertise mu genomes)"};
   }
-  return "";
+  return {};
 }
 
 }  // namespace swarm::robot

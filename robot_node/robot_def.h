@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <string>
 
+#include "common/body_def.h"
 #include "common/body_types.h"
+#include "common/def_error.h"
 
 namespace swarm::robot {
 
@@ -51,7 +53,6 @@ struct EvolutionDef {
   double sigma_max = 1.0;         // kBounded: step sizes never go above this
   double weight_max = 10.0;       // kBounded: |weight| never goes above this
   double x_tau_step = 0.1;        // std dev of the Gaussian step on x_tau
-  double max_speed = 2.0;         // wheel speed limit, world units per tick
 };
 
 struct NewscastDef {
@@ -82,13 +83,14 @@ struct GeneSpace {
 GeneSpace gene_space(const EvolutionDef& def);
 
 struct RobotDef {
+  BodyDef body;  // the controller drives it within body.max_speed
   EvolutionDef evolution;
   NewscastDef newscast;
 };
 
-// "" when usable, otherwise the first problem found, naming field and value.
-std::string validate(const EvolutionDef& def);
-std::string validate(const NewscastDef& def);
-std::string validate(const RobotDef& def);
+// Ok when usable, otherwise the first problem found, naming field and value.
+DefError validate(const EvolutionDef& def);
+DefError validate(const NewscastDef& def);
+DefError validate(const RobotDef& def);
 
 }  // namespace swarm::robot

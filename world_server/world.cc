@@ -9,7 +9,7 @@
 namespace swarm::world {
 
 World::World(const WorldDef& def) : core_(std::make_unique<detail::Core>()) {
-  const std::string why = validate(def);
+  const std::string why = to_string(validate(def));
   if (!why.empty()) throw std::invalid_argument("WorldDef: " + why);
   detail::init_core(*core_, def);
 }

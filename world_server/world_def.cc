@@ -68,70 +68,70 @@ double free_area_for_bodies(const WorldDef& def) {
 
 }  // namespace
 
-std::string validate(const WorldDef& def) {
-  std::ostringstream why;
+DefError validate(const WorldDef& def) {
   const ArenaDef& a = def.arena;
-  const BodyDef& b = def.body;
   const PlantDef& p = def.plants;
-  if (def.robot_count < 1) return "robot_count must be >= 1 (got " + std::to_string(def.robot_count) + ")";
-  if (!finite_positive(a.width) || !finite_positive(a.height)) return "arena width and height must be finite and > 0";
-  if (!finite_positive(b.diameter)) return "body.diameter must be finite and > 0";
-  if (!std::isfinite(b.max_speed) || b.max_speed < 0.0) return "body.max_speed must be finite and >= 0";
-  if (!std::isfinite(b.max_turn_deg) || b.max_turn_deg < 0.0 || b.max_turn_deg > 180.0)
-    return "body.max_turn_deg must be in [0, 180]";
-  if (!finite_positive(b.proximity_range)) return "body.proximity_range must be finite and > 0";
-  if (!finite_positive(b.plant_ray_range)) return "body.plant_ray_range must be finite and > 0";
-  if (!finite_positive(b.smell_range)) return "body.smell_range must be finite and > 0";
-  if (!std::isfinite(b.contact_skin) || b.contact_skin < 0.0 || b.contact_skin > b.diameter / 100.0)
-    return "body.contact_skin must be in [0, diameter/100]";
-  if (b.max_draws < 1) return "body.max_draws must be >= 1";
-  if (!finite_positive(p.radius)) return "plants.radius must be finite and > 0";
-  if (p.count_season1 < 0 || p.count_season2 < 0 || p.count_season3 < 0) return "plant counts must be >= 0";
-  if (p.patch_count < 1) return "plants.patch_count must be >= 1";
-  if (!finite_positive(p.patch_radius)) return "plants.patch_radius must be finite and > 0";
-  if (!std::isfinite(p.patch_separation) || p.patch_separation < 0.0) return "plants.patch_separation must be finite and >= 0";
-  if (!std::isfinite(p.band_width) || p.band_width <= p.radius) return "plants.band_width must be > plants.radius";
-  if (p.max_draws < 1) return "plants.max_draws must be >= 1";
-  if (!finite_positive(def.grid_cell)) return "grid_cell must be finite and > 0";
-  if ((a.width / def.grid_cell) * (a.height / def.grid_cell) > 1e7) return "grid_cell too small for the arena (> 1e7 cells)";
-  if (def.schedule.empty()) return "schedule must not be empty";
-  if (def.schedule.front().start_tick != 0) return "schedule must start at tick 0";
+  const auto at = [](const std::string& field, size_t i, const std::string& sub = "") {
+    return field + "[" + std::to_string(i) + "]" + sub;
+  };
+  if (def.robot_count < 1) {
+    return {"robot_count", "must be >= 1 (got " + std::to_string(def.robot_count) + ")"};
+  }
+  if (!finite_positive(a.width)) return {"arena.width", "must be finite and > 0"};
+  if (!finite_positive(a.height)) return {"arena.height", "must be finite and > 0"};
+  if (DefError e = validate(def.body); !e.ok()) return e.within("body");
+  if (!finite_positive(p.radius)) return {"plants.radius", "must be finite and > 0"};
+  if (p.count_season1 < 0) return {"plants.count_season1", "must be >= 0"};
+  if (p.count_season2 < 0) return {"plants.count_season2", "must be >= 0"};
+  if (p.count_season3 < 0) return {"plants.count_season3", "must be >= 0"};
+  if (p.patch_count < 1) return {"plants.patch_count", "must be >= 1"};
+  if (!finite_positive(p.patch_radius)) return {"plants.patch_radius", "must be finite and > 0"};
+  if (!std::isfinite(p.patch_separation) || p.patch_separation < 0.0) {
+    return {"plants.patch_separation", "must be finite and >= 0"};
+  }
+  if (!std::isfinite(p.band_width) || p.band_width <= p.radius) {
+    return {"plants.band_width", "must be > plants.radius"};
+  }
+  if (p.max_draws < 1) return {"plants.max_draws", "must be >= 1"};
+  if (!finite_positive(def.grid_cell)) return {"grid_cell", "must be finite and > 0"};
+  if ((a.width / def.grid_cell) * (a.height / def.grid_cell) > 1e7) {
+    return {"grid_cell", "too small for the arena (> 1e7 cells)"};
+  }
+  if (def.schedule.empty()) return {"schedule", "must not be empty"};
+  if (def.schedule.front().start_tick != 0) return {"schedule", "must start at tick 0"};
   bool uses_season3 = false;
   for (size_t i = 0; i < def.schedule.size(); ++i) {
     const SeasonPhase& ph = def.schedule[i];
     if (ph.season < 1 || ph.season > 3) {
-      why << "season must be 1, 2 or 3 (schedule[" << i << "] has " << ph.season << ")";
-      return why.str();
+      return {at("schedule", i, ".season"), "must be 1, 2 or 3 (got " + std::to_string(ph.season) + ")"};
     }
     if (i > 0 && ph.start_tick <= def.schedule[i - 1].start_tick) {
-      why << "schedule start ticks must increase (schedule[" << i << "])";
-      return why.str();
+      return {at("schedule", i, ".start_tick"), "must increase"};
     }
     uses_season3 |= ph.season == 3;
   }
   for (size_t i = 0; i < a.boxes.size(); ++i) {
     const Box& bx = a.boxes[i];
     if (!(bx.x0 < bx.x1 && bx.y0 < bx.y1) || !inside(a, {bx.x0, bx.y0}) || !inside(a, {bx.x1, bx.y1})) {
-      why << "arena.boxes[" << i << "] must have x0 < x1, y0 < y1 and lie inside the arena";
-      return why.str();
+      return {at("arena.boxes", i), "must have x0 < x1, y0 < y1 and lie inside the arena"};
     }
   }
   for (size_t i = 0; i < a.walls.size(); ++i) {
     const WallSegment& w = a.walls[i];
     if (w.a == w.b || !inside(a, w.a) || !inside(a, w.b) || !std::isfinite(w.a.x + w.a.y + w.b.x + w.b.y)) {
-      why << "arena.walls[" << i << "] must have two distinct ends inside the arena";
-      return why.str();
+      return {at("arena.walls", i), "must have two distinct ends inside the arena"};
     }
   }
-  if (uses_season3 && a.boxes.empty() && a.walls.empty()) return "season 3 needs at least one interior wall or box";
+  if (uses_season3 && a.boxes.empty() && a.walls.empty()) {
+    return {"arena", "needs at least one interior wall or box for season 3"};
+  }
   // Random sequential placement stalls well before dense packing: ask for
   // four times the square each body occupies.
-  const double need = 4.0 * def.robot_count * b.diameter * b.diameter;
+  const double need = 4.0 * def.robot_count * def.body.diameter * def.body.diameter;
   if (free_area_for_bodies(def) < need) {
-    why << "arena too small for " << def.robot_count << " robots";
-    return why.str();
+    return {"arena", "too small for " + std::to_string(def.robot_count) + " robots"};
   }
-  return "";
+  return {};
 }
 
 uint64_t def_hash(const WorldDef& def) {

@@ -10,6 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "common/body_def.h"
+#include "common/def_error.h"
+#include "common/season.h"
+
 namespace swarm::world {
 
 struct Vec2 {
@@ -57,21 +61,6 @@ struct ArenaDef {
 // every obstacle at least 40 units from the boundary.
 ArenaDef default_arena();
 
-// The robot body (paper §3.2, DESIGN.md §7).
-struct BodyDef {
-  double diameter = 9.0;
-  double max_speed = 2.0;        // per wheel and for the body, units/tick
-  double max_turn_deg = 8.0;     // heading change per tick, clamped
-  double proximity_range = 14.0; // from the body's surface (1.5 diameters)
-  double plant_ray_range = 14.0; // from the body's surface
-  double smell_range = 128.0;    // from the body's surface (~14 diameters)
-  // Moves are cut this far short of contact so that rounding can never make
-  // two bodies (or a body and a wall) overlap.
-  double contact_skin = 1e-6;
-  // Initial placement draws at most this many positions per robot.
-  int max_draws = 100000;
-};
-
 // Plants and the three seasons' distributions (paper §3.1, Fig. 2).
 struct PlantDef {
   double radius = 4.0;
@@ -93,11 +82,6 @@ struct PlantDef {
   int max_draws = 100000;
 };
 
-struct SeasonPhase {
-  uint64_t start_tick = 0;
-  int season = 1;  // 1, 2 or 3
-};
-
 struct WorldDef {
   uint64_t seed = 1;
   int robot_count = 50;
@@ -113,7 +97,7 @@ struct WorldDef {
 };
 
 // "" if the def can be built, else a reason a person can act on.
-std::string validate(const WorldDef& def);
+DefError validate(const WorldDef& def);
 
 // How many plants season s holds. REQUIRES: s in {1, 2, 3}.
 int plant_count(const PlantDef& plants, int season);

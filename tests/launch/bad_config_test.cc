@@ -3,6 +3,8 @@
 //   # expect: <line> | <field or empty> | <substring of the reason>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -126,6 +128,44 @@ TEST(BadConfigTest, DynamicScenarioSplitsRunInThirds) {
   EXPECT_EQ(s.world.schedule[1].start_tick, 300u);
   EXPECT_EQ(s.world.schedule[2].start_tick, 600u);
   EXPECT_EQ(s.world.schedule[2].season, 3);
+}
+
+// Checks that only the Def structs can make (they need the defaults) land
+// on the line that set the field, by the field the Def names, not by
+// guessing it from the message.
+TEST(BadConfigTest, DefErrorsAreLocatedByTheirField) {
+  struct Case {
+    const char* text;
+    int line;
+    const char* field;
+    const char* reason;
+  };
+  const Case cases[] = {
+      {"robots: 5\n# no walls\narena { width: 400 height: 300 obstacle { min_x: 10 min_y: 10 "
+       "max_x: 390 max_y: 290 } }\n",
+       3, "arena", "too small for 5 robots"},
+      {"tau {\n  self_adaptive { min: 5000 }\n}\n", 2, "tau.self_adaptive.min",
+       "tau_min must be <= tau_max"},
+      {"evolution {\n  bounds: BOUNDED\n  sigma_floor: 0.5\n  sigma_max: 0.1\n}\n", 4,
+       "evolution.sigma_max", "must be in [sigma_floor, 1e30]"},
+  };
+  const fs::path dir = fs::temp_directory_path() / ("def_errors_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.text);
+    const fs::path path = dir / "exp.txtpb";
+    std::ofstream(path) << c.text;
+    ExperimentFile f;
+    auto errors = f.load(path.string());
+    ASSERT_TRUE(errors.empty()) << to_string(errors);
+    launch::Setup s;
+    errors = make_setup(f, &s);
+    ASSERT_FALSE(errors.empty()) << "accepted";
+    EXPECT_EQ(errors.front().line, c.line) << errors.front().to_string();
+    EXPECT_EQ(errors.front().field, c.field) << errors.front().to_string();
+    EXPECT_NE(errors.front().reason.find(c.reason), std::string::npos) << errors.front().to_string();
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -21,12 +21,12 @@ TEST(RobotDefTest, DefaultsAreThoseOfTheDesign) {
   EXPECT_EQ(d.evolution.bounds, GeneBounds::kBounded);
   EXPECT_EQ(d.evolution.sigma_max, 1.0);
   EXPECT_EQ(d.evolution.weight_max, 10.0);
-  EXPECT_EQ(d.evolution.max_speed, 2.0);
+  EXPECT_EQ(d.body.max_speed, 2.0);
   EXPECT_EQ(d.newscast.cache_size, 20u);
   EXPECT_EQ(d.newscast.period, 100u);
   EXPECT_EQ(kWeightCount, 42);
   EXPECT_EQ(kGeneCount, 85);
-  EXPECT_EQ(validate(d), "");
+  EXPECT_TRUE(validate(d).ok());
 }
 
 TEST(RobotDefTest, ValidateNamesTheProblem) {
@@ -45,7 +45,7 @@ TEST(RobotDefTest, ValidateNamesTheProblem) {
       {[](RobotDef& d) { d.evolution.sigma_max = 0.0001; }, "sigma_max must be in [sigma_floor, 1e30]"},
       {[](RobotDef& d) { d.evolution.weight_max = 0.5; }, "weight_max must be in [1, 1e30]"},
       {[](RobotDef& d) { d.evolution.sigma_floor = 1e200; }, "sigma_floor must be < 1e30"},
-      {[](RobotDef& d) { d.evolution.max_speed = 0; }, "max_speed"},
+      {[](RobotDef& d) { d.body.max_speed = 0; }, "max_speed"},
       {[](RobotDef& d) { d.newscast.cache_size = 0; }, "cache_size must be >= 1"},
       {[](RobotDef& d) { d.newscast.period = 0; }, "period must be >= 1"},
       {[](RobotDef& d) { d.newscast.reply_timeout = 0; }, "reply_timeout"},
@@ -57,7 +57,7 @@ TEST(RobotDefTest, ValidateNamesTheProblem) {
   for (const Case& c : cases) {
     RobotDef d;
     c.edit(d);
-    EXPECT_THAT(validate(d), HasSubstr(c.reason));
+    EXPECT_THAT(to_string(validate(d)), HasSubstr(c.reason));
   }
 }
 
@@ -73,7 +73,7 @@ TEST(RobotDefTest, GeneSpaceFollowsTheBounds) {
   EXPECT_EQ(s.weight_max, kGeneNumericLimit);
   EXPECT_EQ(s.sigma_min, 0.001);
   EXPECT_EQ(s.sigma_max, kGeneNumericLimit);
-  EXPECT_EQ(validate(d), "");
+  EXPECT_TRUE(validate(d).ok());
 }
 
 }  // namespace
