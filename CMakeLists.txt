@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-# C is needed by Cyclone's idlc-generated sources (later issues).
+# C is needed by Cyclone's idlc-generated sources (idl/swarm_dds.idl).
 project(evolving_swarm VERSION 0.1.0 LANGUAGES C CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

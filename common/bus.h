@@ -1,7 +1,8 @@
 #pragma once
 // The bus of DESIGN.md §1: the world, the robots and the monitor talk only
 // through it. InMemoryBus (below) dispatches synchronously inside one
-// process; the DDS bus (later) carries the same messages between processes.
+// process; the DDS bus (common/dds_bus.h) carries the same messages between
+// processes.
 // The robot-to-robot radio is separate (common/radio.h): it is lossy on
 // purpose, the bus is not.
 

@@ -3,7 +3,8 @@
 // reliable. The same world, robot and monitor classes publish and handle
 // the same plain messages as on InMemoryBus; this class converts at the edge,
 // drops samples that decode to nonsense (counted, logged once per reason and
-// then every 1000th time), and dispatches in poll(), on the caller's thread.
+// then every 1000th time), and dispatches frames (robot) and motors (world)
+// in Cyclone's listener, everything else in poll(), on the caller's thread.
 
 #include <array>
 #include <condition_variable>
@@ -30,7 +31,7 @@ struct BusDef {
   // Frames (at a robot) and motors (at the world) are handled inside
   // Cyclone's data-available listener, on its receive thread, instead of
   // waking our thread through a waitset: one thread switch less per robot
-  // per tick (the prototype measured 370 -> 570 ticks/s at 50 robots).
+  // per tick, on the lockstep's critical path.
   bool listeners = true;
 };
 
@@ -62,14 +63,15 @@ class DdsBus : public Bus {
   }
   // A listener dispatch wakes wait_until() only when this says so (checked
   // with the mutex held); unset, every dispatch wakes it. The world wakes its
-  // main thread only at the end: once per motor was 25 futex calls a tick.
+  // main thread only at the end: once per motor costs about 25 futex calls a
+  // tick at 50 robots.
   void set_wake_when(std::function<bool()> f) {
     std::lock_guard<std::mutex> l(mu_);
     wake_when_ = std::move(f);
   }
   // Robot: frames are checked and copied for this robot's slot only (the
-  // whole frame was 4 us of each robot's ~110 us tick here, for 49 slots it
-  // never reads). Unset: every slot.
+  // whole frame costs 4 us of a robot's ~110 us tick, for 49 slots it never
+  // reads). Unset: every slot.
   void set_frame_slot(uint32_t robot_id) {
     std::lock_guard<std::mutex> l(mu_);
     frame_slot_ = robot_id;

@@ -27,15 +27,15 @@ struct NetworkDef {
   std::string fragment_size = "4000B"; // the ~2.2 kB Frame in one fragment
   // Participant lease. A participant renews its liveliness with every peer
   // (a sample, acknowledged) 2 s before the lease ends: with Cyclone's 10 s,
-  // every 8 s. A killed process is forgotten this much later; the world does
-  // not wait for that (its deadline marks a silent robot absent).
+  // every 8 s; with 60 s, once a minute. A killed process is forgotten this
+  // much later; the world does not wait for that (its deadline marks a
+  // silent robot absent).
   std::string lease_duration = "60 s";
   // Periodic participant announcements (Cyclone: 30 s, or 2 s before the
-  // lease ends if sooner). Unicast to all 121 participant ports, each round
-  // and the traffic it sets off cost system calls (266 a tick at 8 s, 224 at
-  // 30 s, with 50 robots), but a round also repairs discovery after a
-  // start-up burst lost an announcement: at 30 s, starts took 20-33 s instead
-  // of 20, and ticks/s did not differ beyond this machine's noise.
+  // lease ends if sooner). Each round, unicast to all 121 participant ports,
+  // costs system calls, but it also repairs discovery after a start-up burst
+  // lost an announcement: at 30 s a 50-robot swarm starts in 20-33 s instead
+  // of 20, and runs no faster beyond this machine's noise.
   std::string spdp_interval = "8 s";
   // A whole Cyclone XML configuration (file contents); when set it replaces
   // the built-in base above.
@@ -49,14 +49,15 @@ struct NetworkDef {
 };
 
 // The radio's role: a full newscast message is ~43 kB; in 4000 B fragments
-// that was 11 packets a message, and gossip cut the 50-robot swarm from 426
-// to 124 ticks/s. One datagram per message (loopback carries 64 kB) costs
-// less. Large receive buffers (the kernel caps them at net.core.rmem_max):
-// discovering 2,450 gossip writers overflowed Cyclone's 1 MiB some 250,000
-// times at start, and every lost announcement waited for the next round.
-// One receive thread (it had +8%), and no shared memory: the radio's
-// loss is injected on the network path, and N x (N-1) gossip writers exhaust
-// iceoryx's publisher ports (512 by default; 50 robots make 2,450).
+// it is 11 packets, and gossip cuts the 50-robot swarm from 426 to 124
+// ticks/s. One datagram per message (loopback carries 64 kB) costs less.
+// Large receive buffers (the kernel caps them at net.core.rmem_max):
+// discovering 2,450 gossip writers overflows Cyclone's 1 MiB some 250,000
+// times at start (40,000 with 16 MiB), and every lost announcement waits for
+// the next round. One receive thread (8% more ticks/s than several), and no
+// shared memory: the radio's loss is injected on the network path, and
+// N x (N-1) gossip writers exhaust iceoryx's publisher ports (512 by
+// default; 50 robots make 2,450).
 NetworkDef radio_network(NetworkDef body);
 
 // The configuration of domain `id`. `xmit_loss_permille` > 0 makes Cyclone

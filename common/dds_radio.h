@@ -7,9 +7,10 @@
 // Gossip never runs on the tick's thread: send() and receive() only move
 // messages through two locked queues; a thread of its own writes, takes,
 // decodes and checks sample shapes (the newscast then validates content).
-// Writers per destination are made on first use (at most max_writers, the
-// least recently used goes); a message to a peer not yet matched may be
-// lost, which newscast's fire-and-forget exchanges absorb.
+// Writers per destination are made at start for RadioDef::peers and on
+// first use for any other (at most max_writers, the least recently used
+// goes); a message to a peer not yet matched may be lost, which newscast's
+// fire-and-forget exchanges absorb.
 
 #include <atomic>
 #include <condition_variable>
@@ -36,9 +37,9 @@ struct RadioDef {
   size_t max_queue = 256;     // per direction; beyond, messages are dropped (counted)
   size_t max_writers = 64;
   // Writers made at start for these destinations, so that discovery of the
-  // swarm's writers happens before the run, not during it (made lazily, each
-  // new writer's discovery traffic cost the running swarm: Cyclone's
-  // discovery thread took 20% of the CPU).
+  // swarm's writers happens before the run, not during it: made lazily, each
+  // new writer's discovery traffic would cost the running swarm (Cyclone's
+  // discovery thread at 20% of the CPU).
   std::vector<uint32_t> peers;
 };
 
@@ -67,8 +68,8 @@ class DdsRadio : public Radio {
   // Gossip writers (ours and everyone's) this participant has learnt of.
   // Without multicast, discovery sends every one of the swarm's N x (N-1)
   // writers to every participant: a robot is matched (discovered()) after
-  // the 2 (N-1) that concern it, but the rest went on streaming for 30-40 s
-  // and slowed the running swarm to half speed. Waiting for all of them
+  // the 2 (N-1) that concern it, and the rest, left to stream during the
+  // run, slow its first 30-40 s to half speed. Waiting for all of them
   // moves that into the start. Reads Cyclone's DCPSPublication topic; call
   // stop_counting() once done to free it.
   uint64_t gossip_writers_known();

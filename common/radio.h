@@ -2,7 +2,8 @@
 // The robot-to-robot radio (DESIGN.md §1, §5): addressed, unreliable,
 // fire-and-forget. Implementations: InMemoryRadio (tests, the one-process
 // swarm; deterministic), FaultyRadio (wraps any radio: loss, delay,
-// duplication, nodes down), and later a DDS radio at the edge.
+// duplication, nodes down), and DdsRadio (common/dds_radio.h) between
+// robot processes.
 
 #include <cstdint>
 #include <vector>

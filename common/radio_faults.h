@@ -1,8 +1,10 @@
 #pragma once
 // FaultyRadio: wraps any Radio and injects seeded faults (DESIGN.md §1: the
 // application-level fault wrapper). It assumes nothing about the inner radio
-// (in-memory today, DDS later): faults are decided when a message is handed to
-// send() and, for delay and down nodes, when it comes out of receive().
+// (the one-process swarm wraps InMemoryRadio; a robot process's DdsRadio
+// gets its loss from Cyclone instead): faults are decided when a message is
+// handed to send() and, for delay and down nodes, when it comes out of
+// receive().
 //
 // Faults, in the order they are applied to one sent message:
 //  1. down nodes: a message from or to a node that is down is dropped;

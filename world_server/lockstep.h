@@ -3,7 +3,7 @@
 // DDS listener): whichever call completes a tick advances it. The last
 // Motor(t) to arrive steps the world and publishes Frame(t+1) right there, so
 // a tick costs no hand-off between threads (waking the main thread for each
-// motor cost about 25 futex calls and context switches per tick at 50
+// motor costs about 25 futex calls and context switches per tick at 50
 // robots). Time is fed in by on_timer(): republishing a frame when the wait
 // goes quiet, and the deadline after which silent robots are marked absent.
 // No locking here: the caller serialises on_motor and on_timer (the bus's
