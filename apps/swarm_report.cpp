@@ -9,6 +9,7 @@
 #include "common/text.h"
 #include "monitor/lineage.h"
 #include "monitor/report.h"
+#include "monitor/run_folder.h"
 
 namespace {
 
@@ -57,7 +58,8 @@ int tau_selection(const std::string& run_dir, const std::string& bin_text) {
     return 2;
   }
   swarm::LineReader in;
-  if (const std::string err = in.open(run_dir + "/evaluations.csv"); !err.empty()) {
+  const std::string path = run_dir + "/" + swarm::monitor::kEvaluationsFile;
+  if (const std::string err = in.open(path); !err.empty()) {
     std::cerr << "swarm_report: " << err << "\n";
     return 1;
   }

@@ -19,6 +19,7 @@
 #include "common/file_io.h"
 #include "common/text.h"
 #include "launch/one_process.h"
+#include "monitor/run_folder.h"
 #include "monitor/run_outputs.h"
 #include "monitor/summary.h"
 #include "robot_node/genome.h"
@@ -33,9 +34,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-constexpr const char* kCheckpoint = "checkpoint.pb";
-constexpr const char* kSummary = "summary.json";
-
 std::string write_checkpoint(const OneProcessSwarm& swarm, monitor::RunOutputs& out,
                              double wall_seconds, const std::string& dir) {
   proto::Checkpoint cp;
@@ -46,7 +44,7 @@ std::string write_checkpoint(const OneProcessSwarm& swarm, monitor::RunOutputs& 
   cp.set_wall_seconds(wall_seconds);
   std::string bytes;
   if (!cp.SerializeToString(&bytes)) return "cannot serialise the checkpoint";
-  return write_file_atomically(dir, kCheckpoint, bytes);
+  return write_file_atomically(dir, monitor::kCheckpointFile, bytes);
 }
 
 // Nearest-rank quantiles. REQUIRES: !v.empty().
@@ -114,37 +112,28 @@ proto::RunSummary make_summary(const Setup& s, const monitor::SwarmMetrics& m, u
   return sum;
 }
 
-RunFolder inspect_run_folder(const std::string& dir) {
-  std::string json;
-  if (read_file(fs::path(dir) / kSummary, &json)) {
-    proto::RunSummary s;
-    if (monitor::from_json(json, &s).empty() && s.complete()) return RunFolder::kComplete;
-  }
-  if (fs::exists(fs::path(dir) / kCheckpoint)) return RunFolder::kPartial;
-  return RunFolder::kEmpty;
-}
-
 RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::atomic<bool>& stop,
                        std::ostream& log) {
   const std::string& dir = setup.out_dir;
-  const RunFolder folder = inspect_run_folder(dir);
+  const monitor::RunFolder folder = monitor::inspect_run_folder(dir).state;
   if (!opt.force) {
-    if (folder == RunFolder::kComplete) {
+    if (folder == monitor::RunFolder::kComplete) {
       log << dir << ": this run is already complete (use --force to run it again)\n";
       return opt.resume ? kRunComplete : kRunRefused;
     }
-    if (folder == RunFolder::kPartial && !opt.resume) {
+    if (folder == monitor::RunFolder::kPartial && !opt.resume) {
       log << dir << ": holds a stopped run; --resume continues it, --force starts over\n";
       return kRunRefused;
     }
   }
-  const bool resuming = opt.resume && !opt.force && folder == RunFolder::kPartial;
+  const bool resuming = opt.resume && !opt.force && folder == monitor::RunFolder::kPartial;
 
   proto::Checkpoint cp;
   if (resuming) {
     std::string bytes;
-    if (!read_file(fs::path(dir) / kCheckpoint, &bytes) || !cp.ParseFromString(bytes)) {
-      log << dir << "/" << kCheckpoint << ": cannot read the checkpoint\n";
+    if (!read_file(fs::path(dir) / monitor::kCheckpointFile, &bytes) ||
+        !cp.ParseFromString(bytes)) {
+      log << dir << "/" << monitor::kCheckpointFile << ": cannot read the checkpoint\n";
       return kRunFailed;
     }
     // Checkpoints from before output.evaluations and output.compress wrote
@@ -178,7 +167,7 @@ RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::ato
   double wall_before = 0.0;
   if (resuming) {
     if (auto why = swarm->restore(cp); !why.empty()) {
-      log << dir << "/" << kCheckpoint << ": " << why << "\n";
+      log << dir << "/" << monitor::kCheckpointFile << ": " << why << "\n";
       return kRunFailed;
     }
     wall_before = cp.wall_seconds();
@@ -240,7 +229,7 @@ RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::ato
   const double tps = elapsed > 0 ? (swarm->tick() - start_tick) / elapsed : 0.0;
   const auto summary = make_summary(*swarm, wall_before + elapsed, tps);
   out.close();
-  if (auto why = write_file_atomically(dir, kSummary, monitor::to_json(summary));
+  if (auto why = write_file_atomically(dir, monitor::kSummaryFile, monitor::to_json(summary));
       !why.empty()) {
     log << why << "\n";
     return kRunFailed;

@@ -31,10 +31,6 @@ enum RunExit : int {
   kRunStopped = 130,  // stopped on request; checkpoint written, resumable
 };
 
-// What a folder holds, for the runner and the sweep.
-enum class RunFolder { kEmpty, kPartial, kComplete };
-RunFolder inspect_run_folder(const std::string& dir);
-
 // `stop` is polled between ticks (a signal handler sets it).
 RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::atomic<bool>& stop,
                        std::ostream& log);

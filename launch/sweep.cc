@@ -1,6 +1,5 @@
 #include "launch/sweep.h"
 
-#include "common/file_io.h"
 #include "common/text.h"
 
 #include <fcntl.h>
@@ -22,7 +21,7 @@
 #include <sstream>
 #include <thread>
 
-#include "monitor/summary.h"
+#include "monitor/run_folder.h"
 
 namespace swarm::sweep {
 namespace {
@@ -156,41 +155,14 @@ std::vector<RunSpec> expand_grid(const SweepDef& def) {
         r.scenario = scenario;
         r.tau = tau;
         r.seed = seed;
-        r.dir = (fs::path(def.out) / scenario / ("tau-" + tau_label(tau)) /
-                 ("seed-" + std::to_string(seed)))
+        r.dir = (fs::path(def.out) / scenario / (monitor::kTauDirPrefix + tau_label(tau)) /
+                 (monitor::kSeedDirPrefix + std::to_string(seed)))
                     .string();
         runs.push_back(r);
       }
     }
   }
   return runs;
-}
-
-const char* to_string(FolderState s) {
-  switch (s) {
-    case FolderState::kEmpty: return "empty";
-    case FolderState::kPartial: return "partial";
-    case FolderState::kComplete: return "complete";
-  }
-  return "?";
-}
-
-FolderInfo classify_folder(const std::string& dir) {
-  FolderInfo info;
-  std::string json;
-  if (read_file(fs::path(dir) / "summary.json", &json)) {
-    proto::RunSummary s;
-    if (monitor::from_json(json, &s).empty()) {
-      info.ticks_planned = s.ticks_planned();
-      if (s.complete()) {
-        info.state = FolderState::kComplete;
-        return info;
-      }
-    }
-  }
-  std::error_code ec;
-  if (fs::exists(fs::path(dir) / "checkpoint.pb", ec)) info.state = FolderState::kPartial;
-  return info;
 }
 
 std::vector<std::string> build_command(const SweepDef& def, const RunSpec& run, bool resume) {
@@ -247,7 +219,7 @@ std::string shell_join(const std::vector<std::string>& argv) {
 }
 
 std::string shell_line(const SweepDef& def, const RunSpec& run, bool resume) {
-  const std::string log = (fs::path(run.dir) / "run.log").string();
+  const std::string log = (fs::path(run.dir) / monitor::kRunLogFile).string();
   return "mkdir -p " + shell_quote(run.dir) + " && " + shell_join(build_command(def, run, resume)) +
          " >>" + shell_quote(log) + " 2>&1";
 }
@@ -256,8 +228,8 @@ Plan plan_sweep(const SweepDef& def) {
   Plan plan;
   for (const RunSpec& run : expand_grid(def)) {
     ++plan.total;
-    const FolderInfo info = classify_folder(run.dir);
-    if (info.state == FolderState::kComplete) {
+    const monitor::RunFolderInfo info = monitor::inspect_run_folder(run.dir);
+    if (info.state == monitor::RunFolder::kComplete) {
       ++plan.skipped;
       if (def.ticks > 0 && info.ticks_planned != def.ticks) {
         plan.warnings.push_back(run_name(run) + ": complete with " +
@@ -267,7 +239,7 @@ Plan plan_sweep(const SweepDef& def) {
       }
       continue;
     }
-    const bool resume = info.state == FolderState::kPartial;
+    const bool resume = info.state == monitor::RunFolder::kPartial;
     if (resume) ++plan.resumed;
     plan.pending.push_back({run, resume});
   }
@@ -324,7 +296,7 @@ pid_t start_child(const SweepDef& def, const PendingRun& run, std::string* why) 
     *why = "cannot create " + run.spec.dir + ": " + ec.message();
     return -1;
   }
-  const std::string log_path = (fs::path(run.spec.dir) / "run.log").string();
+  const std::string log_path = (fs::path(run.spec.dir) / monitor::kRunLogFile).string();
   const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (log < 0) {
     *why = "cannot open " + log_path + ": " + std::strerror(errno);
@@ -424,7 +396,7 @@ SweepResult run_sweep(const SweepDef& def, const Plan& plan, const std::atomic<b
       const PendingRun& run = plan.pending[it->index];
       const double secs = std::chrono::duration<double>(Clock::now() - it->start).count();
       const std::string took = format_duration(secs);
-      const std::string log = (fs::path(run.spec.dir) / "run.log").string();
+      const std::string log = (fs::path(run.spec.dir) / monitor::kRunLogFile).string();
       const bool asked_to_stop = stop.load();
       if (r < 0) {
         ++result.failed;

@@ -3,11 +3,8 @@
 // many swarm_run child processes, a few at a time. Everything here is a
 // function of its inputs so it can be tested; swarm_sweep.cpp is a thin main.
 //
-// Run folder layout: <out>/<scenario>/tau-<label>/seed-<S>/, label "adaptive"
-// or "fixed-<tau>". A folder is complete iff its summary.json parses and says
-// "complete": true; partial iff it is not complete and checkpoint.pb exists;
-// empty otherwise (the same rule as swarm_run's inspect_run_folder, written
-// again here because the tools do not link the simulation).
+// Run folders (layout and state: monitor/run_folder.h):
+// <out>/<scenario>/tau-<label>/seed-<S>/, label "adaptive" or "fixed-<tau>".
 
 #include <atomic>
 #include <cstdint>
@@ -75,15 +72,6 @@ struct RunSpec {
 // Every run of the grid, in the order they are started: scenario, then tau,
 // then seed, each in the order of its list.
 std::vector<RunSpec> expand_grid(const SweepDef& def);
-
-enum class FolderState { kEmpty, kPartial, kComplete };
-const char* to_string(FolderState s);
-
-struct FolderInfo {
-  FolderState state = FolderState::kEmpty;
-  uint64_t ticks_planned = 0;  // from summary.json, 0 if none
-};
-FolderInfo classify_folder(const std::string& dir);
 
 // The runner's argv for one run: fresh runs plainly, partial ones with --resume.
 std::vector<std::string> build_command(const SweepDef& def, const RunSpec& run, bool resume);

@@ -4,6 +4,7 @@ add_library(swarm_monitor STATIC
   run_outputs.cc
   monitor_node.cc
   summary.cc
+  run_folder.cc
 )
 add_library(swarm::monitor ALIAS swarm_monitor)
 target_link_libraries(swarm_monitor PUBLIC swarm::common)

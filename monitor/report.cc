@@ -22,6 +22,7 @@
 #include <set>
 #include <sstream>
 
+#include "monitor/run_folder.h"
 #include "monitor/run_outputs.h"
 #include "monitor/summary.h"
 
@@ -215,7 +216,7 @@ Band aggregate(const std::vector<Series>& seeds) {
 
 std::string load_run(const std::string& dir, Run* out) {
   out->dir = dir;
-  const std::string summary_path = (fs::path(dir) / "summary.json").string();
+  const std::string summary_path = (fs::path(dir) / monitor::kSummaryFile).string();
   std::string json;
   if (!read_file(summary_path, &json)) return summary_path + ": cannot read";
   out->summary.Clear();
@@ -224,7 +225,7 @@ std::string load_run(const std::string& dir, Run* out) {
   }
   out->complete = out->summary.complete();
 
-  const std::string ts_path = (fs::path(dir) / "timeseries.csv").string();
+  const std::string ts_path = (fs::path(dir) / monitor::kTimeseriesFile).string();
   CsvTable t;
   if (auto e = read_csv(ts_path, &t); !e.empty()) return e;
   auto col = [&](const std::string& name, int* c) -> std::string {
@@ -304,19 +305,22 @@ RunSet load_runs(const std::string& root) {
   for (const fs::path& sdir : subdirs(root)) {
     for (const fs::path& tdir : subdirs(sdir)) {
       const std::string tname = tdir.filename().string();
-      if (tname.rfind("tau-", 0) != 0) continue;
+      if (tname.rfind(monitor::kTauDirPrefix, 0) != 0) continue;
       for (const fs::path& rdir : subdirs(tdir)) {
         const std::string rname = rdir.filename().string();
+        const size_t seed_at = std::strlen(monitor::kSeedDirPrefix);
         uint64_t seed = 0;
-        if (rname.rfind("seed-", 0) != 0) continue;
-        const auto [p, e] = std::from_chars(rname.data() + 5, rname.data() + rname.size(), seed);
+        if (rname.rfind(monitor::kSeedDirPrefix, 0) != 0) continue;
+        const auto [p, e] =
+            std::from_chars(rname.data() + seed_at, rname.data() + rname.size(), seed);
         if (e != std::errc() || p != rname.data() + rname.size()) continue;
         Run run;
         run.scenario = sdir.filename().string();
-        run.tau_label = tname.substr(4);
+        run.tau_label = tname.substr(std::strlen(monitor::kTauDirPrefix));
         run.seed = seed;
-        if (!fs::exists(rdir / "summary.json")) {
-          set.notes.push_back(run_name(run) + ": no summary.json yet (not started?): not included");
+        if (!fs::exists(rdir / monitor::kSummaryFile)) {
+          set.notes.push_back(run_name(run) + ": no " + monitor::kSummaryFile +
+                              " yet (not started?): not included");
           continue;
         }
         if (auto err = load_run(rdir.string(), &run); !err.empty()) {

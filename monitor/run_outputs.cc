@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "monitor/run_folder.h"
+
 namespace swarm::monitor {
 namespace fs = std::filesystem;
 
@@ -49,10 +51,11 @@ std::string RunOutputs::open(const std::string& dir, const OutputDef& def, bool 
   fs::create_directories(dir, ec);
   if (ec) return dir + ": cannot create folder: " + ec.message();
   const fs::path d(dir);
-  auto err = timeseries_.open((d / "timeseries.csv").string(), Compression::kNone, resume, at.timeseries);
+  auto err =
+      timeseries_.open((d / kTimeseriesFile).string(), Compression::kNone, resume, at.timeseries);
   if (!err.empty()) return err;
   if (!resume) timeseries_.write(timeseries_header());
-  const std::string ev = (d / "evaluations.csv").string();
+  const std::string ev = (d / kEvaluationsFile).string();
   if (def.evaluations == EvaluationRows::kNone) return resume ? "" : remove_output_file(ev);
   err = evaluations_.open(ev, def.compress, resume, at.evaluations);
   if (!err.empty()) return err;

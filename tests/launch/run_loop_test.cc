@@ -9,6 +9,7 @@
 
 #include "common/line_reader.h"
 #include "common/text.h"
+#include "monitor/run_folder.h"
 #include "monitor/run_outputs.h"
 #include "monitor/summary.h"
 
@@ -78,7 +79,8 @@ TEST_F(RunLoopTest, CompleteRunWritesParsableOutputs) {
   EXPECT_EQ(sum.phases(1).season(), 3);
   EXPECT_EQ(sum.config().robots(), 8u);
   EXPECT_GT(sum.ticks_per_second(), 0.0);
-  EXPECT_EQ(inspect_run_folder((root_ / "a").string()), RunFolder::kComplete);
+  EXPECT_EQ(monitor::inspect_run_folder((root_ / "a").string()).state,
+            monitor::RunFolder::kComplete);
 }
 
 TEST_F(RunLoopTest, StopThenResumeGivesTheSameFilesAsOneRun) {
@@ -87,7 +89,7 @@ TEST_F(RunLoopTest, StopThenResumeGivesTheSameFilesAsOneRun) {
   RunOptions opt;
   opt.stop_at_tick = 4321;  // between checkpoints and samples on purpose
   ASSERT_EQ(run(s, opt), kRunStopped) << log_;
-  EXPECT_EQ(inspect_run_folder(s.out_dir), RunFolder::kPartial);
+  EXPECT_EQ(monitor::inspect_run_folder(s.out_dir).state, monitor::RunFolder::kPartial);
   // A partial folder is not started over by accident.
   EXPECT_EQ(run(s), kRunRefused);
   RunOptions resume;

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <thread>
 
+#include "monitor/run_folder.h"
+
 namespace swarm::sweep {
 namespace {
 namespace fs = std::filesystem;
@@ -182,28 +184,6 @@ TEST_F(SweepTest, ScenarioDirIsFoundBesideOrThroughTheBuildCache) {
   EXPECT_EQ(c[2], "/src/swarm/launch/scenarios");
 }
 
-TEST_F(SweepTest, FolderClassificationFollowsSummaryAndCheckpoint) {
-  const fs::path f = dir_ / "run";
-  EXPECT_EQ(classify_folder(f.string()).state, FolderState::kEmpty);  // missing
-  fs::create_directories(f);
-  EXPECT_EQ(classify_folder(f.string()).state, FolderState::kEmpty);
-  spit(f / "run.log", "x");
-  EXPECT_EQ(classify_folder(f.string()).state, FolderState::kEmpty);
-  spit(f / "checkpoint.pb", "x");
-  EXPECT_EQ(classify_folder(f.string()).state, FolderState::kPartial);
-  spit(f / "summary.json", "{\"complete\": false}");
-  EXPECT_EQ(classify_folder(f.string()).state, FolderState::kPartial);
-  spit(f / "summary.json", "{ not json");
-  EXPECT_EQ(classify_folder(f.string()).state, FolderState::kPartial);
-  spit(f / "summary.json", "{\"complete\": true, \"ticks_planned\": \"5000\"}");
-  const FolderInfo info = classify_folder(f.string());
-  EXPECT_EQ(info.state, FolderState::kComplete);
-  EXPECT_EQ(info.ticks_planned, 5000u);
-  fs::remove(f / "checkpoint.pb");
-  spit(f / "summary.json", "{\"complete\": false}");
-  EXPECT_EQ(classify_folder(f.string()).state, FolderState::kEmpty);
-}
-
 TEST_F(SweepTest, CommandResumesOnlyPartialRuns) {
   const RunSpec r = expand_grid(def_)[0];
   const auto fresh = build_command(def_, r, false);
@@ -315,8 +295,8 @@ TEST_F(SweepTest, RunsEveryPendingRunAndReportsTheFailure) {
   for (const RunSpec& run : runs) {
     if (run.dir == runs[0].dir) continue;
     const bool ok = run.seed != 2;
-    EXPECT_EQ(classify_folder(run.dir).state,
-              ok ? FolderState::kComplete : FolderState::kEmpty)
+    EXPECT_EQ(monitor::inspect_run_folder(run.dir).state,
+              ok ? monitor::RunFolder::kComplete : monitor::RunFolder::kEmpty)
         << run.dir;
     EXPECT_NE(slurp(fs::path(run.dir) / "run.log").find("fake runner: "), std::string::npos);
   }
@@ -364,8 +344,8 @@ TEST_F(SweepTest, StopForwardsSigtermAndWaitsForCheckpoints) {
   EXPECT_EQ(r.stopped, 2);
   EXPECT_EQ(r.failed, 0);
   EXPECT_EQ(r.exit_status(), 130);
-  EXPECT_EQ(classify_folder(runs[0].dir).state, FolderState::kPartial);
-  EXPECT_EQ(classify_folder(runs[1].dir).state, FolderState::kPartial);
+  EXPECT_EQ(monitor::inspect_run_folder(runs[0].dir).state, monitor::RunFolder::kPartial);
+  EXPECT_EQ(monitor::inspect_run_folder(runs[1].dir).state, monitor::RunFolder::kPartial);
   EXPECT_FALSE(fs::exists(runs[2].dir));  // never started
   const std::string p = progress.str();
   EXPECT_NE(p.find("stopped after"), std::string::npos) << p;
