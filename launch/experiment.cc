@@ -1,6 +1,7 @@
 #include "launch/experiment.h"
 
 #include "common/text.h"
+#include "monitor/run_folder.h"
 
 #include <algorithm>
 #include <charconv>
@@ -97,7 +98,7 @@ std::vector<ConfigError> load_setup(const std::string& config_path, const Overri
 }
 
 std::string tau_label(const robot::EvolutionDef& e) {
-  return e.self_adaptive_tau ? "adaptive" : "fixed-" + std::to_string(e.fixed_tau);
+  return monitor::tau_label(e.self_adaptive_tau, e.fixed_tau);
 }
 
 std::vector<ConfigError> make_setup(const ExperimentFile& f, Setup* out) {

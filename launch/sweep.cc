@@ -39,7 +39,7 @@ void push_unique(std::vector<T>* v, const T& x) {
 }
 
 std::string run_name(const RunSpec& r) {
-  return r.scenario + " tau-" + tau_label(r.tau) + " seed-" + std::to_string(r.seed);
+  return r.scenario + " tau-" + monitor::tau_label(r.tau) + " seed-" + std::to_string(r.seed);
 }
 
 }  // namespace
@@ -110,10 +110,6 @@ std::string parse_taus(const std::string& text, std::vector<std::string>* out) {
   return "";
 }
 
-std::string tau_label(const std::string& tau) {
-  return tau == "adaptive" ? tau : "fixed-" + tau;
-}
-
 std::string check_scenarios(const SweepDef& def) {
   std::string missing;
   for (const auto& s : def.scenarios) {
@@ -155,7 +151,8 @@ std::vector<RunSpec> expand_grid(const SweepDef& def) {
         r.scenario = scenario;
         r.tau = tau;
         r.seed = seed;
-        r.dir = (fs::path(def.out) / scenario / (monitor::kTauDirPrefix + tau_label(tau)) /
+        r.dir = (fs::path(def.out) / scenario /
+                 (monitor::kTauDirPrefix + monitor::tau_label(tau)) /
                  (monitor::kSeedDirPrefix + std::to_string(seed)))
                     .string();
         runs.push_back(r);

@@ -34,10 +34,6 @@ std::string parse_scenarios(const std::string& text, std::vector<std::string>* o
 // Comma list of "adaptive" and positive integers (ticks), e.g. "64,adaptive".
 std::string parse_taus(const std::string& text, std::vector<std::string>* out);
 
-// "adaptive" -> "adaptive", "256" -> "fixed-256": the label used in folder
-// names and in summary.json's tau_mode.
-std::string tau_label(const std::string& tau);
-
 struct SweepDef {
   std::string out;                      // grid root
   std::vector<std::string> scenarios;

@@ -9,6 +9,20 @@
 
 namespace swarm::monitor {
 namespace fs = std::filesystem;
+namespace {
+
+constexpr const char* kAdaptive = "adaptive";
+constexpr const char* kFixedPrefix = "fixed-";
+
+}  // namespace
+
+std::string tau_label(bool self_adaptive, uint64_t fixed_tau) {
+  return self_adaptive ? kAdaptive : kFixedPrefix + std::to_string(fixed_tau);
+}
+
+std::string tau_label(const std::string& tau) {
+  return tau == kAdaptive ? tau : kFixedPrefix + tau;
+}
 
 RunFolderInfo inspect_run_folder(const std::string& dir) {
   RunFolderInfo info;

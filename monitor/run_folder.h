@@ -26,6 +26,13 @@ inline constexpr const char* kRunLogFile = "run.log";  // the sweep's copy of th
 inline constexpr const char* kTauDirPrefix = "tau-";
 inline constexpr const char* kSeedDirPrefix = "seed-";
 
+// The label of a tau setting, "adaptive" or "fixed-<tau>": how runs are told
+// apart in folder names (tau-<label>) and in summary.json's tau_mode.
+std::string tau_label(bool self_adaptive, uint64_t fixed_tau);
+// The same from a tau setting as swarm_run's --tau takes it: "adaptive" or
+// a number of ticks ("256" -> "fixed-256").
+std::string tau_label(const std::string& tau);
+
 enum class RunFolder { kEmpty, kPartial, kComplete };
 
 struct RunFolderInfo {

@@ -47,6 +47,13 @@ TEST_F(RunFolderTest, StateFollowsSummaryAndCheckpoint) {
   EXPECT_EQ(inspect_run_folder(f.string()).state, RunFolder::kEmpty);
 }
 
+TEST(TauLabelTest, AdaptiveOrFixedWithTheTicks) {
+  EXPECT_EQ(tau_label(true, 256), "adaptive");
+  EXPECT_EQ(tau_label(false, 256), "fixed-256");
+  EXPECT_EQ(tau_label("adaptive"), "adaptive");
+  EXPECT_EQ(tau_label("256"), "fixed-256");
+}
+
 // The names are part of the output format: folders written earlier (such as
 // the grids kept in docs/results/) must still be found.
 TEST(RunFolderLayoutTest, FileNamesAsWritten) {

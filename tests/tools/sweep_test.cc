@@ -145,8 +145,8 @@ TEST(SweepParseTest, TausAreAdaptiveOrPositiveTicks) {
   EXPECT_EQ(t, (std::vector<std::string>{"64", "adaptive", "2048"}));
   EXPECT_NE(parse_taus("0", &t), "");
   EXPECT_NE(parse_taus("fast", &t).find("'fast'"), std::string::npos);
-  EXPECT_EQ(tau_label("adaptive"), "adaptive");
-  EXPECT_EQ(tau_label("256"), "fixed-256");
+  EXPECT_EQ(monitor::tau_label("adaptive"), "adaptive");
+  EXPECT_EQ(monitor::tau_label("256"), "fixed-256");
 }
 
 TEST_F(SweepTest, GridIsScenarioThenTauThenSeed) {
