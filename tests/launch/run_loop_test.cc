@@ -12,17 +12,13 @@
 #include "monitor/run_folder.h"
 #include "monitor/run_outputs.h"
 #include "monitor/summary.h"
+#include "tests/slurp.h"
 
 namespace swarm::launch {
 namespace {
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::slurp;
 
 class RunLoopTest : public ::testing::Test {
  protected:

@@ -4,19 +4,14 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include "tests/slurp.h"
 
 namespace swarm::monitor {
 namespace {
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::slurp;
 
 // Every row, plain: the reports below are re-evaluations (is_child false).
 const OutputDef kAll{EvaluationRows::kAll, Compression::kNone};

@@ -11,17 +11,13 @@
 #include "common/output_file.h"
 #include "monitor/run_outputs.h"
 #include "monitor/summary.h"
+#include "tests/slurp.h"
 
 namespace swarm::report {
 namespace {
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::slurp;
 
 void spit(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());

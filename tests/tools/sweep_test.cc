@@ -12,17 +12,13 @@
 #include <thread>
 
 #include "monitor/run_folder.h"
+#include "tests/slurp.h"
 
 namespace swarm::sweep {
 namespace {
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::slurp;
 
 void spit(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
