@@ -11,7 +11,8 @@
 
 #include "common/flags.h"
 #include "common/stop.h"
-#include "launch/sweep.h"
+#include "launch/sweep_plan.h"
+#include "launch/sweep_run.h"
 #include "monitor/run_outputs.h"
 
 namespace {

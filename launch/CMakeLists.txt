@@ -21,7 +21,8 @@ target_compile_definitions(swarm_launch PRIVATE SWARM_GIT_REVISION="${SWARM_GIT_
 # The sweep starts swarm_run processes and reads run folders; it does not
 # link the simulation.
 add_library(swarm_sweep_lib STATIC
-  sweep.cc
+  sweep_plan.cc
+  sweep_run.cc
 )
 add_library(swarm::sweep ALIAS swarm_sweep_lib)
 target_link_libraries(swarm_sweep_lib PUBLIC swarm::monitor swarm::common)

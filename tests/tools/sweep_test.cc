@@ -1,4 +1,5 @@
-#include "launch/sweep.h"
+#include "launch/sweep_plan.h"
+#include "launch/sweep_run.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>

@@ -1,14 +1,14 @@
 #pragma once
-// The experiment grid of the paper (§4: scenario x tau setting x seed) run as
-// many swarm_run child processes, a few at a time. Everything here is a
+// The experiment grid of the paper (§4: scenario x tau setting x seed),
+// planned: the lists it is made of, its runs and which of them still need
+// running, and their swarm_run command lines (for a shell, GNU parallel or a
+// SLURM array). Running them is launch/sweep_run.h. Everything here is a
 // function of its inputs so it can be tested; swarm_sweep.cpp is a thin main.
 //
 // Run folders (layout and state: monitor/run_folder.h):
 // <out>/<scenario>/tau-<label>/seed-<S>/, label "adaptive" or "fixed-<tau>".
 
-#include <atomic>
 #include <cstdint>
-#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -80,6 +80,9 @@ std::string shell_join(const std::vector<std::string>& argv);
 // the command with stderr appended to <run dir>/run.log, as the sweep does.
 std::string shell_line(const SweepDef& def, const RunSpec& run, bool resume);
 
+// "<scenario> tau-<label> seed-<S>": how warnings and progress lines name a run.
+std::string run_name(const RunSpec& r);
+
 struct PendingRun {
   RunSpec spec;
   bool resume = false;
@@ -98,24 +101,5 @@ Plan plan_sweep(const SweepDef& def);
 std::string print_commands(const SweepDef& def, const Plan& plan);
 // --slurm: a batch script with #SBATCH --array=0-(n-1), one command per index.
 std::string slurm_script(const SweepDef& def, const Plan& plan);
-
-struct SweepResult {
-  int done = 0;
-  int failed = 0;
-  int stopped = 0;   // interrupted on request, resumable
-  bool interrupted = false;  // `stop` was set
-  // 130 if stopped on request, else 1 if any run failed, else 0.
-  int exit_status() const { return interrupted ? 130 : failed > 0 ? 1 : 0; }
-};
-
-// Runs `plan.pending` with at most def.jobs children at once (fork/exec; each
-// child's stdout and stderr appended to <run dir>/run.log), writing one line
-// per finished run to `progress`. When `stop` becomes true: no new runs start,
-// SIGTERM goes to every running child, and this waits for all of them (they
-// checkpoint). Children get SIGTERM if this process dies (PR_SET_PDEATHSIG),
-// so none is left orphaned. `resume_hint` is the command to print on stop.
-SweepResult run_sweep(const SweepDef& def, const Plan& plan, const std::atomic<bool>& stop,
-                      std::ostream& progress, const std::string& resume_hint = "");
-
 
 }  // namespace swarm::sweep
