@@ -13,6 +13,12 @@ target_link_libraries(swarm_monitor PUBLIC swarm::proto)
 # Reports over run folders (grid tables, figures, tau selection): they read
 # files only and do not link the simulation.
 add_library(swarm_report_lib STATIC
+  csv_table.cc
+  statistics.cc
+  run_set.cc
+  results.cc
+  results_render.cc
+  gnuplot_figures.cc
   report.cc
   lineage.cc
 )

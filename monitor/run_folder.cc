@@ -1,5 +1,7 @@
 #include "monitor/run_folder.h"
 
+#include <charconv>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -22,6 +24,14 @@ std::string tau_label(bool self_adaptive, uint64_t fixed_tau) {
 
 std::string tau_label(const std::string& tau) {
   return tau == kAdaptive ? tau : kFixedPrefix + tau;
+}
+
+uint64_t fixed_tau_of_label(const std::string& label) {
+  if (label.rfind(kFixedPrefix, 0) != 0) return 0;
+  const char* digits = label.data() + std::strlen(kFixedPrefix);
+  uint64_t t = 0;
+  const auto [p, ec] = std::from_chars(digits, label.data() + label.size(), t);
+  return ec == std::errc() && p == label.data() + label.size() ? t : 0;
 }
 
 RunFolderInfo inspect_run_folder(const std::string& dir) {

@@ -32,6 +32,8 @@ std::string tau_label(bool self_adaptive, uint64_t fixed_tau);
 // The same from a tau setting as swarm_run's --tau takes it: "adaptive" or
 // a number of ticks ("256" -> "fixed-256").
 std::string tau_label(const std::string& tau);
+// The fixed tau of a label ("fixed-256" -> 256), 0 for anything else.
+uint64_t fixed_tau_of_label(const std::string& label);
 
 enum class RunFolder { kEmpty, kPartial, kComplete };
 

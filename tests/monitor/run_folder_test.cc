@@ -52,6 +52,10 @@ TEST(TauLabelTest, AdaptiveOrFixedWithTheTicks) {
   EXPECT_EQ(tau_label(false, 256), "fixed-256");
   EXPECT_EQ(tau_label("adaptive"), "adaptive");
   EXPECT_EQ(tau_label("256"), "fixed-256");
+  EXPECT_EQ(fixed_tau_of_label("fixed-256"), 256u);
+  EXPECT_EQ(fixed_tau_of_label("adaptive"), 0u);
+  EXPECT_EQ(fixed_tau_of_label("fixed-"), 0u);
+  EXPECT_EQ(fixed_tau_of_label("fixed-25x"), 0u);
 }
 
 // The names are part of the output format: folders written earlier (such as
