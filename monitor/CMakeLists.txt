@@ -5,6 +5,7 @@ add_library(swarm_monitor STATIC
   monitor_node.cc
   summary.cc
   metrics_codec.cc
+  run_folder.cc
 )
 add_library(swarm::monitor ALIAS swarm_monitor)
 target_link_libraries(swarm_monitor PUBLIC swarm::common)
@@ -13,6 +14,12 @@ target_link_libraries(swarm_monitor PUBLIC swarm::proto)
 # Reports over run folders (grid tables, figures, tau selection): they read
 # files only and do not link the simulation.
 add_library(swarm_report_lib STATIC
+  csv_table.cc
+  statistics.cc
+  run_set.cc
+  results.cc
+  results_render.cc
+  gnuplot_figures.cc
   report.cc
   lineage.cc
 )

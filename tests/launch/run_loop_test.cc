@@ -9,19 +9,16 @@
 
 #include "common/line_reader.h"
 #include "common/text.h"
+#include "monitor/run_folder.h"
 #include "monitor/run_outputs.h"
 #include "monitor/summary.h"
+#include "tests/slurp.h"
 
 namespace swarm::launch {
 namespace {
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::slurp;
 
 class RunLoopTest : public ::testing::Test {
  protected:
@@ -78,7 +75,8 @@ TEST_F(RunLoopTest, CompleteRunWritesParsableOutputs) {
   EXPECT_EQ(sum.phases(1).season(), 3);
   EXPECT_EQ(sum.config().robots(), 8u);
   EXPECT_GT(sum.ticks_per_second(), 0.0);
-  EXPECT_EQ(inspect_run_folder((root_ / "a").string()), RunFolder::kComplete);
+  EXPECT_EQ(monitor::inspect_run_folder((root_ / "a").string()).state,
+            monitor::RunFolder::kComplete);
 }
 
 TEST_F(RunLoopTest, StopThenResumeGivesTheSameFilesAsOneRun) {
@@ -87,7 +85,7 @@ TEST_F(RunLoopTest, StopThenResumeGivesTheSameFilesAsOneRun) {
   RunOptions opt;
   opt.stop_at_tick = 4321;  // between checkpoints and samples on purpose
   ASSERT_EQ(run(s, opt), kRunStopped) << log_;
-  EXPECT_EQ(inspect_run_folder(s.out_dir), RunFolder::kPartial);
+  EXPECT_EQ(monitor::inspect_run_folder(s.out_dir).state, monitor::RunFolder::kPartial);
   // A partial folder is not started over by accident.
   EXPECT_EQ(run(s), kRunRefused);
   RunOptions resume;

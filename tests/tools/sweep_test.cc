@@ -1,4 +1,5 @@
-#include "launch/sweep.h"
+#include "launch/sweep_plan.h"
+#include "launch/sweep_run.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -11,16 +12,14 @@
 #include <sstream>
 #include <thread>
 
+#include "monitor/run_folder.h"
+#include "tests/slurp.h"
+
 namespace swarm::sweep {
 namespace {
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::slurp;
 
 void spit(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
@@ -143,8 +142,8 @@ TEST(SweepParseTest, TausAreAdaptiveOrPositiveTicks) {
   EXPECT_EQ(t, (std::vector<std::string>{"64", "adaptive", "2048"}));
   EXPECT_NE(parse_taus("0", &t), "");
   EXPECT_NE(parse_taus("fast", &t).find("'fast'"), std::string::npos);
-  EXPECT_EQ(tau_label("adaptive"), "adaptive");
-  EXPECT_EQ(tau_label("256"), "fixed-256");
+  EXPECT_EQ(monitor::tau_label("adaptive"), "adaptive");
+  EXPECT_EQ(monitor::tau_label("256"), "fixed-256");
 }
 
 TEST_F(SweepTest, GridIsScenarioThenTauThenSeed) {
@@ -180,28 +179,6 @@ TEST_F(SweepTest, ScenarioDirIsFoundBesideOrThroughTheBuildCache) {
   c = scenario_dir_candidates(exe.string());
   ASSERT_EQ(c.size(), 3u);
   EXPECT_EQ(c[2], "/src/swarm/launch/scenarios");
-}
-
-TEST_F(SweepTest, FolderClassificationFollowsSummaryAndCheckpoint) {
-  const fs::path f = dir_ / "run";
-  EXPECT_EQ(classify_folder(f.string()).state, FolderState::kEmpty);  // missing
-  fs::create_directories(f);
-  EXPECT_EQ(classify_folder(f.string()).state, FolderState::kEmpty);
-  spit(f / "run.log", "x");
-  EXPECT_EQ(classify_folder(f.string()).state, FolderState::kEmpty);
-  spit(f / "checkpoint.pb", "x");
-  EXPECT_EQ(classify_folder(f.string()).state, FolderState::kPartial);
-  spit(f / "summary.json", "{\"complete\": false}");
-  EXPECT_EQ(classify_folder(f.string()).state, FolderState::kPartial);
-  spit(f / "summary.json", "{ not json");
-  EXPECT_EQ(classify_folder(f.string()).state, FolderState::kPartial);
-  spit(f / "summary.json", "{\"complete\": true, \"ticks_planned\": \"5000\"}");
-  const FolderInfo info = classify_folder(f.string());
-  EXPECT_EQ(info.state, FolderState::kComplete);
-  EXPECT_EQ(info.ticks_planned, 5000u);
-  fs::remove(f / "checkpoint.pb");
-  spit(f / "summary.json", "{\"complete\": false}");
-  EXPECT_EQ(classify_folder(f.string()).state, FolderState::kEmpty);
 }
 
 TEST_F(SweepTest, CommandResumesOnlyPartialRuns) {
@@ -315,8 +292,8 @@ TEST_F(SweepTest, RunsEveryPendingRunAndReportsTheFailure) {
   for (const RunSpec& run : runs) {
     if (run.dir == runs[0].dir) continue;
     const bool ok = run.seed != 2;
-    EXPECT_EQ(classify_folder(run.dir).state,
-              ok ? FolderState::kComplete : FolderState::kEmpty)
+    EXPECT_EQ(monitor::inspect_run_folder(run.dir).state,
+              ok ? monitor::RunFolder::kComplete : monitor::RunFolder::kEmpty)
         << run.dir;
     EXPECT_NE(slurp(fs::path(run.dir) / "run.log").find("fake runner: "), std::string::npos);
   }
@@ -364,8 +341,8 @@ TEST_F(SweepTest, StopForwardsSigtermAndWaitsForCheckpoints) {
   EXPECT_EQ(r.stopped, 2);
   EXPECT_EQ(r.failed, 0);
   EXPECT_EQ(r.exit_status(), 130);
-  EXPECT_EQ(classify_folder(runs[0].dir).state, FolderState::kPartial);
-  EXPECT_EQ(classify_folder(runs[1].dir).state, FolderState::kPartial);
+  EXPECT_EQ(monitor::inspect_run_folder(runs[0].dir).state, monitor::RunFolder::kPartial);
+  EXPECT_EQ(monitor::inspect_run_folder(runs[1].dir).state, monitor::RunFolder::kPartial);
   EXPECT_FALSE(fs::exists(runs[2].dir));  // never started
   const std::string p = progress.str();
   EXPECT_NE(p.find("stopped after"), std::string::npos) << p;
