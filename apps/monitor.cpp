@@ -11,6 +11,7 @@
 #include "common/dds_bus.h"
 #include "launch/run_loop.h"
 #include "monitor/monitor_node.h"
+#include "monitor/run_folder.h"
 #include "monitor/run_outputs.h"
 #include "monitor/summary.h"
 
@@ -137,7 +138,7 @@ int main(int argc, char** argv) {
         setup, node.metrics(), ticks_done, wall, wall > 0 ? ticks_done / wall : 0,
         watch.last.plants_eaten_total, watch.last.collisions_total);
     out.close();
-    if (auto why = swarm::write_file_atomically(setup.out_dir, "summary.json",
+    if (auto why = swarm::write_file_atomically(setup.out_dir, swarm::monitor::kSummaryFile,
                                                          swarm::monitor::to_json(summary));
         !why.empty()) {
       std::cerr << "monitor: " << why << "\n";

@@ -277,7 +277,8 @@ std::vector<ConfigError> make_setup(const ExperimentFile& f, Setup* out) {
                                     std::to_string(s.metrics.window)));
   }
   if (s.out_dir.empty()) {
-    s.out_dir = "runs/" + s.name + "/tau-" + tau_label(ev) + "/seed-" + std::to_string(s.seed);
+    s.out_dir = "runs/" + s.name + "/" + monitor::kTauDirPrefix + tau_label(ev) + "/" +
+                monitor::kSeedDirPrefix + std::to_string(s.seed);
   }
   if (errors.empty()) *out = std::move(s);
   return errors;
