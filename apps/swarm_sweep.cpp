@@ -2,8 +2,6 @@
 // processes, a few at a time; skips complete runs, resumes partial ones.
 #include <unistd.h>
 
-#include <algorithm>
-#include <atomic>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -13,7 +11,6 @@
 #include "common/stop.h"
 #include "launch/sweep_plan.h"
 #include "launch/sweep_run.h"
-#include "monitor/run_outputs.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -66,16 +63,6 @@ fs::path exe_dir() {
   return ec ? fs::current_path() : exe.parent_path();
 }
 
-// The first candidate that is a folder; "" (and the list in `tried`) if none.
-std::string default_scenario_dir(std::string* tried) {
-  for (const auto& c : swarm::sweep::scenario_dir_candidates(exe_dir().string())) {
-    if (fs::is_directory(c)) return c;
-    if (!tried->empty()) *tried += ", ";
-    *tried += c;
-  }
-  return "";
-}
-
 int refuse(const std::string& why) {
   std::cerr << "swarm_sweep: " << why << "\n";
   return 2;
@@ -102,62 +89,7 @@ int main(int argc, char** argv) {
   }
 
   SweepDef def;
-  def.out = fs::absolute(flags.get("out")).lexically_normal().string();
-  if (auto e = parse_scenarios(flags.get("scenarios", "all"), &def.scenarios); !e.empty()) {
-    return refuse("--scenarios: " + e);
-  }
-  if (auto e = parse_taus(flags.get("taus", kDefaultTaus), &def.taus); !e.empty()) {
-    return refuse("--taus: " + e);
-  }
-  if (auto e = parse_seeds(flags.get("seeds", kDefaultSeeds), &def.seeds); !e.empty()) {
-    return refuse("--seeds: " + e);
-  }
-  if (flags.has("ticks")) {
-    try {
-      size_t used = 0;
-      const std::string t = flags.get("ticks");
-      def.ticks = std::stoull(t, &used);
-      if (used != t.size() || def.ticks == 0 || t[0] == '-') throw std::invalid_argument(t);
-    } catch (const std::exception&) {
-      return refuse("--ticks: '" + flags.get("ticks") + "' is not a positive number of ticks");
-    }
-  }
-  // Checked here, so that a typo is not 1,890 failed runs.
-  swarm::monitor::EvaluationRows rows;
-  def.evaluations = flags.get("evaluations");
-  if (!def.evaluations.empty() && !swarm::monitor::parse_evaluation_rows(def.evaluations, &rows)) {
-    return refuse("--evaluations: '" + def.evaluations + "' is not all, children or none");
-  }
-  swarm::Compression compress;
-  def.compress = flags.get("compress");
-  if (!def.compress.empty() && !swarm::parse_compression(def.compress, &compress)) {
-    return refuse("--compress: '" + def.compress + "' is not none or zstd");
-  }
-  def.jobs = static_cast<int>(std::max(1L, ::sysconf(_SC_NPROCESSORS_ONLN)));
-  if (flags.has("jobs")) {
-    try {
-      size_t used = 0;
-      const std::string j = flags.get("jobs");
-      def.jobs = std::stoi(j, &used);
-      if (used != j.size() || def.jobs < 1) throw std::invalid_argument(j);
-    } catch (const std::exception&) {
-      return refuse("--jobs: '" + flags.get("jobs") + "' is not a positive number");
-    }
-  }
-  def.runner = fs::absolute(flags.has("runner") ? fs::path(flags.get("runner"))
-                                                 : exe_dir() / "swarm_run")
-                   .lexically_normal()
-                   .string();
-  if (flags.has("scenario-dir")) {
-    def.scenario_dir = fs::absolute(flags.get("scenario-dir")).lexically_normal().string();
-  } else {
-    std::string tried;
-    def.scenario_dir = default_scenario_dir(&tried);
-    if (def.scenario_dir.empty()) {
-      return refuse("no scenario folder found (tried " + tried + "); give --scenario-dir");
-    }
-  }
-  if (auto e = check_scenarios(def); !e.empty()) return refuse(e);
+  if (auto e = load_sweep_def(flags, exe_dir().string(), &def); !e.empty()) return refuse(e);
   const bool dry = flags.has("print-commands") || flags.has("slurm");
   if (::access(def.runner.c_str(), X_OK) != 0) {
     const std::string why = "runner " + def.runner + " is not an executable file (see --runner)";

@@ -2,6 +2,8 @@
 
 #include "common/text.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstring>
@@ -9,7 +11,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/output_file.h"
 #include "monitor/run_folder.h"
+#include "monitor/run_outputs.h"
 
 namespace swarm::sweep {
 namespace {
@@ -260,6 +264,61 @@ std::string slurm_script(const SweepDef& def, const Plan& plan) {
   o << "  *) echo \"no run for array index $SLURM_ARRAY_TASK_ID\" >&2; exit 2 ;;\n"
     << "esac\n";
   return o.str();
+}
+
+std::string load_sweep_def(const Flags& flags, const std::string& exe_dir, SweepDef* def) {
+  def->out = fs::absolute(flags.get("out")).lexically_normal().string();
+  if (auto e = parse_scenarios(flags.get("scenarios", "all"), &def->scenarios); !e.empty()) {
+    return "--scenarios: " + e;
+  }
+  if (auto e = parse_taus(flags.get("taus", kDefaultTaus), &def->taus); !e.empty()) {
+    return "--taus: " + e;
+  }
+  if (auto e = parse_seeds(flags.get("seeds", kDefaultSeeds), &def->seeds); !e.empty()) {
+    return "--seeds: " + e;
+  }
+  if (flags.has("ticks") && (!parse_u64(flags.get("ticks"), &def->ticks) || def->ticks == 0)) {
+    return "--ticks: '" + flags.get("ticks") + "' is not a positive number of ticks";
+  }
+  monitor::EvaluationRows rows;
+  def->evaluations = flags.get("evaluations");
+  if (!def->evaluations.empty() && !monitor::parse_evaluation_rows(def->evaluations, &rows)) {
+    return "--evaluations: '" + def->evaluations + "' is not all, children or none";
+  }
+  Compression compress;
+  def->compress = flags.get("compress");
+  if (!def->compress.empty() && !parse_compression(def->compress, &compress)) {
+    return "--compress: '" + def->compress + "' is not none or zstd";
+  }
+  def->jobs = static_cast<int>(std::max(1L, ::sysconf(_SC_NPROCESSORS_ONLN)));
+  if (flags.has("jobs")) {
+    uint64_t j = 0;
+    if (!parse_u64(flags.get("jobs"), &j) || j < 1 || j > 4096) {
+      return "--jobs: '" + flags.get("jobs") + "' is not a positive number";
+    }
+    def->jobs = static_cast<int>(j);
+  }
+  def->runner = fs::absolute(flags.has("runner") ? fs::path(flags.get("runner"))
+                                                  : fs::path(exe_dir) / "swarm_run")
+                    .lexically_normal()
+                    .string();
+  if (flags.has("scenario-dir")) {
+    def->scenario_dir = fs::absolute(flags.get("scenario-dir")).lexically_normal().string();
+  } else {
+    std::string tried;
+    for (const auto& c : scenario_dir_candidates(exe_dir)) {
+      std::error_code ec;
+      if (fs::is_directory(c, ec)) {
+        def->scenario_dir = c;
+        break;
+      }
+      tried += (tried.empty() ? "" : ", ") + c;
+    }
+    if (def->scenario_dir.empty()) {
+      return "no scenario folder found (tried " + tried + "); give --scenario-dir";
+    }
+  }
+  return check_scenarios(*def);
 }
 
 }  // namespace swarm::sweep

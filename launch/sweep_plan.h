@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "common/flags.h"
+
 namespace swarm::sweep {
 
 // The paper's grid (§4).
@@ -57,6 +59,13 @@ std::string check_scenarios(const SweepDef& def);
 // the CMAKE_HOME_DIRECTORY recorded in <exe_dir>/../CMakeCache.txt (any build
 // folder). Absolute, normalised paths; the last only if the cache says.
 std::vector<std::string> scenario_dir_candidates(const std::string& exe_dir);
+
+// The sweep's flags (apps/swarm_sweep.cpp) into `def`: paths made absolute,
+// lists parsed, --evaluations and --compress checked here so that a typo is
+// not 1,890 failed runs, the runner defaulting to swarm_run in `exe_dir` and
+// the scenarios to the first candidate folder that exists. "" or the error,
+// naming the flag.
+std::string load_sweep_def(const Flags& flags, const std::string& exe_dir, SweepDef* def);
 
 struct RunSpec {
   std::string scenario;

@@ -353,5 +353,39 @@ TEST_F(SweepTest, StopForwardsSigtermAndWaitsForCheckpoints) {
   EXPECT_EQ(next.resumed, 2);
 }
 
+// The sweep's flags: each bad one is named, so that a typo is refused
+// before 1,890 runs fail; the defaults come from where the program is.
+TEST_F(SweepTest, FlagsAreCheckedAndDefaultsFound) {
+  const std::string scen = (dir_ / "scenarios").string();
+  auto load = [&](std::vector<std::string> args, SweepDef* d) {
+    Flags flags({"out", "scenarios", "taus", "seeds", "ticks", "evaluations", "compress", "jobs",
+                 "runner", "scenario-dir"},
+                {});
+    args.insert(args.begin(), "swarm_sweep");
+    std::vector<const char*> argv;
+    for (const auto& a : args) argv.push_back(a.c_str());
+    EXPECT_EQ(flags.parse(static_cast<int>(argv.size()), argv.data()), "");
+    return load_sweep_def(flags, (dir_ / "bin").string(), d);
+  };
+  const std::vector<std::string> ok = {"--out", "g", "--scenarios", "season1", "--scenario-dir", scen};
+  SweepDef d;
+  ASSERT_EQ(load(ok, &d), "");
+  EXPECT_EQ(d.runner, (dir_ / "bin" / "swarm_run").string());
+  EXPECT_EQ(d.scenario_dir, scen);
+  EXPECT_TRUE(fs::path(d.out).is_absolute());
+  EXPECT_EQ(d.ticks, 0u);
+  for (const auto& [flag, value, says] :
+       {std::tuple{"--ticks", "12x", "--ticks: '12x'"}, std::tuple{"--ticks", "0", "--ticks: '0'"},
+        std::tuple{"--jobs", "-2", "--jobs: '-2'"},
+        std::tuple{"--evaluations", "parents", "--evaluations: 'parents'"},
+        std::tuple{"--compress", "gzip", "--compress: 'gzip'"},
+        std::tuple{"--seeds", "3-1", "--seeds: "}}) {
+    auto args = ok;
+    args.insert(args.end(), {flag, value});
+    SweepDef bad;
+    EXPECT_NE(load(args, &bad).find(says), std::string::npos) << flag << " " << value;
+  }
+}
+
 }  // namespace
 }  // namespace swarm::sweep
