@@ -82,11 +82,10 @@ bool join(DdsBus& bus, swarm::robot::Joiner& joiner, bool ready, uint64_t idle) 
   return !swarm::stop_requested();
 }
 
-// The radio, once it has discovered the swarm: done during the run, the
-// discovery of the 2 x N x (N-1) gossip endpoints slowed the first
-// thousands of ticks to a crawl and made robots miss deadlines. Bounded: a
-// swarm with robots missing starts anyway; newscast absorbs messages to
-// peers not matched yet.
+// The radio, once it has discovered the swarm: discovering the 2 x N x
+// (N-1) gossip endpoints during the run slows the first thousands of ticks
+// to a crawl and makes robots miss deadlines. Bounded: a swarm with robots
+// missing starts anyway; newscast absorbs messages to peers not matched yet.
 std::unique_ptr<swarm::dds::DdsRadio> open_radio(DdsBus& bus, const swarm::apps::ProcessSetup& ps,
                                                  uint32_t id, const Options& o) {
   const auto robots = static_cast<uint32_t>(ps.setup.world.robot_count);
@@ -128,7 +127,7 @@ struct Finish : swarm::StatusHandler {
 };
 
 // Frames come through the listener; this thread only watches for the end
-// (50 robots polling at 10 Hz were 1,000 wakeups a second).
+// (50 robots polling at 10 Hz would be 1,000 wakeups a second).
 void run_until_finished(DdsBus& bus, const swarm::robot::RobotNode& node, const Finish& finish,
                         uint64_t idle) {
   auto last_frame = Clock::now();

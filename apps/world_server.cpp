@@ -36,9 +36,9 @@ constexpr const char* kUsageTail = R"(  --deadline-ms MS  how long a tick waits 
 Exit status: 0 done or stopped by SIGINT/SIGTERM, 1 failed, 2 bad input.
 )";
 
-// A frame is sent again after this long without all answers. At 20 ms a
-// slow tick (gossip load) drew a second frame and 50 duplicate motors,
-// making the next tick slower still.
+// A frame is sent again after this long without all answers. Much shorter
+// (20 ms), a tick slowed by gossip load draws a second frame and 50
+// duplicate motors, which make the next tick slower still.
 constexpr int64_t kRepublishMs = 100;
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
