@@ -204,6 +204,18 @@ std::vector<ConfigError> ExperimentFile::parse(const std::string& text, const st
     prob(r.has_loss_in_good(), r.loss_in_good(), "radio.loss_in_good");
     prob(r.has_loss_in_bad(), r.loss_in_bad(), "radio.loss_in_bad");
     prob(r.has_duplicate(), r.duplicate(), "radio.duplicate");
+    prob(r.has_reorder(), r.reorder(), "radio.reorder");
+    check(!r.has_reorder_max_ticks() || (r.reorder_max_ticks() >= 1 && r.reorder_max_ticks() <= 100000),
+          "radio.reorder_max_ticks", "must be in [1, 100000]");
+    check(!(r.reorder() > 0) || r.reorder_max_ticks() >= 1, "radio.reorder",
+          "needs reorder_max_ticks >= 1 (how much longer a message is held)");
+    for (const auto& p : r.partition()) {
+      check(!p.has_groups() || (p.groups() >= 2 && p.groups() <= 1024), "radio.partition",
+            "groups must be in [2, 1024] (got " + std::to_string(p.groups()) + ")");
+      check(p.from_tick() < p.to_tick(), "radio.partition",
+            "needs from_tick < to_tick (got " + std::to_string(p.from_tick()) + " and " +
+                std::to_string(p.to_tick()) + ")");
+    }
   }
   if (e.has_output()) {
     const auto& o = e.output();

@@ -34,6 +34,13 @@ void FaultyRadio::restore(State s) {
   counters_ = s.counters;
 }
 
+bool FaultyRadio::partitioned(uint32_t a, uint32_t b, uint64_t now) const {
+  for (const FaultDef::Partition& p : def_.partitions) {
+    if (now >= p.from_tick && now < p.to_tick && a % p.groups != b % p.groups) return true;
+  }
+  return false;
+}
+
 bool FaultyRadio::lose_one() {
   bool lost = false;
   if (def_.gilbert_elliott) {
@@ -49,6 +56,10 @@ void FaultyRadio::send(const GossipMessage& msg, uint64_t now) {
   ++counters_.sent;
   if (is_down(msg.sender) || is_down(msg.destination)) {
     ++counters_.dropped_down;
+    return;
+  }
+  if (partitioned(msg.sender, msg.destination, now)) {
+    ++counters_.dropped_partition;
     return;
   }
   if (lose_one()) {
@@ -77,24 +88,38 @@ void FaultyRadio::receive(uint32_t node, uint64_t now, std::vector<GossipMessage
     scratch_.clear();
     return;
   }
-  if (def_.delay == 0 && held_.empty()) {
+  if (def_.delay == 0 && def_.reorder == 0.0 && held_.empty()) {
     counters_.delivered += scratch_.size();
     for (GossipMessage& m : scratch_) out.push_back(std::move(m));
     scratch_.clear();
     return;
   }
   std::vector<Held>& q = held_[node];
-  for (GossipMessage& m : scratch_) q.push_back(Held{now + def_.delay, std::move(m)});
+  for (GossipMessage& m : scratch_) {
+    uint64_t release = now + def_.delay;
+    if (def_.reorder > 0.0 && rng_.bernoulli(def_.reorder)) {
+      release += 1 + rng_.below(static_cast<uint32_t>(def_.reorder_max_ticks));
+      ++counters_.reordered;
+    }
+    q.push_back(Held{release, std::move(m)});
+  }
   scratch_.clear();
-  // Release in arrival order; arrival ticks are non-decreasing, so the ready
-  // ones form a prefix.
-  size_t n = 0;
-  while (n < q.size() && q[n].release <= now) {
-    out.push_back(std::move(q[n].msg));
-    ++n;
+  // Release the ready ones in arrival order. Without reordering they form a
+  // prefix (release ticks are non-decreasing); with it, the rest keep their
+  // order behind.
+  size_t kept = 0;
+  uint64_t n = 0;
+  for (size_t k = 0; k < q.size(); ++k) {
+    if (q[k].release <= now) {
+      out.push_back(std::move(q[k].msg));
+      ++n;
+    } else {
+      if (kept != k) q[kept] = std::move(q[k]);
+      ++kept;
+    }
   }
   counters_.delivered += n;
-  q.erase(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(n));
+  q.resize(kept);
   if (q.empty()) held_.erase(node);
 }
 

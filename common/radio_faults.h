@@ -8,13 +8,21 @@
 //
 // Faults, in the order they are applied to one sent message:
 //  1. down nodes: a message from or to a node that is down is dropped;
-//  2. loss: Gilbert-Elliott two-state channel (if enabled), stepped once per
+//  2. partitions: while a partition is on, a message between two of its
+//     groups is dropped (no randomness: the split is the node id modulo the
+//     group count, which mixes the swarm as well as any split, since the
+//     radio reaches every robot wherever it is);
+//  3. loss: Gilbert-Elliott two-state channel (if enabled), stepped once per
 //     message, then independent loss with probability `loss` (both may apply);
-//  3. duplication: a surviving message is sent twice with probability
+//  4. duplication: a surviving message is sent twice with probability
 //     `duplicate`.
 // On receive: a node that is down drains and discards everything; otherwise
-// each message is held `delay` ticks after the inner radio produced it.
-// All randomness comes from Rng(seed, Rng::kRadioFaultStream).
+// each message is held `delay` ticks after the inner radio produced it, and
+// with probability `reorder` 1..reorder_max_ticks more, so that messages
+// behind it overtake it.
+// All randomness comes from Rng(seed, Rng::kRadioFaultStream); a fault that
+// is off draws nothing, so turning one on changes no other fault's draws
+// before its first use.
 
 #include <cstdint>
 #include <set>
@@ -36,15 +44,26 @@ struct FaultDef {
   double loss_in_bad = 1.0;
   uint64_t delay = 0;      // extra ticks a message is held on the receive side
   double duplicate = 0.0;  // probability a surviving message is delivered twice
+  double reorder = 0.0;    // probability a received message is held longer
+  uint64_t reorder_max_ticks = 0;  // ... by 1..this many ticks (uniform)
+  // The swarm split into `groups` (node id mod groups) during [from, to).
+  struct Partition {
+    uint32_t groups = 2;
+    uint64_t from_tick = 0;
+    uint64_t to_tick = 0;
+  };
+  std::vector<Partition> partitions;
 };
 
 struct FaultCounters {
   uint64_t sent = 0;          // calls to send()
   uint64_t dropped_loss = 0;  // by the loss models
   uint64_t dropped_down = 0;  // from/to a down node (at send or receive)
+  uint64_t dropped_partition = 0;  // between groups of a partition
   uint64_t duplicated = 0;    // extra copies forwarded
   uint64_t forwarded = 0;     // handed to the inner radio (copies included)
   uint64_t delivered = 0;     // handed out by receive()
+  uint64_t reordered = 0;     // held longer, so that later ones overtake them
 };
 
 class FaultyRadio : public Radio {
@@ -62,6 +81,8 @@ class FaultyRadio : public Radio {
   const FaultCounters& counters() const { return counters_; }
   const FaultDef& def() const { return def_; }
   bool channel_bad() const { return bad_; }  // Gilbert-Elliott state
+  // Whether a partition separates `a` from `b` at tick `now`.
+  bool partitioned(uint32_t a, uint32_t b, uint64_t now) const;
 
   struct Held {
     uint64_t release;

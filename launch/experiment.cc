@@ -250,6 +250,11 @@ std::vector<ConfigError> make_setup(const ExperimentFile& f, Setup* out) {
     if (r.has_loss_in_bad()) s.faults.loss_in_bad = r.loss_in_bad();
     if (r.has_delay()) s.faults.delay = r.delay();
     if (r.has_duplicate()) s.faults.duplicate = r.duplicate();
+    if (r.has_reorder()) s.faults.reorder = r.reorder();
+    if (r.has_reorder_max_ticks()) s.faults.reorder_max_ticks = r.reorder_max_ticks();
+    for (const auto& p : r.partition()) {
+      s.faults.partitions.push_back({p.has_groups() ? p.groups() : 2u, p.from_tick(), p.to_tick()});
+    }
   }
 
   // Outputs.
@@ -352,6 +357,14 @@ proto::Experiment effective_experiment(const Setup& s) {
   r->set_loss_in_bad(s.faults.loss_in_bad);
   r->set_delay(static_cast<uint32_t>(s.faults.delay));
   r->set_duplicate(s.faults.duplicate);
+  r->set_reorder(s.faults.reorder);
+  r->set_reorder_max_ticks(static_cast<uint32_t>(s.faults.reorder_max_ticks));
+  for (const auto& p : s.faults.partitions) {
+    auto* pp = r->add_partition();
+    pp->set_groups(p.groups);
+    pp->set_from_tick(p.from_tick);
+    pp->set_to_tick(p.to_tick);
+  }
   auto* o = e.mutable_output();
   o->set_dir(s.out_dir);
   o->set_sample_step(s.metrics.sample_step);

@@ -37,7 +37,8 @@ OneProcessSwarm::OneProcessSwarm(const Setup& setup, monitor::RunOutputs* out)
       world_node_(&world_, &bus_, /*all_present=*/true),
       monitor_(static_cast<uint32_t>(setup.world.robot_count), setup.metrics, setup.world.schedule, out) {
   const auto& f = setup.faults;
-  const bool faults = f.loss > 0 || f.gilbert_elliott || f.delay > 0 || f.duplicate > 0;
+  const bool faults = f.loss > 0 || f.gilbert_elliott || f.delay > 0 || f.duplicate > 0 ||
+                      f.reorder > 0 || !f.partitions.empty();
   if (faults) faulty_ = std::make_unique<FaultyRadio>(radio_, f, setup.seed);
   Radio* radio = nullptr;
   if (setup.gossip) radio = faults ? static_cast<Radio*>(faulty_.get()) : &radio_;
@@ -101,8 +102,9 @@ void OneProcessSwarm::save(proto::Checkpoint* out) const {
     }
     for (uint32_t d : fs.down) rs->add_fault_down(d);
     const auto& c = fs.counters;
+    // The last two came later: a checkpoint with the first six still loads.
     for (uint64_t v : {c.sent, c.dropped_loss, c.dropped_down, c.duplicated, c.forwarded,
-                       c.delivered}) {
+                       c.delivered, c.dropped_partition, c.reordered}) {
       rs->add_fault_counters(v);
     }
   }
@@ -135,7 +137,7 @@ std::string OneProcessSwarm::restore(const proto::Checkpoint& in) {
   radio_.restore(mem);
   if (faulty_) {
     FaultyRadio::State fs;
-    if (rs.fault_rng_size() != 4 || rs.fault_counters_size() != 6) {
+    if (rs.fault_rng_size() != 4 || (rs.fault_counters_size() != 6 && rs.fault_counters_size() != 8)) {
       return "checkpoint has no fault-wrapper state but the setup injects faults";
     }
     std::copy(rs.fault_rng().begin(), rs.fault_rng().end(), fs.rng.begin());
@@ -145,7 +147,16 @@ std::string OneProcessSwarm::restore(const proto::Checkpoint& in) {
     }
     fs.down.insert(rs.fault_down().begin(), rs.fault_down().end());
     const auto& c = rs.fault_counters();
-    fs.counters = {c[0], c[1], c[2], c[3], c[4], c[5]};
+    fs.counters.sent = c[0];
+    fs.counters.dropped_loss = c[1];
+    fs.counters.dropped_down = c[2];
+    fs.counters.duplicated = c[3];
+    fs.counters.forwarded = c[4];
+    fs.counters.delivered = c[5];
+    if (c.size() == 8) {
+      fs.counters.dropped_partition = c[6];
+      fs.counters.reordered = c[7];
+    }
     faulty_->restore(fs);
   }
   return "";

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "common/radio_memory.h"
@@ -161,6 +162,83 @@ TEST(FaultyRadioTest, SameSeedSameFaults) {
   InMemoryRadio i1, i2;
   FaultyRadio a(i1, def, 99), b(i2, def, 99);
   EXPECT_EQ(lost_pattern(a, 3000), lost_pattern(b, 3000));
+}
+
+TEST(FaultyRadioTest, APartitionDropsOnlyBetweenGroupsAndOnlyWhileOn) {
+  InMemoryRadio inner;
+  FaultDef def;
+  def.partitions.push_back({2, 100, 200});  // even ids | odd ids, ticks [100, 200)
+  FaultyRadio radio(inner, def, 1);
+  std::vector<GossipMessage> got;
+  auto through = [&](uint32_t from, uint32_t to, uint64_t t) {
+    got.clear();
+    radio.send(msg(from, to), t);
+    radio.receive(to, t + 1, got);  // the in-memory radio delivers next tick
+    return got.size() == 1;
+  };
+  EXPECT_TRUE(through(0, 1, 99));    // not yet
+  EXPECT_FALSE(through(0, 1, 100));  // across
+  EXPECT_FALSE(through(3, 2, 150));
+  EXPECT_TRUE(through(0, 2, 150));   // within a group
+  EXPECT_TRUE(through(1, 3, 199));
+  EXPECT_TRUE(through(0, 1, 200));   // healed
+  EXPECT_EQ(radio.counters().dropped_partition, 2u);
+  EXPECT_TRUE(radio.partitioned(4, 7, 120));
+  EXPECT_FALSE(radio.partitioned(4, 6, 120));
+}
+
+TEST(FaultyRadioTest, ThreeGroupsSplitByIdModuloThree) {
+  InMemoryRadio inner;
+  FaultDef def;
+  def.partitions.push_back({3, 0, 10});
+  FaultyRadio radio(inner, def, 1);
+  EXPECT_FALSE(radio.partitioned(0, 3, 5));
+  EXPECT_TRUE(radio.partitioned(0, 1, 5));
+  EXPECT_TRUE(radio.partitioned(1, 2, 5));
+  EXPECT_FALSE(radio.partitioned(2, 5, 5));
+}
+
+TEST(FaultyRadioTest, ReorderingLetsLaterMessagesOvertakeAndLosesNone) {
+  InMemoryRadio inner;
+  FaultDef def;
+  def.reorder = 0.3;
+  def.reorder_max_ticks = 5;
+  FaultyRadio radio(inner, def, 9);
+  std::vector<GossipMessage> got;
+  const int n = 5000;
+  for (int t = 0; t < n; ++t) {
+    radio.send(msg(0, 1, t), t);
+    radio.receive(1, t, got);
+  }
+  for (int t = n; t < n + 6; ++t) radio.receive(1, t, got);
+  ASSERT_EQ(got.size(), static_cast<size_t>(n));  // every one, once
+  int overtaken = 0;
+  uint64_t highest = 0;
+  for (const auto& m : got) {
+    if (m.exchange_id < highest) ++overtaken;
+    highest = std::max(highest, m.exchange_id);
+  }
+  EXPECT_GT(overtaken, n / 10);
+  EXPECT_NEAR(radio.counters().reordered / static_cast<double>(n), 0.3, 0.03);
+  EXPECT_EQ(radio.counters().delivered, static_cast<uint64_t>(n));
+}
+
+TEST(FaultyRadioTest, ReorderedMessagesAreHeldAtMostTheirMaximum) {
+  InMemoryRadio inner;
+  FaultDef def;
+  def.delay = 2;
+  def.reorder = 1.0;
+  def.reorder_max_ticks = 3;
+  FaultyRadio radio(inner, def, 5);
+  std::vector<GossipMessage> got;
+  radio.send(msg(0, 1, 7), 0);
+  int at = -1;
+  for (int t = 0; t < 10 && at < 0; ++t) {
+    radio.receive(1, t, got);
+    if (!got.empty()) at = t;
+  }
+  EXPECT_GE(at, 3);  // delay 2, then 1..3 more
+  EXPECT_LE(at, 5);
 }
 
 }  // namespace

@@ -86,9 +86,13 @@ TEST(OneProcessSwarmTest, GossipOffLeavesCachesEmpty) {
 }
 
 // Resume after a stop gives the same final state as an uninterrupted run,
-// with radio faults on so that in-flight and delayed messages are exercised.
+// with radio faults on so that in-flight, delayed and reordered messages
+// are exercised, and the checkpoint falls inside a partition.
 TEST(OneProcessSwarmTest, RestoredCheckpointContinuesBitIdentically) {
-  const auto setup = small_setup(11, "radio { loss: 0.2 delay: 3 duplicate: 0.05 }\n");
+  const auto setup = small_setup(11,
+                                 "radio { loss: 0.2 delay: 3 duplicate: 0.05 reorder: 0.2 "
+                                 "reorder_max_ticks: 4 partition { from_tick: 5000 to_tick: "
+                                 "12000 } }\n");
   OneProcessSwarm whole(setup, nullptr);
   run(whole, 20000);
 
@@ -112,8 +116,13 @@ TEST(OneProcessSwarmTest, RestoredCheckpointContinuesBitIdentically) {
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].fitness_w, b[i].fitness_w) << i;
   ASSERT_NE(whole.faulty_radio(), nullptr);
-  EXPECT_EQ(whole.faulty_radio()->counters().delivered,
-            resumed.faulty_radio()->counters().delivered);
+  const FaultCounters& cw = whole.faulty_radio()->counters();
+  const FaultCounters& cr = resumed.faulty_radio()->counters();
+  EXPECT_EQ(cw.delivered, cr.delivered);
+  EXPECT_EQ(cw.reordered, cr.reordered);
+  EXPECT_EQ(cw.dropped_partition, cr.dropped_partition);
+  EXPECT_GT(cw.reordered, 0u);
+  EXPECT_GT(cw.dropped_partition, 0u);
 }
 
 TEST(OneProcessSwarmTest, RestoreRefusesAnotherRobotCount) {
