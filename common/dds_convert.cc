@@ -92,6 +92,11 @@ void to_wire(const EvaluationReport& r, swarm_dds_EvaluationReport* out) {
   out->gossip_sent = r.gossip_sent;
   out->gossip_received = r.gossip_received;
   out->gossip_rejected = r.gossip_rejected;
+  // Borrowed: `r` outlives the write.
+  out->cache_peers._buffer = const_cast<uint32_t*>(r.cache_peers.data());
+  out->cache_peers._length = out->cache_peers._maximum = static_cast<uint32_t>(r.cache_peers.size());
+  out->cache_peers._release = false;
+  out->cache_age_mean = r.cache_age_mean;
 }
 
 std::string from_wire(const swarm_dds_EvaluationReport& in, uint32_t robots,
@@ -101,6 +106,13 @@ std::string from_wire(const swarm_dds_EvaluationReport& in, uint32_t robots,
     return "report fitness is not a finite non-negative number";
   }
   if (in.tau == 0) return "report with tau 0";
+  if (in.cache_peers._length > robots) return "report with more cache peers than robots";
+  for (uint32_t k = 0; k < in.cache_peers._length; ++k) {
+    if (in.cache_peers._buffer[k] >= robots) return "report names an unknown cache peer";
+  }
+  if (!std::isfinite(in.cache_age_mean) || in.cache_age_mean < 0) {
+    return "report cache age is not a finite non-negative number";
+  }
   out->robot_id = in.robot_id;
   out->tick = in.tick;
   out->tau = in.tau;
@@ -116,6 +128,8 @@ std::string from_wire(const swarm_dds_EvaluationReport& in, uint32_t robots,
   out->gossip_sent = in.gossip_sent;
   out->gossip_received = in.gossip_received;
   out->gossip_rejected = in.gossip_rejected;
+  out->cache_peers.assign(in.cache_peers._buffer, in.cache_peers._buffer + in.cache_peers._length);
+  out->cache_age_mean = in.cache_age_mean;
   return "";
 }
 

@@ -46,6 +46,11 @@ struct EvaluationReport {
   uint64_t gossip_sent = 0;
   uint64_t gossip_received = 0;
   uint64_t gossip_rejected = 0;
+  // The overlay as this robot sees it: the robots whose items its cache
+  // holds (the monitor draws the who-knows-whom graph from these), and the
+  // mean age of those items in ticks.
+  std::vector<uint32_t> cache_peers;
+  double cache_age_mean = 0.0;
   friend bool operator==(const EvaluationReport&, const EvaluationReport&) = default;
 };
 

@@ -5,6 +5,7 @@ add_library(swarm_monitor STATIC
   monitor_node.cc
   summary.cc
   metrics_codec.cc
+  overlay.cc
   run_folder.cc
 )
 add_library(swarm::monitor ALIAS swarm_monitor)

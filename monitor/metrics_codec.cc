@@ -11,6 +11,10 @@ void save_metrics(const SwarmMetrics::State& s, proto::MonitorState* out) {
   out->mutable_gossip_sent()->Assign(s.gossip_sent.begin(), s.gossip_sent.end());
   out->mutable_gossip_received()->Assign(s.gossip_received.begin(), s.gossip_received.end());
   out->mutable_gossip_rejected()->Assign(s.gossip_rejected.begin(), s.gossip_rejected.end());
+  for (const auto& peers : s.cache_peers) {
+    out->add_cache_peers()->mutable_ids()->Assign(peers.begin(), peers.end());
+  }
+  out->mutable_cache_age()->Assign(s.cache_age.begin(), s.cache_age.end());
   out->set_integral(s.integral);
   out->set_integral_tick(s.integral_tick);
   out->set_next_sample(s.next_sample);
@@ -33,6 +37,10 @@ void save_metrics(const SwarmMetrics::State& s, proto::MonitorState* out) {
     p->set_gossip_rejected(x.gossip_rejected);
     p->set_evaluations(x.evaluations);
     p->set_integral(s.integral_at_sample[i]);
+    p->set_overlay_components(x.overlay_components);
+    p->set_overlay_largest(x.overlay_largest);
+    p->set_overlay_min_in_degree(x.overlay_min_in_degree);
+    p->set_mean_item_age(x.mean_item_age);
   }
 }
 
@@ -52,6 +60,20 @@ std::string load_metrics(const proto::MonitorState& in, size_t robots,
   s->gossip_sent.assign(in.gossip_sent().begin(), in.gossip_sent().end());
   s->gossip_received.assign(in.gossip_received().begin(), in.gossip_received().end());
   s->gossip_rejected.assign(in.gossip_rejected().begin(), in.gossip_rejected().end());
+  // Older checkpoints have no overlay: it fills in from the next reports.
+  s->cache_peers.assign(robots, {});
+  s->cache_age.assign(robots, -1.0);
+  if (in.cache_peers_size() != 0 || in.cache_age_size() != 0) {
+    if (static_cast<size_t>(in.cache_peers_size()) != robots ||
+        static_cast<size_t>(in.cache_age_size()) != robots) {
+      return "monitor state's overlay is for another robot count";
+    }
+    for (size_t i = 0; i < robots; ++i) {
+      const auto& ids = in.cache_peers(static_cast<int>(i)).ids();
+      s->cache_peers[i].assign(ids.begin(), ids.end());
+      s->cache_age[i] = in.cache_age(static_cast<int>(i));
+    }
+  }
   s->integral = in.integral();
   s->integral_tick = in.integral_tick();
   s->next_sample = in.next_sample();
@@ -75,6 +97,10 @@ std::string load_metrics(const proto::MonitorState& in, size_t robots,
     x.gossip_received = p.gossip_received();
     x.gossip_rejected = p.gossip_rejected();
     x.evaluations = p.evaluations();
+    x.overlay_components = p.overlay_components();
+    x.overlay_largest = p.overlay_largest();
+    x.overlay_min_in_degree = p.overlay_min_in_degree();
+    x.mean_item_age = p.mean_item_age();
     s->samples.push_back(x);
     s->integral_at_sample.push_back(p.integral());
   }

@@ -35,7 +35,7 @@ std::string RunOutputs::timeseries_header() {
       "tick,season,fitness,fitness_w,mean_tau,plants_per_tick,robots_present,"
       "mean_cache_fill,gossip_sent,gossip_received,gossip_rejected,evaluations";
   for (int b = 0; b < kTauBins; ++b) h += ",tau_" + tau_bin_label(b);
-  return h + "\n";
+  return h + ",overlay_components,overlay_largest,overlay_min_in_degree,mean_item_age\n";
 }
 
 std::string RunOutputs::evaluations_header() {
@@ -78,7 +78,9 @@ void RunOutputs::write_sample(const Sample& s) {
     n = std::snprintf(row, sizeof row, ",%u", c);
     line.append(row, static_cast<size_t>(n));
   }
-  line += '\n';
+  n = std::snprintf(row, sizeof row, ",%u,%u,%u,%.6g\n", s.overlay_components, s.overlay_largest,
+                    s.overlay_min_in_degree, s.mean_item_age);
+  line.append(row, static_cast<size_t>(n));
   timeseries_.write(line);
 }
 

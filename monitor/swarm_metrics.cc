@@ -1,5 +1,7 @@
 #include "monitor/swarm_metrics.h"
 
+#include "monitor/overlay.h"
+
 #include <algorithm>
 #include <numeric>
 
@@ -32,6 +34,8 @@ SwarmMetrics::SwarmMetrics(uint32_t robots, const MetricsDef& def, std::vector<S
       gossip_sent_(robots, 0),
       gossip_received_(robots, 0),
       gossip_rejected_(robots, 0),
+      cache_peers_(robots),
+      cache_age_(robots, -1.0),
       next_sample_(def.sample_step) {
   if (phases_.empty()) phases_.push_back({0, 1});
 }
@@ -53,6 +57,8 @@ void SwarmMetrics::on_report(const EvaluationReport& r) {
   gossip_sent_[r.robot_id] = r.gossip_sent;
   gossip_received_[r.robot_id] = r.gossip_received;
   gossip_rejected_[r.robot_id] = r.gossip_rejected;
+  cache_peers_[r.robot_id] = r.cache_peers;
+  cache_age_[r.robot_id] = r.cache_age_mean;
   // Exact sum, not a running update, so no rounding drift over long runs.
   sum_fitness_ = std::accumulate(last_fitness_.begin(), last_fitness_.end(), 0.0);
   ++evaluations_;
@@ -120,6 +126,19 @@ int SwarmMetrics::advance_to(uint64_t tick) {
     s.gossip_rejected =
         std::accumulate(gossip_rejected_.begin(), gossip_rejected_.end(), uint64_t{0});
     s.evaluations = evaluations_;
+    const OverlayStats o = overlay_stats(cache_peers_);
+    s.overlay_components = o.components;
+    s.overlay_largest = o.largest;
+    s.overlay_min_in_degree = o.min_in_degree;
+    double age = 0.0;
+    uint32_t reported = 0;
+    for (double a : cache_age_) {
+      if (a >= 0) {
+        age += a;
+        ++reported;
+      }
+    }
+    s.mean_item_age = reported > 0 ? age / reported : 0.0;
     samples_.push_back(s);
     integral_at_sample_.push_back(integral_);
     next_sample_ += def_.sample_step;
@@ -178,9 +197,9 @@ std::vector<PhaseResult> SwarmMetrics::per_phase(uint64_t end_tick) const {
 
 SwarmMetrics::State SwarmMetrics::state() const {
   return State{last_fitness_,   last_tau_,        cache_fill_,        gossip_sent_,
-               gossip_received_, gossip_rejected_, integral_,          integral_tick_,
-               next_sample_,     last_plants_total_, evaluations_,     integral_at_sample_,
-               samples_};
+               gossip_received_, gossip_rejected_, cache_peers_,       cache_age_,
+               integral_,        integral_tick_,   next_sample_,       last_plants_total_,
+               evaluations_,     integral_at_sample_, samples_};
 }
 
 void SwarmMetrics::restore(const State& s) {
@@ -190,6 +209,8 @@ void SwarmMetrics::restore(const State& s) {
   gossip_sent_ = s.gossip_sent;
   gossip_received_ = s.gossip_received;
   gossip_rejected_ = s.gossip_rejected;
+  cache_peers_ = s.cache_peers;
+  cache_age_ = s.cache_age;
   integral_ = s.integral;
   integral_tick_ = s.integral_tick;
   next_sample_ = s.next_sample;

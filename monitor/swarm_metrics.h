@@ -46,6 +46,11 @@ struct Sample {
   uint64_t gossip_received = 0;
   uint64_t gossip_rejected = 0;
   uint64_t evaluations = 0;       // total reports so far
+  // The overlay from every robot's latest report (monitor/overlay.h).
+  uint32_t overlay_components = 0;
+  uint32_t overlay_largest = 0;
+  uint32_t overlay_min_in_degree = 0;
+  double mean_item_age = 0.0;     // over the robots that have reported, ticks
 };
 
 struct PhaseResult {
@@ -88,6 +93,8 @@ class SwarmMetrics {
     std::vector<uint32_t> last_tau;
     std::vector<uint32_t> cache_fill;
     std::vector<uint64_t> gossip_sent, gossip_received, gossip_rejected;
+    std::vector<std::vector<uint32_t>> cache_peers;
+    std::vector<double> cache_age;
     double integral = 0.0;
     uint64_t integral_tick = 0;
     uint64_t next_sample = 0;
@@ -112,6 +119,8 @@ class SwarmMetrics {
   std::vector<uint32_t> last_tau_;
   std::vector<uint32_t> cache_fill_;
   std::vector<uint64_t> gossip_sent_, gossip_received_, gossip_rejected_;
+  std::vector<std::vector<uint32_t>> cache_peers_;
+  std::vector<double> cache_age_;  // -1: no report yet
   double sum_fitness_ = 0.0;  // recomputed exactly on every report
   double integral_ = 0.0;     // integral of sum_fitness_ dt from 0 to integral_tick_
   uint64_t integral_tick_ = 0;

@@ -162,6 +162,13 @@ void Robot::finish_evaluation(uint64_t now, EvaluationReport& r) {
   r.gossip_sent = ns.requests_sent + ns.replies_sent;
   r.gossip_received = ns.received;
   r.gossip_rejected = ns.messages_rejected() + ns.items_dropped();
+  double age = 0.0;
+  for (const CacheItem& item : newscast_.cache()) {
+    r.cache_peers.push_back(item.robot_id);
+    age += static_cast<double>(now >= item.timestamp ? now - item.timestamp : 0);
+  }
+  if (!r.cache_peers.empty()) age /= static_cast<double>(r.cache_peers.size());
+  r.cache_age_mean = age;
   if (!is_child_) {
     // Re-evaluation: fitness becomes the mean of all its evaluations.
     GenomeRecord& g = population_[local_index_];

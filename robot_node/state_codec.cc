@@ -74,6 +74,8 @@ void save_report(const EvaluationReport& r, proto::EvaluationReportState* s) {
   s->set_gossip_sent(r.gossip_sent);
   s->set_gossip_received(r.gossip_received);
   s->set_gossip_rejected(r.gossip_rejected);
+  s->mutable_cache_peers()->Assign(r.cache_peers.begin(), r.cache_peers.end());
+  s->set_cache_age_mean(r.cache_age_mean);
 }
 
 EvaluationReport load_report(const proto::EvaluationReportState& s) {
@@ -93,6 +95,8 @@ EvaluationReport load_report(const proto::EvaluationReportState& s) {
   r.gossip_sent = s.gossip_sent();
   r.gossip_received = s.gossip_received();
   r.gossip_rejected = s.gossip_rejected();
+  r.cache_peers.assign(s.cache_peers().begin(), s.cache_peers().end());
+  r.cache_age_mean = s.cache_age_mean();
   return r;
 }
 

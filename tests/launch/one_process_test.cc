@@ -85,6 +85,36 @@ TEST(OneProcessSwarmTest, GossipOffLeavesCachesEmpty) {
   for (size_t i = 0; i < s.robot_count(); ++i) EXPECT_EQ(s.robot(i).cache_fill(), 0u);
 }
 
+// The overlay newscast builds: one strongly connected component without
+// faults; a partition into two groups splits it while on (no cache keeps an
+// item from across the split longer than max_item_age), and it is one
+// component again within a few exchange periods after it heals. It heals
+// here because 5 robots a group cannot fill a cache of 20, so every robot
+// keeps contacting its seed peers (every id); at 50 robots the caches fill
+// within a group and the split stays (docs/robustness.md).
+TEST(OneProcessSwarmTest, APartitionSplitsTheOverlayAndItHeals) {
+  // 10 robots, sample every 1000 ticks; partition [6000, 12000).
+  const auto setup = small_setup(
+      3, "radio { partition { groups: 2 from_tick: 6000 to_tick: 12000 } }\n");
+  OneProcessSwarm s(setup, nullptr);
+  run(s, 20000);
+  s.finish();
+  const auto& samples = s.monitor().metrics().samples();
+  ASSERT_EQ(samples.size(), 20u);
+  auto at = [&](uint64_t tick) { return samples[tick / 1000 - 1]; };
+  EXPECT_EQ(at(5000).overlay_components, 1u);
+  EXPECT_EQ(at(5000).overlay_largest, 10u);
+  EXPECT_GE(at(5000).overlay_min_in_degree, 1u);
+  // The items from across the split age out (max_item_age 3000): split.
+  EXPECT_EQ(at(11000).overlay_components, 2u);
+  EXPECT_EQ(at(11000).overlay_largest, 5u);
+  // Healed within 30 exchange periods (period 100 ticks).
+  EXPECT_EQ(at(15000).overlay_components, 1u);
+  EXPECT_EQ(at(20000).overlay_components, 1u);
+  EXPECT_GT(at(20000).mean_item_age, 0.0);
+  EXPECT_GT(s.faulty_radio()->counters().dropped_partition, 0u);
+}
+
 // Resume after a stop gives the same final state as an uninterrupted run,
 // with radio faults on so that in-flight, delayed and reordered messages
 // are exercised, and the checkpoint falls inside a partition.

@@ -72,9 +72,10 @@ void write_run(const fs::path& root, const std::string& scenario, const std::str
     }
     std::ostringstream row;
     // tick,season,fitness,fitness_w,mean_tau,plants_per_tick,robots_present,
-    // mean_cache_fill,gossip_*,evaluations, then 8 tau bins (10 robots).
+    // mean_cache_fill,gossip_*,evaluations, then 8 tau bins (10 robots),
+    // then the overlay (one component of 10, in-degree 9, items 150 ticks old).
     row << tick << "," << season << ",1," << plateau * i / rows << "," << 99 + i << ",0.5,10,20,1,1,0," << i
-        << ",0,0,4,6,0,0,0,0\n";
+        << ",0,0,4,6,0,0,0,0,1,10,9,150\n";
     csv += row.str();
   }
   spit(dir / "timeseries.csv", csv);
@@ -145,7 +146,7 @@ TEST_F(ReportTest, BadTimeseriesIsNotedWithFileAndLineAndLeftOut) {
   const RunSet set = load_runs(runs_.string());
   ASSERT_EQ(set.runs.size(), 1u);
   ASSERT_EQ(set.notes.size(), 2u);
-  EXPECT_NE(set.notes[0].find(bad.string() + ":2: expected 20 fields"), std::string::npos)
+  EXPECT_NE(set.notes[0].find(bad.string() + ":2: expected 24 fields"), std::string::npos)
       << set.notes[0];
   EXPECT_NE(set.notes[1].find("seed-3: no summary.json"), std::string::npos) << set.notes[1];
 }
