@@ -82,7 +82,9 @@ TEST(BadConfigTest, EveryShippedScenarioIsValid) {
     EXPECT_TRUE(errors.empty()) << to_string(errors);
     ++n;
   }
-  EXPECT_EQ(n, 20);  // 3 static + 6 dynamic (paper §4) + 8 gene-space and 3 tau-drift tests
+  // 3 static + 6 dynamic (paper §4), 8 gene-space and 3 tau-drift tests, 10
+  // robustness scenarios.
+  EXPECT_EQ(n, 30);
 }
 
 TEST(BadConfigTest, BadOverridesNameTheFlag) {
