@@ -1,10 +1,14 @@
 # Starting a swarm: the one-process runner and the sweep over a grid of
 # runs (libraries; the programs are in apps/), the launch script for the
 # distributed swarm, scenario files for the paper's grid.
-execute_process(COMMAND git rev-parse --short HEAD
-                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE SWARM_GIT_REVISION
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+# A tree without .git (a container build's context) names it with
+# -DSWARM_GIT_REVISION=...
+if(NOT SWARM_GIT_REVISION)
+  execute_process(COMMAND git rev-parse --short HEAD
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE SWARM_GIT_REVISION
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
 if(NOT SWARM_GIT_REVISION)
   set(SWARM_GIT_REVISION unknown)
 endif()
