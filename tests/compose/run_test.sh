@@ -1,0 +1,36 @@
+# The real thing: the image (built, or reused when up to date), then world,
+# monitor and 5 robots scaled by compose, taking free ids, run 20,000 ticks
+# on a DDS domain of their own. The monitor's summary.json and
+# timeseries.csv in the bind-mounted run folder show 5 robots present and
+# gossip delivered; `down` leaves nothing of the project behind (the trap
+# in lib.sh checks, also when the test fails).
+source "$(dirname "$0")/lib.sh" "$@"
+build_image
+mkdir -p "$WORK/out"
+chown "$SWARM_USER" "$WORK/out" 2>/dev/null
+export SWARM_OUT="$WORK/out" SWARM_ROBOTS=5 SWARM_TICKS=20000
+start=$(date +%s)
+# Bounded: a run that hangs is stopped and fails.
+timeout 300 "$COMPOSE" -p "$PROJECT" up --scale robot=5 --exit-code-from world >"$WORK/up.log" 2>&1
+rc=$?
+echo "up exited $rc after $(( $(date +%s) - start )) s"
+if [ $rc -ne 0 ]; then
+  tail -30 "$WORK/up.log" >&2
+  fail "compose up exited $rc"
+fi
+grep -q "world_server: 20000 ticks" "$WORK/up.log" || fail "no end line of the world in the log"
+sum="$WORK/out/summary.json"
+ts="$WORK/out/timeseries.csv"
+[ -f "$sum" ] && [ -f "$ts" ] || fail "no summary.json or timeseries.csv in the run folder: $(ls "$WORK/out")"
+grep -q '"complete": true' "$sum" || fail "summary not complete"
+grep -q '"ticks_done": "20000"' "$sum" || fail "summary: $(grep ticks_done "$sum")"
+col() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
+present=$(tail -1 "$ts" | cut -d, -f"$(col "$ts" robots_present)")
+received=$(awk -F, -v c="$(col "$ts" gossip_received)" 'NR > 1 { s += $c } END { print s + 0 }' "$ts")
+fill=$(tail -1 "$ts" | cut -d, -f"$(col "$ts" mean_cache_fill)")
+[ "$present" = 5 ] || fail "robots present at the end: $present, not 5"
+[ "$received" -gt 0 ] || fail "no gossip delivered"
+[ "$fill" = 4 ] || fail "mean cache fill at the end is $fill, not 4 (each robot knows the 4 others)"
+# Five robots, five distinct ids, each from the world's free ones.
+[ "$(ls "$WORK/out/robots" | grep -c '^robot-[0-4]\.log$')" = 5 ] || fail "robot logs: $(ls "$WORK/out/robots")"
+echo "ok: 5 robots present, $received gossip messages received, caches full"
