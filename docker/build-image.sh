@@ -19,6 +19,7 @@ usage: docker/build-image.sh [options]
   --base NAME     base image of both stages (default debian:12)
   --engine E      docker or podman (default: docker if its engine answers, else podman)
   --force         build even when an image of the same sources exists
+  --no-cache      build every layer afresh (implies --force)
   --print-engine  print the engine that would be used and exit
   --help          this text
 
@@ -34,6 +35,7 @@ tag="${SWARM_IMAGE:-evolving-swarm:latest}"
 base="debian:12"
 engine=""
 force=0
+no_cache=()
 print_engine=0
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -41,6 +43,7 @@ while [ $# -gt 0 ]; do
     --base) base="$2"; shift 2 ;;
     --engine) engine="$2"; shift 2 ;;
     --force) force=1; shift ;;
+    --no-cache) force=1; no_cache=(--no-cache); shift ;;
     --print-engine) print_engine=1; shift ;;
     --help|-h) usage; exit 0 ;;
     *) echo "build-image: unknown option $1 (see --help)" >&2; exit 2 ;;
@@ -134,7 +137,7 @@ pull=(--pull=never)
 [ "$engine" = docker ] && pull=()   # docker's default pulls only what it lacks
 say "building $tag with $engine from $base (sources $hash, revision $revision)"
 start=$(date +%s)
-$engine build "${pull[@]}" -f "$here/Dockerfile" -t "$tag" \
+$engine build "${pull[@]}" "${no_cache[@]}" -f "$here/Dockerfile" -t "$tag" \
   --build-arg "BASE=$base" --build-arg "GIT_REVISION=$revision" \
   --label "swarm.source-hash=$hash" "$root"
 say "built $tag in $(( $(date +%s) - start )) s"

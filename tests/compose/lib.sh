@@ -7,7 +7,7 @@ SRC="$1"; DOMAIN="$2"
 COMPOSE="$SRC/docker/compose.sh"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 skip() { echo "SKIP: $*" >&2; exit 77; }
-command -v docker-compose >/dev/null || skip "docker-compose not installed (scripts/install-deps.sh)"
+command -v docker-compose >/dev/null || skip "docker-compose not installed (scripts/install-container-deps.sh)"
 if ! { command -v docker >/dev/null && timeout 10 docker info >/dev/null 2>&1; }; then
   command -v podman >/dev/null || skip "neither a Docker engine nor podman"
   export CONTAINERS_CONF="$SRC/docker/containers.conf"
