@@ -65,7 +65,6 @@ stop_service() {
   rm -rf "$dir"
 }
 trap stop_service EXIT
-trap 'exit 130' INT TERM
 # Ready when the API answers (bounded: 20 s).
 ready=0
 for _ in $(seq 200); do
@@ -80,4 +79,18 @@ if [ $ready -eq 0 ]; then
   cat "$dir/service.log" >&2
   exit 1
 fi
-DOCKER_HOST="unix://$sock" docker-compose "${args[@]}"
+# docker-compose runs in the background so that Ctrl-C (or a TERM to this
+# script) reaches it as a TERM, on which `up` stops the containers
+# gracefully, while the API it needs is still there; only then does the
+# EXIT trap stop the service. (A background command's stdin is /dev/null:
+# interactive `run` and `exec` need a Docker engine or podman itself.)
+DOCKER_HOST="unix://$sock" docker-compose "${args[@]}" &
+child=$!
+trap 'kill -TERM "$child" 2>/dev/null' INT TERM
+while :; do
+  rc=0
+  wait "$child" || rc=$?
+  # wait returns early when a trap ran; the child may still be stopping.
+  kill -0 "$child" 2>/dev/null || break
+done
+exit "$rc"

@@ -13,3 +13,5 @@ function(swarm_compose_test name script domain)
 endfunction()
 swarm_compose_test(FiveScaledRobotsRunAndGossipInContainers run_test.sh 212)
 swarm_compose_test(MalformedExperimentEndsEveryContainer bad_input_test.sh 216)
+# Its "hosts" are compose projects on this machine, its peers localhost.
+swarm_compose_test(MultihostFileRunsWithPeersOnOneMachine multihost_test.sh 220)

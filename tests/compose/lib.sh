@@ -26,18 +26,30 @@ else
 fi
 export SWARM_DOMAIN="$DOMAIN"
 
-# Nothing of the project may remain: containers, pods, networks, volumes.
+# The compose projects a test makes; each is brought down and checked.
+PROJECTS=("$PROJECT")
+# Nothing of a project may remain: containers, pods, networks, volumes.
 leftovers() {
-  local label="label=com.docker.compose.project=$PROJECT"
-  $ENGINE ps -a -q --filter "$label"
-  $ENGINE volume ls -q --filter "$label"
-  $ENGINE network ls -q --filter "$label" 2>/dev/null
-  [ "$ENGINE" = podman ] && podman pod ps -q --filter "name=$PROJECT"
+  local p label
+  for p in "${PROJECTS[@]}"; do
+    label="label=com.docker.compose.project=$p"
+    $ENGINE ps -a -q --filter "$label"
+    $ENGINE volume ls -q --filter "$label"
+    $ENGINE network ls -q --filter "$label" 2>/dev/null
+    [ "$ENGINE" = podman ] && podman pod ps -q --filter "name=$p"
+  done
   true
+}
+# down_project P [compose options]: brings project P down.
+down_project() {
+  local p="$1"; shift
+  "$COMPOSE" "$@" -p "$p" down --volumes --remove-orphans --timeout 5 >>"$WORK/down.log" 2>&1
 }
 cleanup() {
   local rc=$?
-  "$COMPOSE" -p "$PROJECT" down --volumes --remove-orphans --timeout 5 >"$WORK/down.log" 2>&1
+  down_project "$PROJECT"
+  # A test with other projects or compose files brings those down too.
+  if declare -F extra_down >/dev/null; then extra_down; fi
   local left
   left="$(leftovers)"
   if [ -n "$left" ]; then
