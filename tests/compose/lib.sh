@@ -10,6 +10,9 @@ skip() { echo "SKIP: $*" >&2; exit 77; }
 command -v docker-compose >/dev/null || skip "docker-compose not installed (scripts/install-container-deps.sh)"
 if ! { command -v docker >/dev/null && timeout 10 docker info >/dev/null 2>&1; }; then
   command -v podman >/dev/null || skip "neither a Docker engine nor podman"
+  # Rootless podman (its own image store, uidmap, slirp4netns) is not set up
+  # by this project; as root, podman needs nothing beyond its packages.
+  [ "$(id -u)" -eq 0 ] || skip "podman without root"
   export CONTAINERS_CONF="$SRC/docker/containers.conf"
   ENGINE=podman
 else
