@@ -218,6 +218,13 @@ int main(int argc, char** argv) {
     Finish finish;
     bus.add(static_cast<swarm::FrameHandler*>(&node));
     bus.add(static_cast<swarm::StatusHandler*>(&finish));
+    // Declared after the handlers, so destroyed before them, on every way
+    // out: a frame dispatched on Cyclone's thread into a node already
+    // destroyed would write into freed memory.
+    struct Unregister {
+      DdsBus& bus;
+      ~Unregister() { bus.clear_handlers(); }
+    } unregister{bus};
 
     spdlog::info("robot {} running", id);
     run_until_finished(bus, node, finish, o.idle);

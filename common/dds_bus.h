@@ -61,6 +61,17 @@ class DdsBus : public Bus {
     std::lock_guard<std::mutex> l(mu_);
     std::erase(motors_, h);
   }
+  // Every handler leaves the bus; none runs after this returns (dispatch
+  // holds the mutex). Call it before destroying handlers that a listener
+  // may still reach: frames keep arriving on Cyclone's thread until the
+  // bus itself goes.
+  void clear_handlers() {
+    std::lock_guard<std::mutex> l(mu_);
+    frames_.clear();
+    motors_.clear();
+    reports_.clear();
+    statuses_.clear();
+  }
   // A listener dispatch wakes wait_until() only when this says so (checked
   // with the mutex held); unset, every dispatch wakes it. The world wakes its
   // main thread only at the end: once per motor costs about 25 futex calls a
