@@ -5,6 +5,7 @@ source "$(dirname "$0")/lib.sh" "$@"
 four_robots 2; VICTIM=$ROBOT3; ev=$EV
 # Robot 3 has completed some evaluations: kill it without warning.
 kill -KILL "$VICTIM"
+at_kill=$(awk -F, 'NR > 1 && $1 == 3' "$ev" | wc -l)
 # The world must go on without it: more evaluations of the others arrive.
 before=$(awk -F, 'NR > 1 && $1 != 3' "$ev" | wc -l)
 for _ in $(seq 300); do
@@ -26,7 +27,9 @@ dups=$(awk -F, 'NR > 1 {print $1 "," $2}' "$ev" | sort | uniq -d | wc -l)
 n3=$(awk -F, 'NR > 1 && $1 == 3' "$ev" | wc -l)
 said=$(grep -o "done: [0-9]* evaluations published" "$WORK/run/robots/robot-3.log" | tail -1 | grep -o "[0-9]*")
 [ -n "$said" ] || fail "robot 3 did not finish cleanly"
-[ "$n3" -eq "$said" ] || fail "monitor holds $n3 of robot 3's $said evaluations"
+# On failure, say what the robot resumed from, to tell a stale checkpoint
+# from a lost or extra report.
+[ "$n3" -eq "$said" ] || fail "monitor holds $n3 of robot 3's $said evaluations ($at_kill in the file when it was killed; $(grep -h "resumed from\|checkpoint:" "$WORK/run/robots/robot-3.log" | tr '\n' ' '))"
 log="$WORK/run/world_server.log"
 grep -q "robots present 3/4" "$log" || fail "the world never marked robot 3 absent"
 [ "$(grep "robots present" "$log" | tail -1 | grep -c "4/4")" -eq 1 ] || fail "robot 3 did not rejoin"
