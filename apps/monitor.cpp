@@ -29,33 +29,63 @@ evaluation reports and the world's status, and a live status line.
 constexpr const char* kUsageTail = R"(  --wait-reports-ms MS  how long a tick may wait for its reports before it is
                     taken without them (a robot died with one in flight;
                     default 2000)
+  --idle-timeout S  the world is gone when no status came for S seconds
+                    (default 30): the files are closed with what came, and the
+                    monitor exits 1
+  --start-timeout S how long to wait for the world's first status (default
+                    300: the world waits up to 120 s for its robots)
   --quiet           no live line
   --help            this text
-Exit status: 0 the world finished, 1 failed, 2 bad input, 130 stopped first.
+Exit status: 0 the world finished, 1 failed or the world gone, 2 bad input,
+130 stopped first.
 )";
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 struct Watch : swarm::StatusHandler {
   bool finished = false;
+  uint64_t count = 0;  // statuses seen: the world is alive while it grows
   swarm::WorldStatus last;
   void on_status(const swarm::WorldStatus& s) override {
     last = s;
+    ++count;
     if (s.finished) finished = true;
   }
 };
 
-// Until the world says the run is over (or we are stopped): metrics and
-// files come from the handlers; this loop takes ticks whose reports do not
-// all come, late, and keeps the live line.
-void watch_run(DdsBus& bus, swarm::monitor::MonitorNode& node, const Watch& watch,
-               uint32_t robots, uint64_t wait_ms, swarm::apps::ProgressLine& progress) {
+struct Bounds {
+  uint64_t wait_reports_ms = 2000, idle_s = 30, start_s = 300;
+};
+
+// How the watch ended.
+enum class End { kFinished, kStopped, kWorldGone };
+
+// Until the world says the run is over, we are stopped, or the world goes
+// silent: metrics and files come from the handlers; this loop takes ticks
+// whose reports do not all come, late, and keeps the live line.
+End watch_run(DdsBus& bus, swarm::monitor::MonitorNode& node, const Watch& watch,
+              uint32_t robots, const Bounds& b, swarm::apps::ProgressLine& progress) {
+  const uint64_t wait_ms = b.wait_reports_ms;
+  const auto t0 = Clock::now();
+  auto last_status = Clock::now();
+  uint64_t statuses = 0;
   auto waiting_since = Clock::now();
   size_t last_waiting = 0;
   uint64_t last_tick = 0, last_gossip = 0;
   auto last_rate = Clock::now();
+  End end = End::kFinished;
   while (!swarm::stop_requested() && !watch.finished) {
     bus.poll(DDS_MSECS(100));
+    if (watch.count != statuses) {
+      statuses = watch.count;
+      last_status = Clock::now();
+    }
+    const bool silent = statuses == 0 ? since(t0) > static_cast<double>(b.start_s)
+                                      : since(last_status) > static_cast<double>(b.idle_s);
+    if (silent) {
+      end = End::kWorldGone;
+      break;
+    }
     // A robot died with a report in flight: its tick is taken without it.
     const size_t waiting = node.statuses_waiting();
     if (waiting == 0 || waiting < last_waiting) waiting_since = Clock::now();
@@ -88,12 +118,14 @@ void watch_run(DdsBus& bus, swarm::monitor::MonitorNode& node, const Watch& watc
   // Whatever is still on its way (reports sent just before the end): at
   // most 5 polls of 50 ms, stopping at the first that brings nothing.
   for (int i = 0; i < 5 && bus.poll(DDS_MSECS(50)) > 0; ++i) {}
+  if (end == End::kFinished && !watch.finished) end = End::kStopped;
+  return end;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags(swarm::apps::process_flag_names({"wait-reports-ms"}),
+  swarm::Flags flags(swarm::apps::process_flag_names({"wait-reports-ms", "idle-timeout", "start-timeout"}),
                      swarm::apps::process_bool_flag_names({"quiet"}));
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "monitor: " << err << "\n";
@@ -105,9 +137,12 @@ int main(int argc, char** argv) {
   }
   swarm::apps::ProcessSetup ps;
   if (!swarm::apps::load_process_setup(flags, "monitor", &ps)) return 2;
-  uint64_t wait_ms = 2000;
-  if (!swarm::parse_u64(flags.get("wait-reports-ms", "2000"), &wait_ms)) {
-    std::cerr << "monitor: --wait-reports-ms takes a whole number\n";
+  Bounds bounds;
+  if (!swarm::parse_u64(flags.get("wait-reports-ms", "2000"), &bounds.wait_reports_ms) ||
+      !swarm::parse_u64(flags.get("idle-timeout", "30"), &bounds.idle_s) || bounds.idle_s == 0 ||
+      !swarm::parse_u64(flags.get("start-timeout", "300"), &bounds.start_s)) {
+    std::cerr << "monitor: --wait-reports-ms, --idle-timeout (>= 1) and --start-timeout take "
+                 "whole numbers\n";
     return 2;
   }
   const auto& setup = ps.setup;
@@ -130,7 +165,17 @@ int main(int argc, char** argv) {
 
     swarm::apps::ProgressLine progress(flags.has("quiet"));
     const auto t0 = Clock::now();
-    watch_run(bus, node, watch, robots, wait_ms, progress);
+    const End end = watch_run(bus, node, watch, robots, bounds, progress);
+    if (end == End::kWorldGone) {
+      progress.end();
+      const std::string why = watch.count == 0
+                                  ? "no world server within " + std::to_string(bounds.start_s) + " s"
+                                  : "no status from the world for " + std::to_string(bounds.idle_s) +
+                                        " s: the world is gone";
+      spdlog::warn("{}", why);
+      std::cerr << "monitor: " << why << "; the files hold what came, to tick "
+                << watch.last.tick << "\n";
+    }
     const uint64_t ticks_done = watch.finished ? watch.last.tick + 1 : watch.last.tick;
     node.finish(ticks_done);
     const double wall = since(t0);
@@ -155,6 +200,7 @@ int main(int argc, char** argv) {
                  static_cast<unsigned long long>(c.late),
                  static_cast<unsigned long long>(bus.dropped_total()), summary.overall().plateau(),
                  setup.out_dir.c_str());
+    if (end == End::kWorldGone) return 1;
     return watch.finished ? 0 : 130;
   } catch (const std::exception& e) {
     spdlog::error("monitor: {}", e.what());

@@ -31,11 +31,13 @@ constexpr const char* kUsageTail = R"(  --checkpoint-every K  checkpoint at ever
                     and always on SIGTERM; <run folder>/robots/robot-<id>.pb
   --radio-loss-permille P  Cyclone drops P per mille of this robot's outgoing
                     gossip packets (Internal/Test/XmitLossiness; default 0)
-  --idle-timeout S  exit if no frame came for S seconds (default 30)
+  --idle-timeout S  exit 1 if no world answers, or no frame comes, for S
+                    seconds (default 30): the world is gone
   --discovery-timeout S  wait at most S seconds for the radio to learn the
                     swarm's gossip writers before saying ready (default 90)
   --help            this text
-Exit status: 0 done (the world said so) or stopped, 1 failed (or no free id),
+Exit status: 0 done (the world said so) or stopped, 1 failed (no free id, or
+the world gone),
 2 bad input (or --id held by another running robot).
 )";
 
@@ -127,8 +129,9 @@ struct Finish : swarm::StatusHandler {
 };
 
 // Frames come through the listener; this thread only watches for the end
-// (50 robots polling at 10 Hz would be 1,000 wakeups a second).
-void run_until_finished(DdsBus& bus, const swarm::robot::RobotNode& node, const Finish& finish,
+// (50 robots polling at 10 Hz would be 1,000 wakeups a second). False if the
+// world went silent for `idle` seconds.
+bool run_until_finished(DdsBus& bus, const swarm::robot::RobotNode& node, const Finish& finish,
                         uint64_t idle) {
   auto last_frame = Clock::now();
   uint64_t frames = 0;
@@ -141,9 +144,10 @@ void run_until_finished(DdsBus& bus, const swarm::robot::RobotNode& node, const 
     }
     if (since(last_frame) > static_cast<double>(idle)) {
       spdlog::warn("no frame for {} s: the world is gone", idle);
-      return;
+      return false;
     }
   }
+  return true;
 }
 
 }  // namespace
@@ -227,7 +231,7 @@ int main(int argc, char** argv) {
     } unregister{bus};
 
     spdlog::info("robot {} running", id);
-    run_until_finished(bus, node, finish, o.idle);
+    const bool ended = run_until_finished(bus, node, finish, o.idle);
     {
       std::lock_guard<std::mutex> lock(bus.mutex());
       if (auto why = checkpoint.save(robot, node.last_report()); !why.empty()) {
@@ -236,6 +240,11 @@ int main(int argc, char** argv) {
     }
     bus.wait_for_acks(DDS_SECS(2));
     spdlog::info("robot {} done: {} evaluations published", id, checkpoint.published());
+    if (!ended) {
+      std::cerr << "robot_node: no frame for " << o.idle << " s: the world is gone (checkpoint "
+                << checkpoint.path() << " saved)\n";
+      return 1;
+    }
     return 0;
   } catch (const std::exception& e) {
     spdlog::error("robot_node: {}", e.what());
