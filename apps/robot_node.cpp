@@ -130,9 +130,14 @@ struct Finish : swarm::StatusHandler {
 
 // Frames come through the listener; this thread only watches for the end
 // (50 robots polling at 10 Hz would be 1,000 wakeups a second). False if the
-// world went silent for `idle` seconds.
+// world went silent for `idle` seconds before the run's last tick.
+//
+// The world's final status can miss a robot (the world waits a bounded time
+// for acknowledgements, then exits): a robot that has answered the last
+// tick's frame knows the run is over when the world's frame writer goes, or
+// when it falls silent.
 bool run_until_finished(DdsBus& bus, const swarm::robot::RobotNode& node, const Finish& finish,
-                        uint64_t idle) {
+                        uint64_t ticks, uint64_t idle) {
   auto last_frame = Clock::now();
   uint64_t frames = 0;
   while (!swarm::stop_requested() && !finish.finished) {
@@ -142,7 +147,12 @@ bool run_until_finished(DdsBus& bus, const swarm::robot::RobotNode& node, const 
       frames = node.last_tick() + 1;
       last_frame = Clock::now();
     }
-    if (since(last_frame) > static_cast<double>(idle)) {
+    const bool silent = since(last_frame) > static_cast<double>(idle);
+    if (frames >= ticks && (silent || bus.lockstep_matched() == 0)) {
+      spdlog::info("the world's final status did not come; the last tick was answered");
+      return true;
+    }
+    if (silent) {
       spdlog::warn("no frame for {} s: the world is gone", idle);
       return false;
     }
@@ -231,7 +241,7 @@ int main(int argc, char** argv) {
     } unregister{bus};
 
     spdlog::info("robot {} running", id);
-    const bool ended = run_until_finished(bus, node, finish, o.idle);
+    const bool ended = run_until_finished(bus, node, finish, setup.ticks, o.idle);
     {
       std::lock_guard<std::mutex> lock(bus.mutex());
       if (auto why = checkpoint.save(robot, node.last_report()); !why.empty()) {
