@@ -9,6 +9,7 @@
 #include "apps/process.h"
 #include "apps/progress_line.h"
 #include "common/dds_bus.h"
+#include "common/liveness.h"
 #include "launch/run_loop.h"
 #include "monitor/monitor_node.h"
 #include "monitor/run_folder.h"
@@ -18,6 +19,7 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using swarm::apps::since;
 using swarm::dds::DdsBus;
 
 constexpr const char* kUsage = R"(usage: monitor [options]
@@ -39,8 +41,6 @@ constexpr const char* kUsageTail = R"(  --wait-reports-ms MS  how long a tick ma
 Exit status: 0 the world finished, 1 failed or the world gone, 2 bad input,
 130 stopped first.
 )";
-
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 struct Watch : swarm::StatusHandler {
   bool finished = false;
@@ -67,8 +67,7 @@ End watch_run(DdsBus& bus, swarm::monitor::MonitorNode& node, const Watch& watch
               uint32_t robots, const Bounds& b, swarm::apps::ProgressLine& progress) {
   const uint64_t wait_ms = b.wait_reports_ms;
   const auto t0 = Clock::now();
-  auto last_status = Clock::now();
-  uint64_t statuses = 0;
+  swarm::Liveness world(static_cast<double>(b.start_s), static_cast<double>(b.idle_s), 0.0);
   auto waiting_since = Clock::now();
   size_t last_waiting = 0;
   uint64_t last_tick = 0, last_gossip = 0;
@@ -76,13 +75,8 @@ End watch_run(DdsBus& bus, swarm::monitor::MonitorNode& node, const Watch& watch
   End end = End::kFinished;
   while (!swarm::stop_requested() && !watch.finished) {
     bus.poll(DDS_MSECS(100));
-    if (watch.count != statuses) {
-      statuses = watch.count;
-      last_status = Clock::now();
-    }
-    const bool silent = statuses == 0 ? since(t0) > static_cast<double>(b.start_s)
-                                      : since(last_status) > static_cast<double>(b.idle_s);
-    if (silent) {
+    world.observe(watch.count, since(t0));
+    if (world.silent(since(t0))) {
       end = End::kWorldGone;
       break;
     }

@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include <charconv>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -50,6 +51,11 @@ inline constexpr const char* kProcessFlagsHelp = R"(  --config FILE     experime
                     network namespace made for it: launch/swarm_launch.sh --netns)
   --log FILE        log file (default: <run folder>/<process>.log)
 )";
+
+// Seconds from `t` to now, on the steady clock every program waits by.
+inline double since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
 
 struct ProcessSetup {
   launch::Setup setup;

@@ -10,6 +10,7 @@
 #include "apps/process.h"
 #include "common/dds_bus.h"
 #include "common/dds_radio.h"
+#include "common/liveness.h"
 #include "robot_node/joiner.h"
 #include "robot_node/robot.h"
 #include "robot_node/robot_checkpoint.h"
@@ -18,6 +19,7 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using swarm::apps::since;
 using swarm::dds::DdsBus;
 
 constexpr const char* kUsage = R"(usage: robot_node [--id N] [options]
@@ -40,8 +42,6 @@ Exit status: 0 done (the world said so) or stopped, 1 failed (no free id, or
 the world gone),
 2 bad input (or --id held by another running robot).
 )";
-
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 struct Options {
   uint64_t every = 1, loss = 0, idle = 30, discovery = 90;
@@ -138,16 +138,14 @@ struct Finish : swarm::StatusHandler {
 // when it falls silent.
 bool run_until_finished(DdsBus& bus, const swarm::robot::RobotNode& node, const Finish& finish,
                         uint64_t ticks, uint64_t idle) {
-  auto last_frame = Clock::now();
-  uint64_t frames = 0;
+  const auto t0 = Clock::now();
+  swarm::Liveness world(static_cast<double>(idle), static_cast<double>(idle), 0.0);
   while (!swarm::stop_requested() && !finish.finished) {
     bus.poll(DDS_MSECS(500));
     std::lock_guard<std::mutex> lock(bus.mutex());
-    if (node.last_tick() != UINT64_MAX && node.last_tick() + 1 != frames) {
-      frames = node.last_tick() + 1;
-      last_frame = Clock::now();
-    }
-    const bool silent = since(last_frame) > static_cast<double>(idle);
+    const uint64_t frames = node.last_tick() == UINT64_MAX ? 0 : node.last_tick() + 1;
+    world.observe(frames, since(t0));
+    const bool silent = world.silent(since(t0));
     if (frames >= ticks && (silent || bus.lockstep_matched() == 0)) {
       spdlog::info("the world's final status did not come; the last tick was answered");
       return true;

@@ -17,6 +17,7 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using swarm::apps::since;
 using swarm::dds::DdsBus;
 using swarm::world::JoinDesk;
 
@@ -40,8 +41,6 @@ Exit status: 0 done or stopped by SIGINT/SIGTERM, 1 failed, 2 bad input.
 // (20 ms), a tick slowed by gossip load draws a second frame and 50
 // duplicate motors, which make the next tick slower still.
 constexpr int64_t kRepublishMs = 100;
-
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 struct Options {
   uint64_t deadline_ms = 200, start_timeout = 120;
