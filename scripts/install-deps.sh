@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian packages this project builds and tests with.
+# Installs the Debian packages this project builds and tests with, or the
+# packages named as arguments (scripts/install-container-deps.sh).
 # Does nothing when they are all present; works as root or through sudo.
 set -euo pipefail
 
@@ -15,6 +16,8 @@ PACKAGES=(
   gnuplot-nox
   iproute2
 )
+
+if [ $# -gt 0 ]; then PACKAGES=("$@"); fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -32,7 +35,7 @@ if [ "$(id -u)" -ne 0 ]; then
   SUDO="sudo"
 fi
 
-echo "install-deps: installing ${missing[*]}"
+echo "$(basename "$0" .sh): installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -q
 $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
