@@ -34,7 +34,11 @@ constexpr const char* kUsageTail = R"(  --checkpoint-every K  checkpoint at ever
   --radio-loss-permille P  Cyclone drops P per mille of this robot's outgoing
                     gossip packets (Internal/Test/XmitLossiness; default 0)
   --idle-timeout S  exit 1 if no world answers, or no frame comes, for S
-                    seconds (default 30): the world is gone
+                    seconds (default 30): the world is gone. Before the
+                    first frame the robot waits while the world's frame
+                    writer is matched (the world waits for every robot up
+                    to its --start-timeout); a killed world unmatches when
+                    its DDS lease ends (60 s)
   --discovery-timeout S  wait at most S seconds for the radio to learn the
                     swarm's gossip writers before saying ready (default 90)
   --help            this text
@@ -140,11 +144,17 @@ bool run_until_finished(DdsBus& bus, const swarm::robot::RobotNode& node, const 
                         uint64_t ticks, uint64_t idle) {
   const auto t0 = Clock::now();
   swarm::Liveness world(static_cast<double>(idle), static_cast<double>(idle), 0.0);
+  // Before the first frame the world may still be waiting for slower robots
+  // (up to its --start-timeout, longer than our idle bound): while its frame
+  // writer stays matched it is alive (a killed or frozen world unmatches
+  // when its lease ends), and each such poll counts as news.
+  uint64_t waited = 0;
   while (!swarm::stop_requested() && !finish.finished) {
     bus.poll(DDS_MSECS(500));
     std::lock_guard<std::mutex> lock(bus.mutex());
     const uint64_t frames = node.last_tick() == UINT64_MAX ? 0 : node.last_tick() + 1;
-    world.observe(frames, since(t0));
+    if (frames == 0 && bus.lockstep_matched() > 0) ++waited;
+    world.observe(frames + waited, since(t0));
     const bool silent = world.silent(since(t0));
     if (frames >= ticks && (silent || bus.lockstep_matched() == 0)) {
       spdlog::info("the world's final status did not come; the last tick was answered");
