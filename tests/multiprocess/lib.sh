@@ -9,7 +9,15 @@ cleanup() {
   rm -rf "$WORK"
 }
 trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+# On failure, the last lines of every log the run wrote (CI keeps no files).
+fail() {
+  echo "FAIL: $*" >&2
+  find "$WORK" -name '*.log' 2>/dev/null | sort | while read -r f; do
+    echo "--- ${f#"$WORK"/} (last 5 lines)" >&2
+    tail -n 5 "$f" >&2
+  done
+  exit 1
+}
 # start NAME CMD...: runs in the background, stderr to $WORK/NAME.err
 start() {
   local name="$1"; shift
