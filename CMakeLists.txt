@@ -42,6 +42,7 @@ add_subdirectory(world_server)
 add_subdirectory(robot_node)
 add_subdirectory(monitor)
 add_subdirectory(launch)
+add_subdirectory(inspect)
 add_subdirectory(apps)
 
 if(SWARM_BUILD_TESTS)

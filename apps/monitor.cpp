@@ -9,7 +9,10 @@
 #include "apps/process.h"
 #include "apps/progress_line.h"
 #include "common/dds_bus.h"
+#include "common/identity.h"
 #include "common/liveness.h"
+#include "monitor/link_watch.h"
+#include "monitor/tick_watch.h"
 #include "launch/run_loop.h"
 #include "monitor/monitor_node.h"
 #include "monitor/run_folder.h"
@@ -46,9 +49,12 @@ struct Watch : swarm::StatusHandler {
   bool finished = false;
   uint64_t count = 0;  // statuses seen: the world is alive while it grows
   swarm::WorldStatus last;
+  swarm::monitor::TickWatch ticks;  // since the last live line
+  swarm::monitor::LinkWatch links;  // the robots' gossip counters, whole run
   void on_status(const swarm::WorldStatus& s) override {
     last = s;
     ++count;
+    ticks.on_status(s);
     if (s.finished) finished = true;
   }
 };
@@ -63,7 +69,7 @@ enum class End { kFinished, kStopped, kWorldGone };
 // Until the world says the run is over, we are stopped, or the world goes
 // silent: metrics and files come from the handlers; this loop takes ticks
 // whose reports do not all come, late, and keeps the live line.
-End watch_run(DdsBus& bus, swarm::monitor::MonitorNode& node, const Watch& watch,
+End watch_run(DdsBus& bus, swarm::monitor::MonitorNode& node, Watch& watch,
               uint32_t robots, const Bounds& b, swarm::apps::ProgressLine& progress) {
   const uint64_t wait_ms = b.wait_reports_ms;
   const auto t0 = Clock::now();
@@ -98,14 +104,22 @@ End watch_run(DdsBus& bus, swarm::monitor::MonitorNode& node, const Watch& watch
       last_tick = watch.last.tick;
       last_gossip = gossip;
       last_rate = Clock::now();
-      char line[256];
+      // The robot whose motor came last most often since the last line.
+      const auto ticks = watch.ticks.summary(1);
+      watch.ticks.reset();
+      std::string slowest = "-";
+      if (!ticks.slowest.empty()) {
+        slowest = std::to_string(ticks.slowest.front().first) + " (" +
+                  std::to_string(100 * ticks.slowest.front().second / ticks.ticks) + "%)";
+      }
+      char line[320];
       std::snprintf(line, sizeof line,
                     "tick %llu  %.0f ticks/s  robots present %u/%u  F=%.3f  mean tau=%.0f  "
-                    "gossip %.0f msg/s  reports %llu",
+                    "gossip %.0f msg/s, %.1f%% lost  slowest robot %s  reports %llu",
                     static_cast<unsigned long long>(watch.last.tick), tps,
                     watch.last.robots_present, robots, node.metrics().current_fitness(),
-                    node.metrics().current_mean_tau(), gps,
-                    static_cast<unsigned long long>(node.counters().reports));
+                    node.metrics().current_mean_tau(), gps, 100.0 * watch.links.loss(),
+                    slowest.c_str(), static_cast<unsigned long long>(node.counters().reports));
       progress.show(line);
     }
   }
@@ -151,11 +165,13 @@ int main(int argc, char** argv) {
       return 1;
     }
     swarm::monitor::MonitorNode node(robots, setup.metrics, setup.world.schedule, &out);
-    DdsBus bus(swarm::dds::Role::kMonitor, {swarm::dds::body_domain(ps.domain), ps.net, robots});
+    DdsBus bus(swarm::dds::Role::kMonitor, {swarm::dds::body_domain(ps.domain), ps.net, robots, true,
+                                      swarm::format_identity(swarm::this_process("monitor"))});
     Watch watch;
     bus.add(static_cast<swarm::ReportHandler*>(&node));
     bus.add(static_cast<swarm::StatusHandler*>(&node));
     bus.add(static_cast<swarm::StatusHandler*>(&watch));
+    bus.on_robot_stats = [&watch](const swarm::RobotStats& s) { watch.links.on_stats(s); };
 
     swarm::apps::ProgressLine progress(flags.has("quiet"));
     const auto t0 = Clock::now();

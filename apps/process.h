@@ -63,6 +63,11 @@ struct ProcessSetup {
   dds::NetworkDef net;
 };
 
+// --domain (or $SWARM_DOMAIN), --multicast and --dds-config; on error
+// prints it and returns false (exit 2).
+inline bool load_network_flags(const Flags& flags, const char* program, uint32_t* domain_out,
+                               dds::NetworkDef* net_out);
+
 // Parses the shared flags; on error prints it and returns false (exit 2).
 inline bool load_process_setup(const Flags& flags, const char* program, ProcessSetup* out) {
   const auto errors = launch::load_setup(flags.get("config"), launch::overrides_from(flags), &out->setup);
@@ -70,6 +75,15 @@ inline bool load_process_setup(const Flags& flags, const char* program, ProcessS
     std::cerr << to_string(errors);
     return false;
   }
+  return load_network_flags(flags, program, &out->domain, &out->net);
+}
+
+inline bool load_network_flags(const Flags& flags, const char* program, uint32_t* domain_out,
+                               dds::NetworkDef* net_out) {
+  struct {
+    uint32_t domain = 0;
+    dds::NetworkDef net;
+  } parsed, *out = &parsed;
   const char* env = std::getenv("SWARM_DOMAIN");
   const std::string domain = flags.get("domain", env ? env : "0");
   uint64_t d = 0;
@@ -91,6 +105,8 @@ inline bool load_process_setup(const Flags& flags, const char* program, ProcessS
       return false;
     }
   }
+  *domain_out = parsed.domain;
+  *net_out = std::move(parsed.net);
   return true;
 }
 

@@ -4,11 +4,13 @@
 // evaluation reports, checkpoints at every K-th evaluation end and on
 // SIGTERM, and resumes from its checkpoint when started again with its id.
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <random>
 
 #include "apps/process.h"
 #include "common/dds_bus.h"
+#include "common/identity.h"
 #include "common/dds_radio.h"
 #include "common/liveness.h"
 #include "robot_node/joiner.h"
@@ -99,6 +101,7 @@ std::unique_ptr<swarm::dds::DdsRadio> open_radio(DdsBus& bus, const swarm::apps:
   rdef.domain = swarm::dds::radio_domain(ps.domain);
   rdef.net = ps.net;
   rdef.xmit_loss_permille = static_cast<int>(o.loss);
+  rdef.identity = swarm::format_identity(swarm::this_process("robot", id));
   for (uint32_t i = 0; i < robots; ++i) rdef.peers.push_back(i);
   auto radio = std::make_unique<swarm::dds::DdsRadio>(id, rdef);
   const uint64_t writers =
@@ -141,8 +144,9 @@ struct Finish : swarm::StatusHandler {
 // tick's frame knows the run is over when the world's frame writer goes, or
 // when it falls silent.
 bool run_until_finished(DdsBus& bus, const swarm::robot::RobotNode& node, const Finish& finish,
-                        uint64_t ticks, uint64_t idle) {
+                        uint64_t ticks, uint64_t idle, const std::function<void()>& each_second) {
   const auto t0 = Clock::now();
+  double stats_at = -1.0;
   swarm::Liveness world(static_cast<double>(idle), static_cast<double>(idle), 0.0);
   // Before the first frame the world may still be waiting for slower robots
   // (up to its --start-timeout, longer than our idle bound): while its frame
@@ -155,6 +159,10 @@ bool run_until_finished(DdsBus& bus, const swarm::robot::RobotNode& node, const 
     const uint64_t frames = node.last_tick() == UINT64_MAX ? 0 : node.last_tick() + 1;
     if (frames == 0 && bus.lockstep_matched() > 0) ++waited;
     world.observe(frames + waited, since(t0));
+    if (since(t0) - stats_at >= 1.0) {
+      stats_at = since(t0);
+      each_second();
+    }
     const bool silent = world.silent(since(t0));
     if (frames >= ticks && (silent || bus.lockstep_matched() == 0)) {
       spdlog::info("the world's final status did not come; the last tick was answered");
@@ -191,7 +199,8 @@ int main(int argc, char** argv) {
   swarm::install_stop_handlers();
 
   try {
-    DdsBus bus(swarm::dds::Role::kRobot, {swarm::dds::body_domain(ps.domain), ps.net, robots});
+    DdsBus bus(swarm::dds::Role::kRobot, {swarm::dds::body_domain(ps.domain), ps.net, robots, true,
+                                      swarm::format_identity(swarm::this_process("robot"))});
     // Claim our id (given, or granted for a random nonce), then discover the
     // swarm, then say ready.
     std::random_device rd;
@@ -249,7 +258,25 @@ int main(int argc, char** argv) {
     } unregister{bus};
 
     spdlog::info("robot {} running", id);
-    const bool ended = run_until_finished(bus, node, finish, setup.ticks, o.idle);
+    // Our counters for the monitor's live line and swarm_inspect.
+    const auto publish_stats = [&] {
+      swarm::RobotStats s = node.stats(checkpoint.published());
+      if (radio) {
+        s.links = radio->links();
+        const auto c = radio->counters();
+        s.radio_dropped = c.dropped_queue + c.dropped_decode + c.dropped_foreign;
+      }
+      try {
+        bus.publish(s);
+      } catch (const swarm::dds::DdsError& e) {
+        spdlog::warn("robot stats not published: {}", e.what());
+      }
+    };
+    const bool ended = run_until_finished(bus, node, finish, setup.ticks, o.idle, publish_stats);
+    {
+      std::lock_guard<std::mutex> lock(bus.mutex());
+      publish_stats();  // the final counts
+    }
     {
       std::lock_guard<std::mutex> lock(bus.mutex());
       if (auto why = checkpoint.save(robot, node.last_report()); !why.empty()) {

@@ -8,6 +8,7 @@
 #include "apps/process.h"
 #include "apps/progress_line.h"
 #include "common/dds_bus.h"
+#include "common/identity.h"
 #include "common/text.h"
 #include "world_server/join_desk.h"
 #include "world_server/lockstep.h"
@@ -166,7 +167,8 @@ int main(int argc, char** argv) {
 
   try {
     swarm::world::World world(setup.world);
-    DdsBus bus(swarm::dds::Role::kWorld, {swarm::dds::body_domain(ps.domain), ps.net, robots});
+    DdsBus bus(swarm::dds::Role::kWorld, {swarm::dds::body_domain(ps.domain), ps.net, robots, true,
+                                      swarm::format_identity(swarm::this_process("world"))});
     swarm::world::WorldNode node(&world, &bus, /*all_present=*/false);
     JoinDesk desk(&node, robots);
     answer_joins(bus, desk);

@@ -6,6 +6,8 @@ add_library(swarm_common STATIC
   body_def.cc
   stop.cc
   radio_faults.cc
+  link_stats.cc
+  identity.cc
 )
 add_library(swarm::common ALIAS swarm_common)
 target_include_directories(swarm_common PUBLIC ${PROJECT_SOURCE_DIR})
@@ -26,6 +28,7 @@ add_library(swarm_dds STATIC
   dds_convert.cc
   dds_bus.cc
   dds_radio.cc
+  dds_inspect.cc
 )
 add_library(swarm::dds ALIAS swarm_dds)
 target_link_libraries(swarm_dds PUBLIC swarm::common swarm_dds_idl CycloneDDS::ddsc Threads::Threads)

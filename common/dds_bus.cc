@@ -17,6 +17,7 @@ const char* drop_name(Drop d) {
     case Drop::kReport: return "evaluation report";
     case Drop::kStatus: return "world status";
     case Drop::kJoin: return "join";
+    case Drop::kRobotStats: return "robot stats";
     case Drop::kCount: break;
   }
   return "?";
@@ -43,7 +44,9 @@ BodyQos::BodyQos() {
 
 DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
   domain_ = acquire_domain(def.domain, domain_config(def.domain, def.net));
-  participant_ = create_participant(def.domain);
+  Qos pq;
+  if (!def.identity.empty()) pq.user_data(def.identity);
+  participant_ = create_participant(def.domain, &pq);
   waitset_ = std::make_unique<WaitSet>(participant_);
 
   Qos topic_qos;
@@ -57,6 +60,7 @@ DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
   t_control_ = create_topic(participant_, &swarm_dds_WorldStatus_desc, "swarm_control", &topic_qos);
   t_join_ = create_topic(participant_, &swarm_dds_Join_desc, "swarm_join", &topic_qos);
   t_join_reply_ = create_topic(participant_, &swarm_dds_JoinReply_desc, "swarm_join_reply", &topic_qos);
+  t_stats_ = create_topic(participant_, &swarm_dds_RobotStats_desc, "swarm_robot_stats", &topic_qos);
 
   const BodyQos body;
   const Qos& frame_qos = body.frame;
@@ -106,14 +110,18 @@ DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
       }
       r_status_ = create_reader(participant_, t_control_, join_qos);
       r_join_reply_ = create_reader(participant_, t_join_reply_, join_qos);
+      // Keyed by robot, the latest counts: cumulative, so none is missed.
+      w_stats_ = create_writer(participant_, t_stats_, join_qos);
       attach(r_status_);
       attach(r_join_reply_);
       break;
     case Role::kMonitor:
       r_report_ = create_reader(participant_, t_report_, report_qos);
       r_status_ = create_reader(participant_, t_status_, status_qos);
+      r_stats_ = create_reader(participant_, t_stats_, join_qos);
       attach(r_report_);
       attach(r_status_);
+      attach(r_stats_);
       break;
   }
 }
@@ -207,6 +215,12 @@ void DdsBus::publish_join_reply(uint64_t nonce, uint32_t robot_id, bool ready) {
   check(dds_write(w_join_reply_.get(), &w), "dds_write(join reply)");
 }
 
+void DdsBus::publish(const RobotStats& s) {
+  WireRobotStats w;
+  to_wire(s, &w);
+  check(dds_write(w_stats_.get(), &w.msg), "dds_write(robot stats)");
+}
+
 void DdsBus::wait_for_acks(int64_t timeout_ns) {
   for (const Entity* w : {&w_frame_, &w_motor_, &w_report_, &w_status_, &w_control_, &w_join_,
                           &w_join_reply_}) {
@@ -248,6 +262,16 @@ int DdsBus::poll(int64_t timeout_ns) {
           WorldStatus s;
           if (auto why = from_wire(w, &s); !why.empty()) return drop(Drop::kStatus, why);
           for (auto* h : statuses_) h->on_status(s);
+        });
+  }
+  if (r_stats_) {
+    n += take_all<swarm_dds_RobotStats>(
+        r_stats_, [&](const swarm_dds_RobotStats& w, const dds_sample_info_t&) {
+          RobotStats r;
+          if (auto why = from_wire(w, def_.robots, &r); !why.empty()) {
+            return drop(Drop::kRobotStats, why);
+          }
+          if (on_robot_stats) on_robot_stats(r);
         });
   }
   if (r_join_) {

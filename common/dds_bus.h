@@ -33,6 +33,8 @@ struct BusDef {
   // waking our thread through a waitset: one thread switch less per robot
   // per tick, on the lockstep's critical path.
   bool listeners = true;
+  // The participant's USER_DATA (common/identity.h); "" for none.
+  std::string identity{};
 };
 
 // The lockstep's readers and writers: Frame and Motor (shared with
@@ -43,7 +45,7 @@ struct BodyQos {
 };
 
 // Why a received sample was dropped.
-enum class Drop : int { kFrame = 0, kMotor, kReport, kStatus, kJoin, kCount };
+enum class Drop : int { kFrame = 0, kMotor, kReport, kStatus, kJoin, kRobotStats, kCount };
 
 class DdsBus : public Bus {
  public:
@@ -92,6 +94,8 @@ class DdsBus : public Bus {
   std::function<void(uint64_t nonce, uint32_t robot_id, bool ready)> on_join;
   // Robot: the world's answer.
   std::function<void(uint64_t nonce, uint32_t robot_id, bool ready)> on_join_reply;
+  // Monitor: a robot's counters (swarm_robot_stats), handled in poll().
+  std::function<void(const RobotStats&)> on_robot_stats;
 
   void publish(const Frame& f) override;
   void publish(const MotorCommand& m) override;
@@ -99,6 +103,7 @@ class DdsBus : public Bus {
   void publish(const WorldStatus& s) override;
   void publish_join(uint64_t nonce, uint32_t robot_id, bool ready);
   void publish_join_reply(uint64_t nonce, uint32_t robot_id, bool ready);
+  void publish(const RobotStats& s);  // robot
 
   // Waits up to `timeout_ns` for samples, then dispatches every one that is
   // available. Returns how many were dispatched.
@@ -136,9 +141,9 @@ class DdsBus : public Bus {
   BusDef def_;
   std::shared_ptr<Entity> domain_;  // declared first: destroyed last
   Entity participant_;
-  Entity t_frame_, t_motor_, t_report_, t_status_, t_control_, t_join_, t_join_reply_;
-  Entity w_frame_, w_motor_, w_report_, w_status_, w_control_, w_join_, w_join_reply_;
-  Entity r_frame_, r_motor_, r_report_, r_status_, r_join_, r_join_reply_;
+  Entity t_frame_, t_motor_, t_report_, t_status_, t_control_, t_join_, t_join_reply_, t_stats_;
+  Entity w_frame_, w_motor_, w_report_, w_status_, w_control_, w_join_, w_join_reply_, w_stats_;
+  Entity r_frame_, r_motor_, r_report_, r_status_, r_join_, r_join_reply_, r_stats_;
   std::unique_ptr<WaitSet> waitset_;
   std::vector<FrameHandler*> frames_;
   std::vector<MotorHandler*> motors_;

@@ -36,6 +36,14 @@ std::string from_wire(const swarm_dds_EvaluationReport& in, uint32_t robots, Eva
 void to_wire(const WorldStatus& s, swarm_dds_WorldStatus* out);
 std::string from_wire(const swarm_dds_WorldStatus& in, WorldStatus* out);
 
+struct WireRobotStats {
+  swarm_dds_RobotStats msg{};
+  std::vector<swarm_dds_Link> links;
+  std::vector<swarm_dds_Count> rejected;
+};
+void to_wire(const RobotStats& r, WireRobotStats* out);
+std::string from_wire(const swarm_dds_RobotStats& in, uint32_t robots, RobotStats* out);
+
 struct WireGossip {
   swarm_dds_Gossip msg{};
   std::vector<swarm_dds_CacheItem> items;

@@ -97,6 +97,10 @@ class Qos {
     dds_qset_partition1(q_, name.c_str());
     return *this;
   }
+  Qos& user_data(const std::string& bytes) {
+    dds_qset_userdata(q_, bytes.data(), bytes.size());
+    return *this;
+  }
   const dds_qos_t* get() const { return q_; }
 
  private:

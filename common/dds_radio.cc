@@ -3,7 +3,9 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
+#include <random>
 
 #include "common/dds_bus.h"
 
@@ -14,12 +16,23 @@ constexpr const char* kTopic = "swarm_gossip";
 
 std::string partition_of(uint32_t robot) { return "robot." + std::to_string(robot); }
 
+// Wall clock, not steady: sender and receiver are different processes
+// (on one host they share it; across hosts latency is as good as NTP).
+int64_t wall_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
 }  // namespace
 
-DdsRadio::DdsRadio(uint32_t self, const RadioDef& def) : self_(self), def_(def) {
+DdsRadio::DdsRadio(uint32_t self, const RadioDef& def)
+    : self_(self), def_(def), incarnation_(std::random_device{}()) {
   domain_ = acquire_domain(def.domain,
                            domain_config(def.domain, radio_network(def.net), def.xmit_loss_permille));
-  participant_ = create_participant(def.domain);
+  Qos pq;
+  if (!def.identity.empty()) pq.user_data(def.identity);
+  participant_ = create_participant(def.domain, &pq);
   Qos tq;
   tq.best_effort();
   topic_ = create_topic(participant_, &swarm_dds_Gossip_desc, kTopic, &tq);
@@ -68,6 +81,11 @@ void DdsRadio::receive(uint32_t node, uint64_t, std::vector<GossipMessage>& out)
 RadioCounters DdsRadio::counters() const {
   std::lock_guard<std::mutex> lock(mu_);
   return counters_;
+}
+
+std::vector<LinkCount> DdsRadio::links() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return links_.snapshot();
 }
 
 uint32_t DdsRadio::matched_peers() const {
@@ -143,9 +161,15 @@ void DdsRadio::run() {
       }
       for (const GossipMessage& m : out) {
         to_wire(m, &wire);
+        wire.msg.incarnation = incarnation_;
         dds_return_t rc;
         {
           std::lock_guard<std::mutex> wl(writers_mu_);
+          {
+            std::lock_guard<std::mutex> lock(mu_);
+            wire.msg.seq = links_.next_seq(m.destination);
+          }
+          wire.msg.sent_ns = wall_ns();
           rc = dds_write(writer_for(m.destination).get(), &wire.msg);
         }
         std::lock_guard<std::mutex> lock(mu_);
@@ -155,6 +179,7 @@ void DdsRadio::run() {
       take_all<swarm_dds_Gossip>(reader_, [&](const swarm_dds_Gossip& w, const dds_sample_info_t&) {
         GossipMessage m;
         const std::string why = from_wire(w, def_.limits, &m);
+        const int64_t now = wall_ns();
         std::lock_guard<std::mutex> lock(mu_);
         if (!why.empty()) {
           if (++counters_.dropped_decode == 1) spdlog::warn("gossip sample dropped: {}", why);
@@ -164,6 +189,8 @@ void DdsRadio::run() {
           ++counters_.dropped_foreign;
           return;
         }
+        // Counted as the transport delivered it, before our queue may drop it.
+        links_.on_received(m.sender, w.incarnation, w.seq, w.sent_ns, now);
         if (inbox_.size() >= def_.max_queue) {
           ++counters_.dropped_queue;
           return;

@@ -25,6 +25,7 @@
 #include "common/dds_config.h"
 #include "common/dds_convert.h"
 #include "common/dds_entities.h"
+#include "common/link_stats.h"
 #include "common/radio.h"
 
 namespace swarm::dds {
@@ -41,6 +42,7 @@ struct RadioDef {
   // new writer's discovery traffic would cost the running swarm (Cyclone's
   // discovery thread at 20% of the CPU).
   std::vector<uint32_t> peers;
+  std::string identity;  // the participant's USER_DATA (common/identity.h)
 };
 
 struct RadioCounters {
@@ -60,6 +62,9 @@ class DdsRadio : public Radio {
   void receive(uint32_t node, uint64_t now, std::vector<GossipMessage>& out) override;
 
   RadioCounters counters() const;
+  // Per peer: what we sent it, and what it sent us as the sequence
+  // numbers tell (common/link_stats.h).
+  std::vector<LinkCount> links() const;
   // Peers both ways matched: our writer to them found their reader, and
   // their writer to us found ours (the smaller of the two counts).
   uint32_t matched_peers() const;
@@ -97,6 +102,8 @@ class DdsRadio : public Radio {
   mutable std::mutex mu_;
   std::vector<GossipMessage> outbox_, inbox_;
   RadioCounters counters_;
+  LinkStats links_;
+  uint32_t incarnation_;
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };

@@ -3,9 +3,12 @@
 // robots and the monitor; the bus carries them, the DDS edge converts them.
 
 #include <cstdint>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "common/body_types.h"
+#include "common/link_stats.h"
 
 namespace swarm {
 
@@ -69,6 +72,26 @@ struct WorldStatus {
   // complete once it holds at least this many.
   uint64_t reports_total = 0;
   bool finished = false;  // the run is over
+  // This tick's lockstep: frame out to the last motor in (or to the
+  // deadline that ended it), that motor's robot (kNoRobot: the deadline's),
+  // and the deadlines missed so far. Zero in one process (nothing waits).
+  static constexpr uint32_t kNoRobot = 0xFFFFFFFFu;
+  uint64_t tick_latency_us = 0;
+  uint32_t slowest_robot = kNoRobot;
+  uint64_t deadlines_missed = 0;
+};
+
+// A robot's own counters since it started, published about once a second:
+// what the monitor's live line and swarm_inspect read.
+struct RobotStats {
+  uint32_t robot_id = 0;
+  uint64_t tick = 0;          // the last frame answered
+  uint64_t evaluations = 0;   // reports published
+  uint32_t tau = 0;           // of the genome being evaluated
+  uint32_t cache_fill = 0;
+  uint64_t radio_dropped = 0; // a radio queue was full, or a sample undecodable
+  std::vector<LinkCount> links;
+  std::vector<std::pair<std::string, uint64_t>> rejected;  // newscast, by reason, non-zero
 };
 
 }  // namespace swarm

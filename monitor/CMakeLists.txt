@@ -7,6 +7,8 @@ add_library(swarm_monitor STATIC
   metrics_codec.cc
   overlay.cc
   run_folder.cc
+  tick_watch.cc
+  link_watch.cc
 )
 add_library(swarm::monitor ALIAS swarm_monitor)
 target_link_libraries(swarm_monitor PUBLIC swarm::common)

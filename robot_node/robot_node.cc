@@ -30,4 +30,18 @@ void RobotNode::on_frame(const Frame& f) {
   bus_->publish(MotorCommand{id, f.tick, last_motor_, report.has_value()});
 }
 
+RobotStats RobotNode::stats(uint64_t evaluations) const {
+  RobotStats s;
+  s.robot_id = robot_->id();
+  s.tick = last_tick_ == UINT64_MAX ? 0 : last_tick_;
+  s.evaluations = evaluations;
+  s.tau = robot_->tau();
+  s.cache_fill = static_cast<uint32_t>(robot_->cache_fill());
+  const NewscastStats& n = robot_->newscast_stats();
+  for (int r = 0; r < kRejectCount; ++r) {
+    if (n.rejected[r] > 0) s.rejected.emplace_back(reject_name(static_cast<Reject>(r)), n.rejected[r]);
+  }
+  return s;
+}
+
 }  // namespace swarm::robot

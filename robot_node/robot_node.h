@@ -32,6 +32,10 @@ class RobotNode : public FrameHandler {
   const std::optional<EvaluationReport>& last_report() const { return last_report_; }
   void set_last_report(const std::optional<EvaluationReport>& r) { last_report_ = r; }
   uint64_t last_tick() const { return last_tick_; }
+  // The robot's counters for swarm_robot_stats; the transport adds its
+  // links. `evaluations`: reports published (a resumed robot counts its
+  // earlier ones too).
+  RobotStats stats(uint64_t evaluations) const;
 
  private:
   Robot* robot_;

@@ -13,6 +13,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev
   libbenchmark-dev
   libzstd-dev pkgconf
+  nlohmann-json3-dev
   gnuplot-nox
   iproute2
 )

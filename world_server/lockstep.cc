@@ -24,7 +24,12 @@ void Lockstep::publish() {
 void Lockstep::on_motor(const MotorCommand& m) {
   if (finished_) return;
   node_->on_motor(m);
-  if (node_->all_answered()) advance();
+  if (node_->all_answered()) {
+    const int64_t waited = now_() - frame_at_;
+    node_->set_lockstep_timing(static_cast<uint64_t>(std::max<int64_t>(0, waited) / 1000),
+                               m.robot_id, deadlines_missed_);
+    advance();
+  }
 }
 
 void Lockstep::advance() {
@@ -45,12 +50,15 @@ int64_t Lockstep::on_timer() {
   if (node_->all_answered()) {
     // Nobody present to wait for (all gone, or none came): the world runs
     // on, one tick per call, so the caller can take joins in between.
+    node_->set_lockstep_timing(0, WorldStatus::kNoRobot, deadlines_missed_);
     advance();
     return 0;
   }
   int64_t now = now_();
   if (now - frame_at_ >= def_.deadline_ns) {
     ++deadlines_missed_;
+    node_->set_lockstep_timing(static_cast<uint64_t>((now - frame_at_) / 1000),
+                               WorldStatus::kNoRobot, deadlines_missed_);
     advance();
     if (finished_) return 0;
     now = now_();

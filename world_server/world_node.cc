@@ -112,6 +112,9 @@ WorldStatus WorldNode::status(uint64_t tick) const {
   s.plants_eaten_total = world_->total_plants_eaten();
   s.collisions_total = world_->total_collisions();
   s.reports_total = reports_total_;
+  s.tick_latency_us = timing_.latency_us;
+  s.slowest_robot = timing_.slowest;
+  s.deadlines_missed = timing_.deadlines_missed;
   return s;
 }
 

@@ -35,6 +35,11 @@ class WorldNode : public MotorHandler {
   // Applies the motors (silent robots stand still and become absent), steps,
   // publishes WorldStatus(t).
   void finish_tick();
+  // How the transport's wait for this tick went, for the next status: frame
+  // out to last motor in, whose motor that was, deadlines missed so far.
+  void set_lockstep_timing(uint64_t latency_us, uint32_t slowest, uint64_t deadlines_missed) {
+    timing_ = {latency_us, slowest, deadlines_missed};
+  }
   // The last status, `finished` set, for the last tick stepped: it tells the
   // robots and the monitor that the run is over.
   void publish_final_status();
@@ -65,6 +70,11 @@ class WorldNode : public MotorHandler {
   uint32_t answered_present_ = 0;
   uint64_t reports_total_ = 0;
   uint64_t late_ = 0;
+  struct Timing {
+    uint64_t latency_us = 0;
+    uint32_t slowest = WorldStatus::kNoRobot;
+    uint64_t deadlines_missed = 0;
+  } timing_;
   uint64_t rejected_[static_cast<int>(MotorReject::kCount)] = {};
 };
 

@@ -84,5 +84,38 @@ TEST_F(LockstepTest, WithNobodyPresentEachTimerCallStepsOneTick) {
   EXPECT_EQ(world_.tick(), 3u);
 }
 
+// The status of each tick says how long the lockstep waited and for whom.
+TEST(LockstepTimingTest, StatusesCarryTheWaitAndTheSlowestRobot) {
+  struct Statuses : StatusHandler {
+    std::vector<WorldStatus> got;
+    void on_status(const WorldStatus& s) override { got.push_back(s); }
+  } statuses;
+  int64_t now = 0;
+  World world(testing::tiny_def(2));
+  InMemoryBus bus;
+  bus.add(&statuses);
+  WorldNode node(&world, &bus, /*all_present=*/true);
+  Lockstep step(&node, &bus, Lockstep::Def{5, 200'000'000, 100'000'000}, [&] { return now; });
+  auto answer = [&](uint32_t id) {
+    step.on_motor(MotorCommand{id, world.tick(), Motor{1.0f, 1.0f}, false});
+  };
+  step.start();
+  now += 3'000'000;
+  answer(1);
+  now += 2'000'000;
+  answer(0);  // 5 ms after the frame, the last
+  ASSERT_EQ(statuses.got.size(), 1u);
+  EXPECT_EQ(statuses.got[0].tick_latency_us, 5000u);
+  EXPECT_EQ(statuses.got[0].slowest_robot, 0u);
+  EXPECT_EQ(statuses.got[0].deadlines_missed, 0u);
+  answer(0);
+  now += 250'000'000;  // robot 1 silent past the deadline
+  step.on_timer();
+  ASSERT_EQ(statuses.got.size(), 2u);
+  EXPECT_EQ(statuses.got[1].tick_latency_us, 250'000u);
+  EXPECT_EQ(statuses.got[1].slowest_robot, WorldStatus::kNoRobot);
+  EXPECT_EQ(statuses.got[1].deadlines_missed, 1u);
+}
+
 }  // namespace
 }  // namespace swarm::world

@@ -1,0 +1,326 @@
+#include "common/dds_inspect.h"
+
+#include <dds/ddsi/ddsi_serdata.h>
+
+#include <chrono>
+#include <cstring>
+#include <map>
+
+#include "common/dds_bus.h"
+#include "common/dds_convert.h"
+#include "swarm_dds.h"
+
+namespace swarm::dds {
+namespace {
+
+// Generous bounds: the inspector shows a swarm of any size, and flags
+// what no swarm of ours would send rather than refusing to look.
+constexpr uint32_t kMaxRobots = 1u << 16;
+constexpr GossipLimits kInspectLimits{1024, 64, 1u << 16};
+
+struct TopicDef {
+  const char* name;
+  const dds_topic_descriptor_t* desc;
+  bool radio;
+};
+
+const std::vector<TopicDef>& topic_defs() {
+  static const std::vector<TopicDef> defs = {
+      {"swarm_frame", &swarm_dds_Frame_desc, false},
+      {"swarm_motor", &swarm_dds_Motor_desc, false},
+      {"swarm_status", &swarm_dds_WorldStatus_desc, false},
+      {"swarm_control", &swarm_dds_WorldStatus_desc, false},
+      {"swarm_report", &swarm_dds_EvaluationReport_desc, false},
+      {"swarm_robot_stats", &swarm_dds_RobotStats_desc, false},
+      {"swarm_join", &swarm_dds_Join_desc, false},
+      {"swarm_join_reply", &swarm_dds_JoinReply_desc, false},
+      {"swarm_gossip", &swarm_dds_Gossip_desc, true},
+  };
+  return defs;
+}
+
+std::string guid_text(const dds_guid_t& g) {
+  static const char* hex = "0123456789abcdef";
+  std::string s;
+  for (int i = 0; i < 16; ++i) {
+    if (i == 4 || i == 8 || i == 12) s += ':';
+    s += hex[g.v[i] >> 4];
+    s += hex[g.v[i] & 15];
+  }
+  return s;
+}
+
+int64_t wall_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// The wire sample, decoded by Cyclone, then through the swarm's checks.
+template <class W, class F>
+void decode(const ddsi_serdata* sd, const dds_topic_descriptor_t* desc, InspectedSample* out,
+            F&& convert) {
+  W w;
+  std::memset(&w, 0, sizeof w);
+  if (!ddsi_serdata_to_sample(sd, &w, nullptr, nullptr)) {
+    out->why = "the serialized sample does not decode";
+    return;
+  }
+  out->why = convert(w, &out->message);
+  if (!out->why.empty()) out->message = std::monostate{};
+  dds_sample_free(&w, desc, DDS_FREE_CONTENTS);
+}
+
+void decode_sample(const std::string& topic, const ddsi_serdata* sd, const dds_topic_descriptor_t* desc,
+                   InspectedSample* out) {
+  if (topic == "swarm_frame") {
+    decode<swarm_dds_Frame>(sd, desc, out, [](const swarm_dds_Frame& w, Decoded* m) {
+      if (w.robots > kMaxRobots) return std::string("frame for ") + std::to_string(w.robots) + " robots";
+      Frame f;
+      auto why = from_wire(w, w.robots, &f);
+      *m = std::move(f);
+      return why;
+    });
+  } else if (topic == "swarm_motor") {
+    decode<swarm_dds_Motor>(sd, desc, out, [](const swarm_dds_Motor& w, Decoded* m) {
+      MotorCommand c;
+      auto why = from_wire(w, &c);
+      *m = c;
+      return why;
+    });
+  } else if (topic == "swarm_status" || topic == "swarm_control") {
+    decode<swarm_dds_WorldStatus>(sd, desc, out, [](const swarm_dds_WorldStatus& w, Decoded* m) {
+      WorldStatus s;
+      auto why = from_wire(w, &s);
+      *m = s;
+      return why;
+    });
+  } else if (topic == "swarm_report") {
+    decode<swarm_dds_EvaluationReport>(sd, desc, out, [](const swarm_dds_EvaluationReport& w, Decoded* m) {
+      EvaluationReport r;
+      auto why = from_wire(w, kMaxRobots, &r);
+      *m = std::move(r);
+      return why;
+    });
+  } else if (topic == "swarm_robot_stats") {
+    decode<swarm_dds_RobotStats>(sd, desc, out, [](const swarm_dds_RobotStats& w, Decoded* m) {
+      RobotStats s;
+      auto why = from_wire(w, kMaxRobots, &s);
+      *m = std::move(s);
+      return why;
+    });
+  } else if (topic == "swarm_join") {
+    decode<swarm_dds_Join>(sd, desc, out, [](const swarm_dds_Join& w, Decoded* m) {
+      *m = JoinSample{w.nonce, w.robot_id, w.ready};
+      return std::string();
+    });
+  } else if (topic == "swarm_join_reply") {
+    decode<swarm_dds_JoinReply>(sd, desc, out, [](const swarm_dds_JoinReply& w, Decoded* m) {
+      *m = JoinSample{w.nonce, w.robot_id, w.ready};
+      return std::string();
+    });
+  } else if (topic == "swarm_gossip") {
+    decode<swarm_dds_Gossip>(sd, desc, out, [](const swarm_dds_Gossip& w, Decoded* m) {
+      GossipSample g;
+      auto why = from_wire(w, kInspectLimits, &g.msg);
+      g.incarnation = w.incarnation;
+      g.seq = w.seq;
+      g.sent_ns = w.sent_ns;
+      *m = std::move(g);
+      return why;
+    });
+  }
+}
+
+}  // namespace
+
+const std::vector<std::string>& swarm_topics() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const auto& t : topic_defs()) v.push_back(t.name);
+    return v;
+  }();
+  return names;
+}
+
+bool is_radio_topic(const std::string& topic) { return topic == "swarm_gossip"; }
+
+struct DdsInspector::Impl {
+  struct Reader {
+    std::string topic;
+    const dds_topic_descriptor_t* desc;
+    Entity topic_entity, subscriber, reader;
+  };
+  struct Side {
+    uint32_t domain = 0;
+    std::shared_ptr<Entity> dom;
+    Entity participant;
+    dds_guid_t guid{};
+    Entity participants, publications, subscriptions;  // built-in topic readers
+    std::unique_ptr<WaitSet> waitset;
+  };
+  Side body, radio;
+  std::vector<Reader> readers;  // declared after the sides: deleted first
+  std::map<std::string, const Side*> side_of;
+
+  void open(Side& s, uint32_t domain, const std::string& xml) {
+    s.domain = domain;
+    s.dom = acquire_domain(domain, xml);
+    Qos pq;
+    pq.user_data(format_identity(this_process("inspect")));
+    s.participant = create_participant(domain, &pq);
+    check(dds_get_guid(s.participant.get(), &s.guid), "dds_get_guid");
+    const auto builtin = [&](dds_entity_t topic, const char* what) {
+      return Entity(check(dds_create_reader(s.participant.get(), topic, nullptr, nullptr), what));
+    };
+    s.participants = builtin(DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, "dds_create_reader(DCPSParticipant)");
+    s.publications = builtin(DDS_BUILTIN_TOPIC_DCPSPUBLICATION, "dds_create_reader(DCPSPublication)");
+    s.subscriptions = builtin(DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, "dds_create_reader(DCPSSubscription)");
+    s.waitset = std::make_unique<WaitSet>(s.participant);
+  }
+};
+
+DdsInspector::DdsInspector(const InspectDef& def) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.open(m.body, body_domain(def.domain), domain_config(body_domain(def.domain), def.net));
+  m.open(m.radio, radio_domain(def.domain),
+         domain_config(radio_domain(def.domain), radio_network(def.net)));
+  for (const std::string& name : def.topics) {
+    const TopicDef* td = nullptr;
+    for (const auto& t : topic_defs()) {
+      if (name == t.name) td = &t;
+    }
+    if (!td) throw std::invalid_argument("unknown topic " + name);
+    Impl::Side& side = td->radio ? m.radio : m.body;
+    Impl::Reader r;
+    r.topic = name;
+    r.desc = td->desc;
+    Qos tq;
+    tq.reliable().volatile_durability();
+    if (td->radio) tq.best_effort();
+    r.topic_entity = create_topic(side.participant, td->desc, name, &tq);
+    Qos sq;
+    // Gossip is addressed (partition robot.<k>): read every robot's.
+    if (td->radio) sq.partition("robot.*");
+    r.subscriber = create_subscriber(side.participant, &sq);
+    Qos rq;
+    rq.best_effort().keep_last(256).volatile_durability();
+    r.reader = create_reader(r.subscriber, r.topic_entity, rq);
+    side.waitset->attach_reader(r.reader);
+    m.readers.push_back(std::move(r));
+  }
+}
+
+DdsInspector::~DdsInspector() = default;
+
+std::vector<ParticipantInfo> DdsInspector::participants() {
+  std::vector<ParticipantInfo> out;
+  for (Impl::Side* s : {&impl_->body, &impl_->radio}) {
+    each_sample<dds_builtintopic_participant_t>(
+        s->participants.get(),
+        [](dds_entity_t r, void** p, dds_sample_info_t* i, int n) {
+          return dds_read_mask(r, p, i, n, n, DDS_ANY_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ALIVE_INSTANCE_STATE);
+        },
+        "dds_read(DCPSParticipant)",
+        [&](const dds_builtintopic_participant_t& p, const dds_sample_info_t&) {
+          if (std::memcmp(p.key.v, s->guid.v, 16) == 0) return;
+          ParticipantInfo info;
+          info.domain = s->domain;
+          info.guid = guid_text(p.key);
+          void* ud = nullptr;
+          size_t n = 0;
+          if (p.qos && dds_qget_userdata(p.qos, &ud, &n) && ud) {
+            const std::string text(static_cast<const char*>(ud), n);
+            info.swarm = parse_identity(text, &info.identity);
+            dds_free(ud);
+          }
+          if (info.swarm && info.identity.role == "inspect") return;  // another inspector's
+          out.push_back(std::move(info));
+        });
+  }
+  return out;
+}
+
+std::vector<EndpointInfo> DdsInspector::endpoints() {
+  std::vector<EndpointInfo> out;
+  for (Impl::Side* s : {&impl_->body, &impl_->radio}) {
+    for (bool writer : {true, false}) {
+      each_sample<dds_builtintopic_endpoint_t>(
+          (writer ? s->publications : s->subscriptions).get(),
+          [](dds_entity_t r, void** p, dds_sample_info_t* i, int n) {
+            return dds_read_mask(r, p, i, n, n, DDS_ANY_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ALIVE_INSTANCE_STATE);
+          },
+          "dds_read(DCPSPublication/Subscription)",
+          [&](const dds_builtintopic_endpoint_t& e, const dds_sample_info_t&) {
+            if (std::memcmp(e.participant_key.v, s->guid.v, 16) == 0) return;
+            EndpointInfo info;
+            info.domain = s->domain;
+            info.writer = writer;
+            info.guid = guid_text(e.key);
+            info.participant_guid = guid_text(e.participant_key);
+            info.topic = e.topic_name ? e.topic_name : "";
+            info.type = e.type_name ? e.type_name : "";
+            if (e.qos) {
+              dds_reliability_kind_t rk;
+              dds_duration_t blocking;
+              if (dds_qget_reliability(e.qos, &rk, &blocking)) info.reliable = rk == DDS_RELIABILITY_RELIABLE;
+              dds_durability_kind_t dk;
+              if (dds_qget_durability(e.qos, &dk)) info.transient_local = dk != DDS_DURABILITY_VOLATILE;
+              dds_history_kind_t hk;
+              int32_t depth = 0;
+              if (dds_qget_history(e.qos, &hk, &depth)) {
+                info.keep_all = hk == DDS_HISTORY_KEEP_ALL;
+                info.depth = depth;
+              }
+              uint32_t np = 0;
+              char** ps = nullptr;
+              if (dds_qget_partition(e.qos, &np, &ps)) {
+                for (uint32_t i = 0; i < np; ++i) {
+                  info.partitions.emplace_back(ps[i]);
+                  dds_free(ps[i]);
+                }
+                dds_free(ps);
+              }
+            }
+            out.push_back(std::move(info));
+          });
+    }
+  }
+  return out;
+}
+
+int DdsInspector::poll(int64_t timeout_ns, const std::function<void(const InspectedSample&)>& f) {
+  Impl& m = *impl_;
+  // One waitset per domain; the body carries a frame every tick, so waiting
+  // on it alone still lets the radio's samples out within `timeout_ns`.
+  m.body.waitset->wait(timeout_ns);
+  int total = 0;
+  for (Impl::Reader& r : m.readers) {
+    constexpr int kBatch = 64;
+    for (;;) {
+      ddsi_serdata* sds[kBatch];
+      dds_sample_info_t infos[kBatch];
+      const dds_return_t n = dds_takecdr(r.reader.get(), sds, kBatch, infos, 0);
+      if (n < 0) throw DdsError("dds_takecdr(" + r.topic + ")", n);
+      const int64_t now = wall_ns();
+      for (dds_return_t i = 0; i < n; ++i) {
+        if (infos[i].valid_data) {
+          InspectedSample s;
+          s.topic = r.topic;
+          s.source_ns = infos[i].source_timestamp;
+          s.received_ns = now;
+          s.bytes = ddsi_serdata_size(sds[i]);
+          s.writer = infos[i].publication_handle;
+          decode_sample(r.topic, sds[i], r.desc, &s);
+          f(s);
+          ++total;
+        }
+        ddsi_serdata_unref(sds[i]);
+      }
+      if (n < kBatch) break;
+    }
+  }
+  return total;
+}
+
+}  // namespace swarm::dds

@@ -1,0 +1,104 @@
+#pragma once
+// swarm_inspect's eyes on a live swarm (issue 15): a passive participant on
+// the swarm's body domain D and radio domain D+1. Its readers are all
+// best-effort: a reliable writer sends to such a reader but never waits for
+// its acknowledgements nor repeats a sample for it, so the lockstep does
+// not wait on the inspector. Discovery (participants with their identity,
+// readers and writers with their QoS) comes from Cyclone's built-in topics.
+// Samples are taken as serialized data (their size is what bw reports) and
+// decoded with the swarm's own checks (common/dds_convert.h): a sample that
+// fails them is handed on with the reason, not dropped.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "common/dds_config.h"
+#include "common/dds_entities.h"
+#include "common/gossip.h"
+#include "common/identity.h"
+#include "common/messages.h"
+
+namespace swarm::dds {
+
+// The swarm's topics, in the order the inspector lists them.
+const std::vector<std::string>& swarm_topics();
+bool is_radio_topic(const std::string& topic);
+
+struct InspectDef {
+  uint32_t domain = 0;              // the swarm's domain: body D, radio D+1
+  NetworkDef net;
+  std::vector<std::string> topics;  // read these; empty: discovery only
+};
+
+struct ParticipantInfo {
+  uint32_t domain = 0;
+  std::string guid;
+  bool swarm = false;  // its USER_DATA is a swarm identity
+  Identity identity;
+};
+
+struct EndpointInfo {
+  uint32_t domain = 0;
+  bool writer = false;
+  std::string guid, participant_guid;
+  std::string topic, type;
+  bool reliable = false;
+  bool transient_local = false;
+  bool keep_all = false;
+  int32_t depth = 0;
+  std::vector<std::string> partitions;
+};
+
+struct JoinSample {
+  uint64_t nonce = 0;
+  uint32_t robot_id = 0;
+  bool ready = false;
+};
+
+// A gossip message with what the sending radio stamped on it.
+struct GossipSample {
+  GossipMessage msg;
+  uint32_t incarnation = 0;
+  uint64_t seq = 0;
+  int64_t sent_ns = 0;
+};
+
+using Decoded = std::variant<std::monostate, Frame, MotorCommand, EvaluationReport, WorldStatus,
+                             JoinSample, RobotStats, GossipSample>;
+
+struct InspectedSample {
+  std::string topic;
+  int64_t source_ns = 0;    // the writer's clock
+  int64_t received_ns = 0;  // ours, when taken
+  uint32_t bytes = 0;       // serialized size
+  uint64_t writer = 0;      // the writer's instance handle
+  std::string why;          // non-empty: it failed the swarm's checks
+  Decoded message;          // monostate when `why` is set
+};
+
+class DdsInspector {
+ public:
+  // Throws DdsError (e.g. a bad configuration).
+  explicit DdsInspector(const InspectDef& def);
+  ~DdsInspector();
+  DdsInspector(const DdsInspector&) = delete;
+  DdsInspector& operator=(const DdsInspector&) = delete;
+
+  // Participants alive now on both domains, ourselves excluded.
+  std::vector<ParticipantInfo> participants();
+  // Readers and writers alive now on both domains, ours excluded.
+  std::vector<EndpointInfo> endpoints();
+  // Waits up to `timeout_ns` for samples, then hands each one to `f`.
+  // Returns how many.
+  int poll(int64_t timeout_ns, const std::function<void(const InspectedSample&)>& f);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace swarm::dds

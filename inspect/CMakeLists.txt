@@ -1,0 +1,10 @@
+# swarm_inspect's pure part: samples as JSON, topic rates, endpoint checks.
+# No DDS here; common/dds_inspect is its edge, apps/swarm_inspect.cpp its main.
+find_package(nlohmann_json REQUIRED)
+add_library(swarm_inspect_lib STATIC
+  sample_json.cc
+  topic_rates.cc
+  endpoint_check.cc
+)
+add_library(swarm::inspect ALIAS swarm_inspect_lib)
+target_link_libraries(swarm_inspect_lib PUBLIC swarm::common nlohmann_json::nlohmann_json)
