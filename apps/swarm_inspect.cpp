@@ -12,11 +12,13 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "apps/process.h"
 #include "common/dds_inspect.h"
 #include "common/stop.h"
 #include "inspect/endpoint_check.h"
+#include "inspect/recording.h"
 #include "inspect/sample_json.h"
 #include "inspect/topic_rates.h"
 #include "monitor/link_watch.h"
@@ -50,6 +52,11 @@ readers only). Commands:
                   fill, gossip in/out/lost, rejections by reason
   gossip          the overlay: who exchanged with whom, strongly connected
                   components, in-degrees, item ages; --dot FILE for Graphviz
+  record FILE     samples (all topics, or --topic a,b) to FILE, as they
+                  travelled (idl/recording.proto; docs/inspect.md)
+  replay FILE     a recording back onto --domain (default 0), paced as it
+                  was recorded (--rate X: X times as fast; 0: at once), for
+                  the other commands to inspect
 
 Options:
   --domain N        the swarm's DDS domain (body N, radio N+1; default 0 or
@@ -59,12 +66,17 @@ Options:
   --seconds S       watch S seconds, print, exit (default: refresh every
                     second until Ctrl-C)
   --json            JSON Lines: one object per line
+  --reliable        reliable readers on the body topics: nothing lost, but a
+                    slow inspector then holds up the writers (for replays)
   echo: --robot K   only samples about robot K
         --field a.b[,c.d]  only these fields (dotted paths; items.0.robot)
         --count N   stop after N samples
         --csv       one CSV row per sample (header first)
         --genes     gossip with its genes (43 kB a message)
   gossip: --dot FILE  the overlay as Graphviz (render: dot -Tpng FILE)
+  record: --topic a,b  only these topics
+  replay: --rate X  pace (default 1); --wait-readers S  wait up to S seconds
+                    (default 5) for a reader before the first sample
   --help            this text
 Exit status: 0 done, 1 no swarm seen (after --seconds, or 10 s) or a DDS
 failure, 2 bad arguments.
@@ -78,6 +90,9 @@ struct Options {
   uint64_t count = 0;
   std::vector<std::string> fields;
   std::string dot;
+  std::string file;                 // record, replay
+  std::vector<std::string> topics;  // record --topic
+  double rate = 1.0, wait_readers = 5.0;
 };
 
 // The robot a sample is about (-1: none, e.g. a frame or a status).
@@ -151,6 +166,7 @@ std::vector<std::string> topics_for(const Options& o) {
   if (c == "links") return {"swarm_robot_stats"};
   if (c == "ticks") return {"swarm_status"};
   if (c == "robots" || c == "gossip") return {"swarm_status", "swarm_report", "swarm_robot_stats"};
+  if (c == "record") return o.topics.empty() ? swarm::dds::swarm_topics() : o.topics;
   return {};
 }
 
@@ -467,24 +483,32 @@ bool parse(const swarm::Flags& flags, Options* o) {
     return false;
   }
   o->command = pos[0];
-  static const std::set<std::string> kCommands = {"ls", "echo", "hz", "bw", "links", "ticks", "robots", "gossip"};
+  static const std::set<std::string> kCommands = {"ls",     "echo",   "hz",     "bw",    "links",
+                                                  "ticks",  "robots", "gossip", "record", "replay"};
   if (!kCommands.count(o->command)) {
     std::cerr << "swarm_inspect: unknown command '" << o->command
-              << "' (ls, echo, hz, bw, links, ticks, robots, gossip)\n";
+              << "' (ls, echo, hz, bw, links, ticks, robots, gossip, record, replay)\n";
     return false;
   }
-  if (o->command == "echo") {
+  const auto known_topic = [](const std::string& t) {
+    const auto& all = swarm::dds::swarm_topics();
+    if (std::find(all.begin(), all.end(), t) != all.end()) return true;
+    std::cerr << "swarm_inspect: unknown topic '" << t << "'; the swarm's topics:";
+    for (const auto& k : all) std::cerr << " " << k;
+    std::cerr << "\n";
+    return false;
+  };
+  if (o->command == "echo" || o->command == "record" || o->command == "replay") {
     if (pos.size() != 2) {
-      std::cerr << "swarm_inspect: echo takes one topic\n";
+      std::cerr << "swarm_inspect: " << o->command << " takes one " << (o->command == "echo" ? "topic" : "file")
+                << "\n";
       return false;
     }
-    o->topic = pos[1];
-    const auto& all = swarm::dds::swarm_topics();
-    if (std::find(all.begin(), all.end(), o->topic) == all.end()) {
-      std::cerr << "swarm_inspect: unknown topic '" << o->topic << "'; the swarm's topics:";
-      for (const auto& t : all) std::cerr << " " << t;
-      std::cerr << "\n";
-      return false;
+    if (o->command == "echo") {
+      o->topic = pos[1];
+      if (!known_topic(o->topic)) return false;
+    } else {
+      o->file = pos[1];
     }
   } else if (pos.size() != 1) {
     std::cerr << "swarm_inspect: " << o->command << " takes no argument ('" << pos[1] << "')\n";
@@ -520,6 +544,28 @@ bool parse(const swarm::Flags& flags, Options* o) {
       if (!f.empty()) o->fields.push_back(f);
     }
   }
+  if (flags.has("topic")) {
+    std::stringstream ss(flags.get("topic"));
+    std::string t;
+    while (std::getline(ss, t, ',')) {
+      if (t.empty()) continue;
+      if (!known_topic(t)) return false;
+      o->topics.push_back(t);
+    }
+  }
+  for (const auto& [name, out] : {std::pair<const char*, double*>{"rate", &o->rate},
+                                  std::pair<const char*, double*>{"wait-readers", &o->wait_readers}}) {
+    if (!flags.has(name)) continue;
+    try {
+      *out = std::stod(flags.get(name));
+    } catch (const std::exception&) {
+      *out = -1;
+    }
+    if (!(*out >= 0)) {
+      std::cerr << "swarm_inspect: --" << name << " takes a number >= 0\n";
+      return false;
+    }
+  }
   o->json = flags.has("json");
   o->csv = flags.has("csv");
   o->genes = flags.has("genes");
@@ -531,11 +577,74 @@ bool parse(const swarm::Flags& flags, Options* o) {
   return true;
 }
 
+int64_t wall_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// replay FILE: paced by the recorder's receive times (x --rate).
+int replay(const Options& o, const swarm::dds::InspectDef& def) {
+  swarm::inspect::RecordReader reader;
+  if (auto why = reader.open(o.file); !why.empty()) {
+    std::cerr << "swarm_inspect: " << why << "\n";
+    return 2;
+  }
+  std::vector<std::string> topics(reader.header().topics().begin(), reader.header().topics().end());
+  for (const auto& t : topics) {
+    const auto& all = swarm::dds::swarm_topics();
+    if (std::find(all.begin(), all.end(), t) == all.end()) {
+      std::cerr << "swarm_inspect: " << o.file << ": unknown topic '" << t << "' in its header\n";
+      return 2;
+    }
+  }
+  try {
+    swarm::dds::DdsReplayer out(def.domain, def.net, topics);
+    // Someone to replay to: a reader of any recorded topic (bounded).
+    const auto w0 = Clock::now();
+    const auto any_reader = [&] {
+      for (const auto& t : topics) {
+        if (out.matched(t) > 0) return true;
+      }
+      return false;
+    };
+    while (!swarm::stop_requested() && !any_reader() && since(w0) < o.wait_readers) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling discovery, bounded
+    }
+    const auto t0 = Clock::now();
+    int64_t first = -1;
+    uint64_t n = 0;
+    swarm::proto::RecordedSample s;
+    std::string why;
+    while (!swarm::stop_requested() && reader.next(&s, &why)) {
+      if (first < 0) first = s.received_ns();
+      if (o.rate > 0) {
+        const double due = static_cast<double>(s.received_ns() - first) / 1e9 / o.rate;
+        const double wait = due - since(t0);
+        if (wait > 0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));  // the pace asked for
+      }
+      if (auto err = out.write(s.topic(), s.cdr()); !err.empty()) {
+        std::cerr << "swarm_inspect: " << o.file << ": sample " << n + 1 << ": " << err << "\n";
+      }
+      ++n;
+    }
+    out.wait_for_acks(DDS_SECS(2));
+    if (!why.empty()) std::cerr << "swarm_inspect: " << why << " (replayed the " << n << " before it)\n";
+    std::cerr << "swarm_inspect: replayed " << n << " samples from " << o.file << " onto domain "
+              << def.domain << " in " << num("%.1f", since(t0)) << " s\n";
+    return why.empty() ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "swarm_inspect: " << e.what() << "\n";
+    return 1;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags({"domain", "dds-config", "seconds", "robot", "field", "count", "dot"},
-                     {"multicast", "json", "csv", "genes"});
+  swarm::Flags flags({"domain", "dds-config", "seconds", "robot", "field", "count", "dot", "topic", "rate",
+                      "wait-readers"},
+                     {"multicast", "json", "csv", "genes", "reliable"});
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "swarm_inspect: " << err << "\n";
     return 2;
@@ -549,12 +658,24 @@ int main(int argc, char** argv) {
   swarm::dds::InspectDef def;
   if (!swarm::apps::load_network_flags(flags, "swarm_inspect", &def.domain, &def.net)) return 2;
   def.topics = topics_for(o);
+  def.keep_cdr = o.command == "record";
+  def.reliable = flags.has("reliable");
   swarm::install_stop_handlers();
+  if (o.command == "replay") return replay(o, def);
   const bool tty = isatty(STDOUT_FILENO) && !o.json && !o.csv;
 
   try {
     swarm::dds::DdsInspector insp(def);
     const auto t0 = Clock::now();
+    swarm::inspect::RecordWriter recording;
+    std::map<std::string, uint64_t> recorded;
+    if (o.command == "record") {
+      if (auto why = recording.open(o.file, def.domain, wall_ns(), def.topics); !why.empty()) {
+        std::cerr << "swarm_inspect: " << why << "\n";
+        return 1;
+      }
+    }
+    std::string record_error;
     Views views(0.0);
     // A swarm is there once a participant says so; without one after the
     // watch (or 10 s), we say so rather than print empty tables.
@@ -591,6 +712,44 @@ int main(int argc, char** argv) {
       std::cout << out.str() << std::flush;
     };
 
+    const auto on_sample = [&](const swarm::dds::InspectedSample& s) {
+      const double t = since(t0);
+      swarm_seen = true;  // samples of the swarm's topics: a swarm is there
+      views.on_sample(s, t);
+      if (o.command == "record" && record_error.empty()) {
+        record_error = recording.write(s.topic, s.source_ns, s.received_ns, s.cdr);
+        ++recorded[s.topic];
+      }
+      if (o.command != "echo") return;
+      if (o.count && echoed >= o.count) return;
+      if (o.robot >= 0 && robot_of(s) != o.robot) return;
+      Json j = sample_json(s, o.genes);
+      if (!o.fields.empty()) {
+        Json some = Json::object();
+        for (const auto& f : o.fields) some[f] = swarm::inspect::pick(j, f);
+        j = std::move(some);
+      }
+      ++echoed;
+      if (o.json) {
+        std::cout << j.dump() << "\n";
+      } else if (o.csv) {
+        const auto cells = swarm::inspect::flatten(j);
+        if (!csv_header) {
+          for (size_t i = 0; i < cells.size(); ++i) std::cout << (i ? "," : "") << swarm::inspect::csv_cell(cells[i].first);
+          std::cout << "\n";
+          csv_header = true;
+        }
+        for (size_t i = 0; i < cells.size(); ++i) {
+          std::cout << (i ? "," : "") << swarm::inspect::csv_cell(swarm::inspect::text_of(cells[i].second));
+        }
+        std::cout << "\n";
+      } else {
+        std::cout << s.topic;
+        for (const auto& [k, v] : swarm::inspect::flatten(j)) std::cout << "  " << k << "=" << swarm::inspect::text_of(v);
+        std::cout << "\n";
+      }
+    };
+
     while (!swarm::stop_requested()) {
       const double now = since(t0);
       if (o.seconds > 0 && now >= o.seconds) break;
@@ -600,40 +759,19 @@ int main(int argc, char** argv) {
         swarm_seen = any;
         if (!swarm_seen && now >= give_up) break;
       }
-      insp.poll(DDS_MSECS(100), [&](const swarm::dds::InspectedSample& s) {
-        const double t = since(t0);
-        swarm_seen = true;  // samples of the swarm's topics: a swarm is there
-        views.on_sample(s, t);
-        if (o.command != "echo") return;
-        if (o.count && echoed >= o.count) return;
-        if (o.robot >= 0 && robot_of(s) != o.robot) return;
-        Json j = sample_json(s, o.genes);
-        if (!o.fields.empty()) {
-          Json some = Json::object();
-          for (const auto& f : o.fields) some[f] = swarm::inspect::pick(j, f);
-          j = std::move(some);
+      insp.poll(DDS_MSECS(100), on_sample);
+      if (o.command == "record") {
+        // Nothing lost on a fault: what was taken is on disk after each poll.
+        if (record_error.empty()) record_error = recording.flush();
+        if (!record_error.empty()) {
+          std::cerr << "swarm_inspect: " << record_error << "\n";
+          return 1;
         }
-        ++echoed;
-        if (o.json) {
-          std::cout << j.dump() << "\n";
-        } else if (o.csv) {
-          const auto cells = swarm::inspect::flatten(j);
-          if (!csv_header) {
-            for (size_t i = 0; i < cells.size(); ++i) std::cout << (i ? "," : "") << swarm::inspect::csv_cell(cells[i].first);
-            std::cout << "\n";
-            csv_header = true;
-          }
-          for (size_t i = 0; i < cells.size(); ++i) {
-            std::cout << (i ? "," : "") << swarm::inspect::csv_cell(swarm::inspect::text_of(cells[i].second));
-          }
-          std::cout << "\n";
-        } else {
-          std::cout << s.topic;
-          for (const auto& [k, v] : swarm::inspect::flatten(j)) std::cout << "  " << k << "=" << swarm::inspect::text_of(v);
-          std::cout << "\n";
+        if (since(last_view) >= 1.0 && isatty(STDERR_FILENO)) {
+          last_view = Clock::now();
+          std::cerr << "\rrecorded " << recording.samples() << " samples" << std::flush;
         }
-      });
-      if (o.command == "echo") {
+      } else if (o.command == "echo") {
         std::cout << std::flush;
         if (o.count && echoed >= o.count) break;
       } else if (o.seconds == 0 && swarm_seen && since(last_view) >= 1.0) {
@@ -646,7 +784,25 @@ int main(int argc, char** argv) {
                 << num("%.0f", give_up) << " s)\n";
       return 1;
     }
-    if (o.command != "echo") show(true);
+    if (o.command == "record") {
+      insp.poll(0, on_sample);  // what came with the stop
+      if (record_error.empty()) record_error = recording.flush();
+      if (!record_error.empty()) {
+        std::cerr << "swarm_inspect: " << record_error << "\n";
+        return 1;
+      }
+      std::cerr << (isatty(STDERR_FILENO) ? "\r" : "") << "swarm_inspect: recorded "
+                << recording.samples() << " samples to " << o.file << " in " << num("%.1f", since(t0))
+                << " s:";
+      for (const auto& [t, n] : recorded) std::cerr << " " << t << " " << n;
+      std::cerr << "\n";
+      if (o.json) {
+        Json j{{"file", o.file}, {"samples", recording.samples()}, {"topics", Json(recorded)}};
+        std::cout << j.dump() << "\n";
+      }
+    } else if (o.command != "echo") {
+      show(true);
+    }
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "swarm_inspect: " << e.what() << "\n";

@@ -32,6 +32,11 @@ struct InspectDef {
   uint32_t domain = 0;              // the swarm's domain: body D, radio D+1
   NetworkDef net;
   std::vector<std::string> topics;  // read these; empty: discovery only
+  bool keep_cdr = false;            // fill InspectedSample::cdr (to record)
+  // Reliable readers on the body (a replay's or a recording's readers may
+  // want every sample; on a live swarm a slow reliable reader slows the
+  // writers it has matched, so the default stays best-effort).
+  bool reliable = false;
 };
 
 struct ParticipantInfo {
@@ -78,6 +83,7 @@ struct InspectedSample {
   uint64_t writer = 0;      // the writer's instance handle
   std::string why;          // non-empty: it failed the swarm's checks
   Decoded message;          // monostate when `why` is set
+  std::string cdr;          // the serialized bytes, if InspectDef::keep_cdr
 };
 
 class DdsInspector {
@@ -95,6 +101,29 @@ class DdsInspector {
   // Waits up to `timeout_ns` for samples, then hands each one to `f`.
   // Returns how many.
   int poll(int64_t timeout_ns, const std::function<void(const InspectedSample&)>& f);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Puts recorded samples (their CDR bytes) back onto a domain: body topics
+// on D, gossip on D+1 in partition "robot.replay" (which an inspector's
+// "robot.*" reads; the robots' own partitions are not reproduced).
+class DdsReplayer {
+ public:
+  DdsReplayer(uint32_t domain, const NetworkDef& net, const std::vector<std::string>& topics);
+  ~DdsReplayer();
+  DdsReplayer(const DdsReplayer&) = delete;
+  DdsReplayer& operator=(const DdsReplayer&) = delete;
+
+  // Readers our writer of `topic` has matched.
+  uint32_t matched(const std::string& topic) const;
+  // "" or the reason (unknown topic, bytes that do not make a sample).
+  std::string write(const std::string& topic, const std::string& cdr);
+  // Waits (bounded) until every sample written is acknowledged by reliable
+  // readers (best-effort ones, like an inspector's, need no wait).
+  void wait_for_acks(int64_t timeout_ns);
 
  private:
   struct Impl;

@@ -5,6 +5,7 @@ add_library(swarm_proto STATIC
   experiment.proto
   checkpoint.proto
   summary.proto
+  recording.proto
 )
 add_library(swarm::proto ALIAS swarm_proto)
 protobuf_generate(TARGET swarm_proto LANGUAGE cpp)

@@ -21,6 +21,7 @@ swarm_mp_test(AKilledWorldEndsEveryProcessWithAReason world_killed_test.sh 210)
 swarm_mp_test(HalfTheRadioLostTheOverlayHolds gossip_loss_test.sh 214)
 swarm_mp_test(AnEarlyRobotWaitsForTheWorldsStart early_robot_test.sh 218)
 swarm_mp_test(InspectorSeesTheLiveSwarm inspect_test.sh 224)
+swarm_mp_test(ARecordingReplaysTheSameReports record_replay_test.sh 226)
 # Its swarm is in a namespace of its own; the domain id is for form's sake.
 swarm_mp_test(LaunchInANetworkNamespaceWithMulticast launch_netns_test.sh 204)
 set_tests_properties(Multiprocess.LaunchInANetworkNamespaceWithMulticast PROPERTIES SKIP_RETURN_CODE 77)

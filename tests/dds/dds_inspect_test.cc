@@ -1,0 +1,139 @@
+// The inspector's DDS edge in one process: it flags what fails the swarm's
+// checks instead of dropping it, sees the radio's stamps, and a replayed
+// sample decodes to what was recorded. Each test has domains of its own.
+#include "common/dds_inspect.h"
+
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "common/dds_bus.h"
+#include "common/dds_radio.h"
+#include "dds_test_util.h"
+
+namespace swarm::dds {
+namespace {
+
+using testing::eventually;
+
+InspectDef inspect_def(uint32_t domain, std::vector<std::string> topics, bool keep_cdr = false) {
+  InspectDef d;
+  d.domain = domain;
+  d.topics = std::move(topics);
+  d.keep_cdr = keep_cdr;
+  return d;
+}
+
+BusDef world_def(uint32_t domain) {
+  BusDef d;
+  d.domain = domain;
+  d.robots = 3;
+  d.listeners = false;
+  return d;
+}
+
+WorldStatus good_status(uint64_t tick) {
+  WorldStatus s;
+  s.tick = tick;
+  s.robots = 3;
+  s.robots_present = 3;
+  s.tick_latency_us = 120;
+  s.slowest_robot = 2;
+  return s;
+}
+
+TEST(DdsInspectTest, AHostileSampleIsFlaggedNotDropped) {
+  DdsInspector insp(inspect_def(166, {"swarm_status"}));
+  DdsBus world(Role::kWorld, world_def(166));
+  WorldStatus bad = good_status(1);
+  bad.robots_present = 9;  // more present than there are
+  std::vector<InspectedSample> got;
+  const auto seen = [&](bool hostile) {
+    for (const auto& s : got) {
+      if (s.why.empty() != !hostile) continue;
+      return true;
+    }
+    return false;
+  };
+  ASSERT_TRUE(eventually(
+      [&] {
+        world.publish(good_status(0));
+        world.publish(bad);
+        insp.poll(DDS_MSECS(50), [&](const InspectedSample& s) { got.push_back(s); });
+      },
+      [&] { return seen(true) && seen(false); }));
+  for (const auto& s : got) {
+    EXPECT_EQ(s.topic, "swarm_status");
+    EXPECT_GT(s.bytes, 4u);
+    if (s.why.empty()) {
+      const auto* st = std::get_if<WorldStatus>(&s.message);
+      ASSERT_NE(st, nullptr);
+      EXPECT_EQ(st->tick_latency_us, 120u);
+      EXPECT_EQ(st->slowest_robot, 2u);
+    } else {
+      EXPECT_EQ(s.why, "status with more robots present than robots");
+      EXPECT_TRUE(std::holds_alternative<std::monostate>(s.message));
+    }
+  }
+}
+
+TEST(DdsInspectTest, GossipCarriesTheRadiosNumbersAndTheReceiverCountsThem) {
+  DdsInspector insp(inspect_def(168, {"swarm_gossip"}));
+  RadioDef rd;
+  rd.domain = radio_domain(168);
+  DdsRadio r0(0, rd), r1(1, rd);
+  GossipMessage m;
+  m.sender = 0;
+  m.destination = 1;
+  std::vector<GossipMessage> in;
+  std::vector<GossipSample> sniffed;
+  ASSERT_TRUE(eventually(
+      [&] {
+        r0.send(m, 1);
+        r1.receive(1, 1, in);
+        insp.poll(DDS_MSECS(20), [&](const InspectedSample& s) {
+          if (auto* g = std::get_if<GossipSample>(&s.message)) sniffed.push_back(*g);
+        });
+      },
+      [&] { return !in.empty() && !sniffed.empty(); }));
+  EXPECT_GE(sniffed.front().seq, 1u);
+  EXPECT_GT(sniffed.front().sent_ns, 0);
+  EXPECT_EQ(sniffed.front().msg.destination, 1u);
+  // More may have come since the last receive(); none beyond what was sent.
+  const auto links = r1.links();
+  ASSERT_EQ(links.size(), 1u);
+  EXPECT_EQ(links[0].peer, 0u);
+  EXPECT_GE(links[0].received, in.size());
+  EXPECT_LE(links[0].received, r0.links().at(0).sent);
+  EXPECT_EQ(links[0].duplicated, 0u);
+}
+
+TEST(DdsInspectTest, AReplayedSampleDecodesToWhatWasRecorded) {
+  DdsInspector recorder(inspect_def(170, {"swarm_status"}, /*keep_cdr=*/true));
+  DdsBus world(Role::kWorld, world_def(170));
+  std::string cdr;
+  ASSERT_TRUE(eventually(
+      [&] {
+        world.publish(good_status(42));
+        recorder.poll(DDS_MSECS(50), [&](const InspectedSample& s) { cdr = s.cdr; });
+      },
+      [&] { return !cdr.empty(); }));
+  DdsInspector viewer(inspect_def(172, {"swarm_status"}));
+  DdsReplayer replay(172, NetworkDef{}, {"swarm_status"});
+  EXPECT_NE(replay.write("swarm_report", cdr), "");  // not a replayed topic
+  std::optional<WorldStatus> back;
+  ASSERT_TRUE(eventually(
+      [&] {
+        ASSERT_EQ(replay.write("swarm_status", cdr), "");
+        viewer.poll(DDS_MSECS(50), [&](const InspectedSample& s) {
+          if (auto* st = std::get_if<WorldStatus>(&s.message)) back = *st;
+        });
+      },
+      [&] { return back.has_value(); }));
+  EXPECT_EQ(back->tick, 42u);
+  EXPECT_EQ(back->tick_latency_us, 120u);
+  EXPECT_EQ(replay.write("swarm_status", "nonsense"), "a swarm_status sample that does not deserialize");
+}
+
+}  // namespace
+}  // namespace swarm::dds
