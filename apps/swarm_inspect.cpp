@@ -3,6 +3,8 @@
 // domains (common/dds_inspect.h); the views are the monitor's own watchers
 // (monitor/tick_watch.h, monitor/link_watch.h, monitor/overlay.h) and
 // inspect/'s, fed from the samples.
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -20,6 +22,7 @@
 #include "inspect/endpoint_check.h"
 #include "inspect/recording.h"
 #include "inspect/sample_json.h"
+#include "inspect/spread_watch.h"
 #include "inspect/topic_rates.h"
 #include "monitor/link_watch.h"
 #include "monitor/overlay.h"
@@ -51,7 +54,8 @@ readers only). Commands:
   robots          one row per robot: tick, evaluations, tau, fitness, cache
                   fill, gossip in/out/lost, rejections by reason
   gossip          the overlay: who exchanged with whom, strongly connected
-                  components, in-degrees, item ages; --dot FILE for Graphviz
+                  components, in-degrees, item ages, and how fast a new
+                  genome spreads (ticks to half and to all of the robots)
   record FILE     samples (all topics, or --topic a,b) to FILE, as they
                   travelled (idl/recording.proto; docs/inspect.md)
   replay FILE     a recording back onto --domain (default 0), paced as it
@@ -73,7 +77,8 @@ Options:
         --count N   stop after N samples
         --csv       one CSV row per sample (header first)
         --genes     gossip with its genes (43 kB a message)
-  gossip: --dot FILE  the overlay as Graphviz (render: dot -Tpng FILE)
+  gossip: --dot FILE  the overlay as Graphviz; --png FILE  rendered (Debian's
+                    graphviz, `dot`)
   record: --topic a,b  only these topics
   replay: --rate X  pace (default 1); --wait-readers S  wait up to S seconds
                     (default 5) for a reader before the first sample
@@ -89,7 +94,7 @@ struct Options {
   int64_t robot = -1;
   uint64_t count = 0;
   std::vector<std::string> fields;
-  std::string dot;
+  std::string dot, png;
   std::string file;                 // record, replay
   std::vector<std::string> topics;  // record --topic
   double rate = 1.0, wait_readers = 5.0;
@@ -127,6 +132,8 @@ struct Views {
   swarm::inspect::TopicRates rates;
   swarm::monitor::TickWatch ticks;
   swarm::monitor::LinkWatch links;
+  swarm::inspect::SpreadWatch spread{2.0};
+  std::map<uint32_t, double> stats_at;                   // robot -> when its stats last came
   std::map<uint32_t, swarm::EvaluationReport> reports;  // latest per robot
   std::map<uint32_t, uint64_t> evaluations_seen;
   swarm::WorldStatus status;
@@ -153,6 +160,13 @@ struct Views {
       ++evaluations_seen[r->robot_id];
     } else if (auto* rs = std::get_if<swarm::RobotStats>(&s.message)) {
       links.on_stats(*rs);
+      stats_at[rs->robot_id] = t;
+    } else if (auto* g = std::get_if<swarm::dds::GossipSample>(&s.message)) {
+      std::vector<uint64_t> ids;
+      for (const auto& item : g->msg.items) {
+        for (const auto& genome : item.population) ids.push_back(genome.id);
+      }
+      spread.on_message(g->msg.sender, g->msg.destination, g->msg.sent_tick, ids, t);
     }
   }
 };
@@ -165,7 +179,8 @@ std::vector<std::string> topics_for(const Options& o) {
   if (c == "hz" || c == "bw") return swarm::dds::swarm_topics();
   if (c == "links") return {"swarm_robot_stats"};
   if (c == "ticks") return {"swarm_status"};
-  if (c == "robots" || c == "gossip") return {"swarm_status", "swarm_report", "swarm_robot_stats"};
+  if (c == "robots") return {"swarm_status", "swarm_report", "swarm_robot_stats"};
+  if (c == "gossip") return {"swarm_status", "swarm_report", "swarm_robot_stats", "swarm_gossip"};
   if (c == "record") return o.topics.empty() ? swarm::dds::swarm_topics() : o.topics;
   return {};
 }
@@ -383,7 +398,7 @@ void print_ticks(std::ostream& out, const Json& t) {
   out << "\n";
 }
 
-std::vector<Json> robot_rows(const Views& v) {
+std::vector<Json> robot_rows(const Views& v, double now) {
   std::set<uint32_t> ids;
   for (const auto& [id, s] : v.links.latest()) ids.insert(id);
   for (const auto& [id, r] : v.reports) ids.insert(id);
@@ -391,6 +406,8 @@ std::vector<Json> robot_rows(const Views& v) {
   std::vector<Json> rows;
   for (uint32_t id : ids) {
     Json r{{"robot", id}};
+    const auto at = v.stats_at.find(id);
+    r["present"] = at != v.stats_at.end() && now - at->second <= 3.0;  // stats come every second
     const auto st = v.links.latest().find(id);
     uint64_t in = 0, out = 0, lost = 0;
     for (const auto& l : links) {
@@ -419,7 +436,23 @@ std::vector<Json> robot_rows(const Views& v) {
   return rows;
 }
 
-std::vector<Json> gossip_rows(const Views& v, const std::string& dot) {
+// Runs Graphviz: dot -Tpng IN -o OUT. "" or why not.
+std::string render_png(const std::string& in, const std::string& out) {
+  const char* argv[] = {"dot", "-Tpng", in.c_str(), "-o", out.c_str(), nullptr};
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, "dot", nullptr, nullptr, const_cast<char* const*>(argv), environ) != 0) {
+    return "cannot run Graphviz's dot (apt-get install graphviz)";
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    return "dot failed (exit " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")";
+  }
+  return "";
+}
+
+std::vector<Json> gossip_rows(const Views& v, std::string dot, const std::string& png) {
+  std::string temp_dot;
+  if (!png.empty() && dot.empty()) dot = temp_dot = png + ".dot";
   // Who knows whom: each robot's latest report's cache.
   uint32_t n = v.have_status ? v.status.robots : 0;
   for (const auto& [id, r] : v.reports) n = std::max(n, id + 1);
@@ -456,14 +489,26 @@ std::vector<Json> gossip_rows(const Views& v, const std::string& dot) {
       }
     }
     f << "}\n";
+    f.close();
     if (!f) std::cerr << "swarm_inspect: cannot write " << dot << "\n";
+    if (!png.empty()) {
+      if (auto why = render_png(dot, png); !why.empty()) std::cerr << "swarm_inspect: --png: " << why << "\n";
+    }
+    if (!temp_dot.empty()) std::remove(temp_dot.c_str());
   }
+  const auto sp = v.spread.summary(n);
   return {Json{{"robots_reporting", v.reports.size()},
                {"components", ov.components},
                {"largest", ov.largest},
                {"min_in_degree", ov.min_in_degree},
                {"in_degrees", hist},
                {"item_age_mean", age_n ? age_sum / age_n : 0.0},
+               {"new_genomes", sp.new_genomes},
+               {"spread_half_median_ticks", sp.half_median},
+               {"spread_half_p90_ticks", sp.half_p90},
+               {"reached_all", sp.reached_all},
+               {"spread_all_median_ticks", sp.all_median},
+               {"spread_all_p90_ticks", sp.all_p90},
                {"exchanged", exchanged}}};
 }
 
@@ -474,6 +519,10 @@ void print_gossip(std::ostream& out, const Json& g) {
       << " ticks\nin-degree distribution:";
   for (const Json& h : g["in_degrees"]) out << " " << h["in_degree"] << ":" << h["robots"];
   out << "\nlinks that carried gossip during the watch: " << g["exchanged"].size() << "\n";
+  out << "new genomes seen: " << g["new_genomes"] << "; ticks to reach half the robots: median "
+      << g["spread_half_median_ticks"] << ", p90 " << g["spread_half_p90_ticks"] << "; all ("
+      << g["reached_all"] << " did): median " << g["spread_all_median_ticks"] << ", p90 "
+      << g["spread_all_p90_ticks"] << "\n";
 }
 
 bool parse(const swarm::Flags& flags, Options* o) {
@@ -570,6 +619,7 @@ bool parse(const swarm::Flags& flags, Options* o) {
   o->csv = flags.has("csv");
   o->genes = flags.has("genes");
   o->dot = flags.get("dot");
+  o->png = flags.get("png");
   if (o->json && o->csv) {
     std::cerr << "swarm_inspect: --json or --csv, not both\n";
     return false;
@@ -642,7 +692,7 @@ int replay(const Options& o, const swarm::dds::InspectDef& def) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags({"domain", "dds-config", "seconds", "robot", "field", "count", "dot", "topic", "rate",
+  swarm::Flags flags({"domain", "dds-config", "seconds", "robot", "field", "count", "dot", "png", "topic", "rate",
                       "wait-readers"},
                      {"multicast", "json", "csv", "genes", "reliable"});
   if (auto err = flags.parse(argc, argv); !err.empty()) {
@@ -698,13 +748,13 @@ int main(int argc, char** argv) {
         const auto rows = tick_rows(views);
         if (o.json) print_rows(out, rows, true); else print_ticks(out, rows[0]);
       } else if (o.command == "robots") {
-        print_rows(out, robot_rows(views), o.json,
+        print_rows(out, robot_rows(views, now), o.json,
                    o.json ? std::vector<std::string>{} :
-                   std::vector<std::string>{"robot", "tick", "behind", "evaluations", "tau", "fitness",
+                   std::vector<std::string>{"robot", "present", "tick", "behind", "evaluations", "tau", "fitness",
                                             "cache_fill", "gossip_in", "gossip_out", "gossip_lost",
                                             "radio_dropped", "rejected"});
       } else if (o.command == "gossip") {
-        const auto rows = gossip_rows(views, final_view ? o.dot : "");
+        const auto rows = gossip_rows(views, final_view ? o.dot : "", final_view ? o.png : "");
         if (o.json) print_rows(out, rows, true); else print_gossip(out, rows[0]);
       }
       if (tty && !final_view) std::cout << "\033[H\033[2J";

@@ -6,6 +6,7 @@ add_library(swarm_inspect_lib STATIC
   topic_rates.cc
   endpoint_check.cc
   recording.cc
+  spread_watch.cc
 )
 add_library(swarm::inspect ALIAS swarm_inspect_lib)
 target_link_libraries(swarm_inspect_lib PUBLIC swarm::common swarm::proto nlohmann_json::nlohmann_json)

@@ -16,6 +16,8 @@ PACKAGES=(
   nlohmann-json3-dev
   gnuplot-nox
   iproute2
+  # swarm_inspect: gossip --png, and the capture recipe's test (docs/inspect.md)
+  graphviz tcpdump tshark
 )
 
 if [ $# -gt 0 ]; then PACKAGES=("$@"); fi

@@ -22,6 +22,8 @@ swarm_mp_test(HalfTheRadioLostTheOverlayHolds gossip_loss_test.sh 214)
 swarm_mp_test(AnEarlyRobotWaitsForTheWorldsStart early_robot_test.sh 218)
 swarm_mp_test(InspectorSeesTheLiveSwarm inspect_test.sh 224)
 swarm_mp_test(ARecordingReplaysTheSameReports record_replay_test.sh 226)
+swarm_mp_test(TsharkDecodesEveryTopicOfACapture capture_test.sh 222)
+set_tests_properties(Multiprocess.TsharkDecodesEveryTopicOfACapture PROPERTIES SKIP_RETURN_CODE 77)
 # Its swarm is in a namespace of its own; the domain id is for form's sake.
 swarm_mp_test(LaunchInANetworkNamespaceWithMulticast launch_netns_test.sh 204)
 set_tests_properties(Multiprocess.LaunchInANetworkNamespaceWithMulticast PROPERTIES SKIP_RETURN_CODE 77)
