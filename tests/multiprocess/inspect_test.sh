@@ -70,6 +70,11 @@ awk -v l="$l" 'BEGIN { exit !(l != "none" && l < 0.02) }' || fail "loss from rob
   fail "gossip exited $?"
 grep -q '"components":1,' "$WORK/gossip.jsonl" || fail "overlay: $(cat "$WORK/gossip.jsonl")"
 grep -q -- "->" "$WORK/overlay.dot" || fail "no edges in the Graphviz file"
+grep -q '"new_genomes":' "$WORK/gossip.jsonl" || fail "no spread figures: $(cat "$WORK/gossip.jsonl")"
+if command -v dot >/dev/null; then
+  "$INSPECT" gossip "${I[@]}" --seconds 2 --png "$WORK/overlay.png" >/dev/null || fail "gossip --png exited $?"
+  [ "$(head -c 4 "$WORK/overlay.png" | tail -c 3)" = "PNG" ] || fail "--png wrote no PNG"
+fi
 
 # Bad input: clear errors, no hang.
 "$INSPECT" echo swarm_nope "${I[@]}" 2>"$WORK/bad.err"; s=$?
@@ -78,6 +83,10 @@ grep -q -- "->" "$WORK/overlay.dot" || fail "no edges in the Graphviz file"
 [ "$s" = 1 ] && grep -q "no swarm on domain 229" "$WORK/none.err" || fail "empty domain: exit $s, $(cat "$WORK/none.err")"
 "$INSPECT" ls "${I[@]}" --dds-config "$WORK/missing.xml" 2>"$WORK/cfg.err"; s=$?
 [ "$s" = 2 ] && grep -q "cannot read --dds-config" "$WORK/cfg.err" || fail "missing config: exit $s"
+echo "<CycloneDDS><Domain><General>" >"$WORK/broken.xml"
+"$INSPECT" ls "${I[@]}" --seconds 1 --dds-config "$WORK/broken.xml" 2>"$WORK/broken.err"; s=$?
+[ "$s" = 1 ] && grep -q "swarm_inspect: dds_create_domain" "$WORK/broken.err" ||
+  fail "broken config: exit $s, $(cat "$WORK/broken.err")"
 
 kill -TERM "$WORLD"
 wait_pid "$WORLD" 30 || fail "world_server exited $?"
