@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "apps/process.h"
 #include "common/dds_inspect.h"
@@ -79,7 +81,9 @@ Options:
         --genes     gossip with its genes (43 kB a message)
   gossip: --dot FILE  the overlay as Graphviz; --png FILE  rendered (Debian's
                     graphviz, `dot`)
-  record: --topic a,b  only these topics
+  hz, bw, record: --topic a,b  only these topics (swarm_frame and swarm_motor
+                    come every tick: on a unicast domain each reader of them
+                    costs every robot one more send a tick)
   replay: --rate X  pace (default 1); --wait-readers S  wait up to S seconds
                     (default 5) for a reader before the first sample
   --help            this text
@@ -128,8 +132,9 @@ Json sample_json(const swarm::dds::InspectedSample& s, bool genes) {
 
 // Everything the views need, fed from every sample.
 struct Views {
-  explicit Views(double start) : rates(start) {}
+  Views(double start, std::vector<std::string> read) : rates(start), topics(std::move(read)) {}
   swarm::inspect::TopicRates rates;
+  std::vector<std::string> topics;  // those read
   swarm::monitor::TickWatch ticks;
   swarm::monitor::LinkWatch links;
   swarm::inspect::SpreadWatch spread{2.0};
@@ -176,7 +181,7 @@ std::vector<std::string> topics_for(const Options& o) {
   const std::string& c = o.command;
   if (c == "ls") return {};
   if (c == "echo") return {o.topic};
-  if (c == "hz" || c == "bw") return swarm::dds::swarm_topics();
+  if (c == "hz" || c == "bw") return o.topics.empty() ? swarm::dds::swarm_topics() : o.topics;
   if (c == "links") return {"swarm_robot_stats"};
   if (c == "ticks") return {"swarm_status"};
   if (c == "robots") return {"swarm_status", "swarm_report", "swarm_robot_stats"};
@@ -246,6 +251,10 @@ std::vector<Json> ls_rows(swarm::dds::DdsInspector& insp, bool* any_swarm) {
     const auto it = robot_of_process.find({p.identity.host, p.identity.pid});
     if (p.swarm && p.identity.robot < 0 && it != robot_of_process.end()) p.identity.robot = it->second;
   }
+  std::sort(parts.begin(), parts.end(), [](const auto& a, const auto& b) {
+    return std::tie(a.domain, a.identity.role, a.identity.robot, a.guid) <
+           std::tie(b.domain, b.identity.role, b.identity.robot, b.guid);
+  });
   *any_swarm = false;
   for (const auto& p : parts) {
     by_guid[p.guid] = &p;
@@ -319,7 +328,7 @@ void print_ls(std::ostream& out, const std::vector<Json>& rows, bool json) {
 
 std::vector<Json> rate_rows(const Views& v, double now) {
   std::vector<Json> rows;
-  for (const auto& r : v.rates.rows(now, swarm::dds::swarm_topics())) {
+  for (const auto& r : v.rates.rows(now, v.topics)) {
     rows.push_back(Json{{"topic", r.topic},
                         {"samples", r.samples},
                         {"rate_hz", r.rate_hz},
@@ -726,7 +735,7 @@ int main(int argc, char** argv) {
       }
     }
     std::string record_error;
-    Views views(0.0);
+    Views views(0.0, def.topics);
     // A swarm is there once a participant says so; without one after the
     // watch (or 10 s), we say so rather than print empty tables.
     const double give_up = o.seconds > 0 ? o.seconds : 10.0;

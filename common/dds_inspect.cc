@@ -163,6 +163,9 @@ struct DdsInspector::Impl {
   };
   Side body, radio;
   bool keep_cdr = false;
+  // What discovery has told so far, by GUID (built-in samples are taken).
+  std::map<std::string, ParticipantInfo> participants_seen;
+  std::map<std::string, EndpointInfo> endpoints_seen;
   std::vector<Reader> readers;  // declared after the sides: deleted first
   std::map<std::string, const Side*> side_of;
 
@@ -221,16 +224,40 @@ DdsInspector::DdsInspector(const InspectDef& def) : impl_(std::make_unique<Impl>
 
 DdsInspector::~DdsInspector() = default;
 
+namespace {
+
+// Takes every sample of a built-in topic reader: a live one is handed to
+// `alive`, the key of one whose instance is gone (the participant or
+// endpoint left) to `gone`. Taking, not reading: a read returns the same
+// samples again and again.
+template <class T, class Alive, class Gone>
+void drain_builtin(dds_entity_t reader, const char* what, Alive&& alive, Gone&& gone) {
+  constexpr int kBatch = 64;
+  for (;;) {
+    void* samples[kBatch] = {nullptr};
+    dds_sample_info_t infos[kBatch];
+    const dds_return_t n = dds_take(reader, samples, infos, kBatch, kBatch);
+    if (n < 0) throw DdsError(what, n);
+    for (dds_return_t i = 0; i < n; ++i) {
+      const T& s = *static_cast<const T*>(samples[i]);
+      if (infos[i].instance_state != DDS_IST_ALIVE) {
+        gone(s.key);
+      } else if (infos[i].valid_data) {
+        alive(s);
+      }
+    }
+    if (n > 0) dds_return_loan(reader, samples, n);
+    if (n < kBatch) return;
+  }
+}
+
+}  // namespace
+
 std::vector<ParticipantInfo> DdsInspector::participants() {
-  std::vector<ParticipantInfo> out;
   for (Impl::Side* s : {&impl_->body, &impl_->radio}) {
-    each_sample<dds_builtintopic_participant_t>(
-        s->participants.get(),
-        [](dds_entity_t r, void** p, dds_sample_info_t* i, int n) {
-          return dds_read_mask(r, p, i, n, n, DDS_ANY_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ALIVE_INSTANCE_STATE);
-        },
-        "dds_read(DCPSParticipant)",
-        [&](const dds_builtintopic_participant_t& p, const dds_sample_info_t&) {
+    drain_builtin<dds_builtintopic_participant_t>(
+        s->participants.get(), "dds_take(DCPSParticipant)",
+        [&](const dds_builtintopic_participant_t& p) {
           if (std::memcmp(p.key.v, s->guid.v, 16) == 0) return;
           ParticipantInfo info;
           info.domain = s->domain;
@@ -242,24 +269,24 @@ std::vector<ParticipantInfo> DdsInspector::participants() {
             info.swarm = parse_identity(text, &info.identity);
             dds_free(ud);
           }
-          if (info.swarm && info.identity.role == "inspect") return;  // another inspector's
-          out.push_back(std::move(info));
-        });
+          impl_->participants_seen[info.guid] = std::move(info);
+        },
+        [&](const dds_guid_t& g) { impl_->participants_seen.erase(guid_text(g)); });
+  }
+  std::vector<ParticipantInfo> out;
+  for (const auto& [guid, p] : impl_->participants_seen) {
+    if (p.swarm && p.identity.role == "inspect") continue;  // another inspector's
+    out.push_back(p);
   }
   return out;
 }
 
 std::vector<EndpointInfo> DdsInspector::endpoints() {
-  std::vector<EndpointInfo> out;
   for (Impl::Side* s : {&impl_->body, &impl_->radio}) {
     for (bool writer : {true, false}) {
-      each_sample<dds_builtintopic_endpoint_t>(
-          (writer ? s->publications : s->subscriptions).get(),
-          [](dds_entity_t r, void** p, dds_sample_info_t* i, int n) {
-            return dds_read_mask(r, p, i, n, n, DDS_ANY_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ALIVE_INSTANCE_STATE);
-          },
-          "dds_read(DCPSPublication/Subscription)",
-          [&](const dds_builtintopic_endpoint_t& e, const dds_sample_info_t&) {
+      drain_builtin<dds_builtintopic_endpoint_t>(
+          (writer ? s->publications : s->subscriptions).get(), "dds_take(DCPSPublication/Subscription)",
+          [&](const dds_builtintopic_endpoint_t& e) {
             if (std::memcmp(e.participant_key.v, s->guid.v, 16) == 0) return;
             EndpointInfo info;
             info.domain = s->domain;
@@ -290,10 +317,13 @@ std::vector<EndpointInfo> DdsInspector::endpoints() {
                 dds_free(ps);
               }
             }
-            out.push_back(std::move(info));
-          });
+            impl_->endpoints_seen[info.guid] = std::move(info);
+          },
+          [&](const dds_guid_t& g) { impl_->endpoints_seen.erase(guid_text(g)); });
     }
   }
+  std::vector<EndpointInfo> out;
+  for (const auto& [guid, e] : impl_->endpoints_seen) out.push_back(e);
   return out;
 }
 
