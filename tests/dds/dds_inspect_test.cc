@@ -135,5 +135,25 @@ TEST(DdsInspectTest, AReplayedSampleDecodesToWhatWasRecorded) {
   EXPECT_EQ(replay.write("swarm_status", "nonsense"), "a swarm_status sample that does not deserialize");
 }
 
+// More endpoints than one batch of the built-in readers (64): every one is
+// listed, once, and the call returns (a read in a loop never would).
+TEST(DdsInspectTest, DiscoveryListsEveryEndpointOfALargeSwarm) {
+  DdsInspector insp(inspect_def(174, {}));
+  RadioDef rd;
+  rd.domain = radio_domain(174);
+  for (uint32_t p = 1; p <= 80; ++p) rd.peers.push_back(p);
+  rd.max_writers = 80;
+  DdsRadio radio(0, rd);  // 80 gossip writers and a reader
+  size_t gossip_writers = 0;
+  ASSERT_TRUE(eventually(
+      [&] {
+        gossip_writers = 0;
+        for (const auto& e : insp.endpoints()) gossip_writers += e.writer && e.topic == "swarm_gossip";
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      },
+      [&] { return gossip_writers == 80; }));
+  EXPECT_EQ(gossip_writers, 80u);
+}
+
 }  // namespace
 }  // namespace swarm::dds
