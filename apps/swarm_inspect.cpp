@@ -45,8 +45,8 @@ readers only). Commands:
                   writers without readers and QoS mismatches
   echo TOPIC      decoded samples of TOPIC (swarm_frame, swarm_motor,
                   swarm_status, swarm_control, swarm_report,
-                  swarm_robot_stats, swarm_join, swarm_join_reply,
-                  swarm_gossip)
+                  swarm_robot_stats, swarm_lockstep, swarm_join,
+                  swarm_join_reply, swarm_gossip)
   hz, bw          every topic at once: rate, interval min/max/std, bytes/s,
                   mean and largest sample (the same table)
   links           gossip per (from, to): sent, received, lost, duplicated,
@@ -123,6 +123,7 @@ Json sample_json(const swarm::dds::InspectedSample& s, bool genes) {
   if (auto* v = std::get_if<WorldStatus>(&s.message)) return inspect::to_json(*v);
   if (auto* v = std::get_if<EvaluationReport>(&s.message)) return inspect::to_json(*v);
   if (auto* v = std::get_if<RobotStats>(&s.message)) return inspect::to_json(*v);
+  if (auto* v = std::get_if<LockstepWindow>(&s.message)) return inspect::to_json(*v);
   if (auto* v = std::get_if<dds::JoinSample>(&s.message)) return inspect::join_json(v->nonce, v->robot_id, v->ready);
   if (auto* v = std::get_if<dds::GossipSample>(&s.message)) {
     return inspect::gossip_json(v->msg, v->incarnation, v->seq, v->sent_ns, genes);
@@ -141,7 +142,8 @@ struct Views {
   std::map<uint32_t, double> stats_at;                   // robot -> when its stats last came
   std::map<uint32_t, swarm::EvaluationReport> reports;  // latest per robot
   std::map<uint32_t, uint64_t> evaluations_seen;
-  swarm::WorldStatus status;
+  uint64_t world_tick = 0;  // from swarm_lockstep (or swarm_status, when read)
+  uint32_t robots = 0;
   bool have_status = false;
   uint64_t hostile = 0;
   std::map<std::string, uint64_t> hostile_by_topic;
@@ -157,8 +159,13 @@ struct Views {
       return;
     }
     if (auto* st = std::get_if<swarm::WorldStatus>(&s.message); st && s.topic == "swarm_status") {
-      ticks.on_status(*st);
-      status = *st;
+      world_tick = st->tick;
+      robots = st->robots;
+      have_status = true;
+    } else if (auto* lw = std::get_if<swarm::LockstepWindow>(&s.message)) {
+      ticks.add(*lw);
+      world_tick = std::max(world_tick, lw->tick);
+      robots = lw->robots;
       have_status = true;
     } else if (auto* r = std::get_if<swarm::EvaluationReport>(&s.message)) {
       reports[r->robot_id] = *r;
@@ -183,9 +190,10 @@ std::vector<std::string> topics_for(const Options& o) {
   if (c == "echo") return {o.topic};
   if (c == "hz" || c == "bw") return o.topics.empty() ? swarm::dds::swarm_topics() : o.topics;
   if (c == "links") return {"swarm_robot_stats"};
-  if (c == "ticks") return {"swarm_status"};
-  if (c == "robots") return {"swarm_status", "swarm_report", "swarm_robot_stats"};
-  if (c == "gossip") return {"swarm_status", "swarm_report", "swarm_robot_stats", "swarm_gossip"};
+  // The world's once-a-second lockstep windows, not its status of every tick.
+  if (c == "ticks") return {"swarm_lockstep"};
+  if (c == "robots") return {"swarm_lockstep", "swarm_report", "swarm_robot_stats"};
+  if (c == "gossip") return {"swarm_lockstep", "swarm_report", "swarm_robot_stats", "swarm_gossip"};
   if (c == "record") return o.topics.empty() ? swarm::dds::swarm_topics() : o.topics;
   return {};
 }
@@ -292,7 +300,8 @@ std::vector<Json> ls_rows(swarm::dds::DdsInspector& insp, bool* any_swarm) {
       r["robot"] = owner->second->identity.robot >= 0 ? Json(owner->second->identity.robot) : Json(nullptr);
     }
     rows.push_back(std::move(r));
-    check.push_back({e.guid, e.writer, e.topic, e.type, e.reliable, e.transient_local, e.partitions, false});
+    check.push_back({e.guid, e.writer, e.topic, e.type, e.reliable, e.transient_local, e.partitions, false,
+                     e.topic == "swarm_lockstep"});
   }
   for (const auto& [k, n] : topics) {
     rows.push_back(Json{{"kind", "topic"}, {"topic", k.first}, {"type", k.second},
@@ -426,7 +435,7 @@ std::vector<Json> robot_rows(const Views& v, double now) {
     if (st != v.links.latest().end()) {
       const auto& s = st->second;
       r["tick"] = s.tick;
-      r["behind"] = v.have_status && v.status.tick >= s.tick ? Json(v.status.tick - s.tick) : Json(nullptr);
+      r["behind"] = v.have_status && v.world_tick >= s.tick ? Json(v.world_tick - s.tick) : Json(nullptr);
       r["evaluations"] = s.evaluations;
       r["tau"] = s.tau;
       r["cache_fill"] = s.cache_fill;
@@ -463,7 +472,7 @@ std::vector<Json> gossip_rows(const Views& v, std::string dot, const std::string
   std::string temp_dot;
   if (!png.empty() && dot.empty()) dot = temp_dot = png + ".dot";
   // Who knows whom: each robot's latest report's cache.
-  uint32_t n = v.have_status ? v.status.robots : 0;
+  uint32_t n = v.have_status ? v.robots : 0;
   for (const auto& [id, r] : v.reports) n = std::max(n, id + 1);
   std::vector<std::vector<uint32_t>> peers(n);
   std::vector<uint32_t> in_degree(n, 0);

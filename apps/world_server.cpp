@@ -9,6 +9,7 @@
 #include "apps/progress_line.h"
 #include "common/dds_bus.h"
 #include "common/identity.h"
+#include "monitor/tick_watch.h"
 #include "common/text.h"
 #include "world_server/join_desk.h"
 #include "world_server/lockstep.h"
@@ -112,12 +113,22 @@ RunStats run_lockstep(DdsBus& bus, swarm::world::WorldNode& node, uint64_t ticks
   };
   bus.add(static_cast<swarm::MotorHandler*>(&step));
   bus.set_wake_when([&] { return step.finished(); });
+  // The lockstep summed over about a second, for watchers (swarm_lockstep):
+  // one sample a second for them instead of a status a tick.
+  swarm::monitor::TickWatch window;
+  node.after_status = [&window](const swarm::WorldStatus& s) { window.on_status(s); };
+  auto window_at = Clock::now();
   const auto t0 = Clock::now();
   std::unique_lock<std::mutex> lock(bus.mutex());
   step.start();
   while (!swarm::stop_requested() && !step.finished()) {
     const int64_t wait = step.on_timer();
     if (step.finished()) break;
+    if (since(window_at) >= 1.0) {
+      window_at = Clock::now();
+      if (window.ticks() > 0) bus.publish(window.window());
+      window.reset();
+    }
     if (progress.due()) {
       const uint64_t tick = node.world().tick();
       const double rate = tick / since(t0);
@@ -136,6 +147,8 @@ RunStats run_lockstep(DdsBus& bus, swarm::world::WorldNode& node, uint64_t ticks
                      std::min<int64_t>(wait, DDS_MSECS(100)));
     }
   }
+  if (window.ticks() > 0) bus.publish(window.window());
+  node.after_status = nullptr;
   lock.unlock();
   bus.set_wake_when(nullptr);
   bus.remove(static_cast<swarm::MotorHandler*>(&step));

@@ -61,6 +61,7 @@ DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
   t_join_ = create_topic(participant_, &swarm_dds_Join_desc, "swarm_join", &topic_qos);
   t_join_reply_ = create_topic(participant_, &swarm_dds_JoinReply_desc, "swarm_join_reply", &topic_qos);
   t_stats_ = create_topic(participant_, &swarm_dds_RobotStats_desc, "swarm_robot_stats", &topic_qos);
+  t_lockstep_ = create_topic(participant_, &swarm_dds_LockstepWindow_desc, "swarm_lockstep", &topic_qos);
 
   const BodyQos body;
   const Qos& frame_qos = body.frame;
@@ -89,6 +90,8 @@ DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
       w_status_ = create_writer(participant_, t_status_, status_qos);
       w_control_ = create_writer(participant_, t_control_, join_qos);
       w_join_reply_ = create_writer(participant_, t_join_reply_, join_qos);
+      // For watchers (swarm_inspect ticks); nobody in the swarm reads it.
+      w_lockstep_ = create_writer(participant_, t_lockstep_, join_qos);
       if (def.listeners) {
         r_motor_ = listened(t_motor_, motor_qos);
       } else {
@@ -219,6 +222,12 @@ void DdsBus::publish(const RobotStats& s) {
   WireRobotStats w;
   to_wire(s, &w);
   check(dds_write(w_stats_.get(), &w.msg), "dds_write(robot stats)");
+}
+
+void DdsBus::publish(const LockstepWindow& w) {
+  WireLockstep wire;
+  to_wire(w, &wire);
+  check(dds_write(w_lockstep_.get(), &wire.msg), "dds_write(lockstep)");
 }
 
 void DdsBus::wait_for_acks(int64_t timeout_ns) {

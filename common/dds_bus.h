@@ -104,6 +104,7 @@ class DdsBus : public Bus {
   void publish_join(uint64_t nonce, uint32_t robot_id, bool ready);
   void publish_join_reply(uint64_t nonce, uint32_t robot_id, bool ready);
   void publish(const RobotStats& s);  // robot
+  void publish(const LockstepWindow& w);  // world
 
   // Waits up to `timeout_ns` for samples, then dispatches every one that is
   // available. Returns how many were dispatched.
@@ -141,8 +142,10 @@ class DdsBus : public Bus {
   BusDef def_;
   std::shared_ptr<Entity> domain_;  // declared first: destroyed last
   Entity participant_;
-  Entity t_frame_, t_motor_, t_report_, t_status_, t_control_, t_join_, t_join_reply_, t_stats_;
-  Entity w_frame_, w_motor_, w_report_, w_status_, w_control_, w_join_, w_join_reply_, w_stats_;
+  Entity t_frame_, t_motor_, t_report_, t_status_, t_control_, t_join_, t_join_reply_, t_stats_,
+      t_lockstep_;
+  Entity w_frame_, w_motor_, w_report_, w_status_, w_control_, w_join_, w_join_reply_, w_stats_,
+      w_lockstep_;
   Entity r_frame_, r_motor_, r_report_, r_status_, r_join_, r_join_reply_, r_stats_;
   std::unique_ptr<WaitSet> waitset_;
   std::vector<FrameHandler*> frames_;

@@ -36,6 +36,14 @@ std::string from_wire(const swarm_dds_EvaluationReport& in, uint32_t robots, Eva
 void to_wire(const WorldStatus& s, swarm_dds_WorldStatus* out);
 std::string from_wire(const swarm_dds_WorldStatus& in, WorldStatus* out);
 
+struct WireLockstep {
+  swarm_dds_LockstepWindow msg{};
+  std::vector<uint64_t> histogram, last_count;
+  std::vector<uint32_t> last_robot;
+};
+void to_wire(const LockstepWindow& w, WireLockstep* out);
+std::string from_wire(const swarm_dds_LockstepWindow& in, uint32_t robots, LockstepWindow* out);
+
 struct WireRobotStats {
   swarm_dds_RobotStats msg{};
   std::vector<swarm_dds_Link> links;

@@ -34,6 +34,7 @@ const std::vector<TopicDef>& topic_defs() {
       {"swarm_control", &swarm_dds_WorldStatus_desc, false},
       {"swarm_report", &swarm_dds_EvaluationReport_desc, false},
       {"swarm_robot_stats", &swarm_dds_RobotStats_desc, false},
+      {"swarm_lockstep", &swarm_dds_LockstepWindow_desc, false},
       {"swarm_join", &swarm_dds_Join_desc, false},
       {"swarm_join_reply", &swarm_dds_JoinReply_desc, false},
       {"swarm_gossip", &swarm_dds_Gossip_desc, true},
@@ -109,6 +110,13 @@ void decode_sample(const std::string& topic, const ddsi_serdata* sd, const dds_t
       RobotStats s;
       auto why = from_wire(w, kMaxRobots, &s);
       *m = std::move(s);
+      return why;
+    });
+  } else if (topic == "swarm_lockstep") {
+    decode<swarm_dds_LockstepWindow>(sd, desc, out, [](const swarm_dds_LockstepWindow& w, Decoded* m) {
+      LockstepWindow l;
+      auto why = from_wire(w, kMaxRobots, &l);
+      *m = std::move(l);
       return why;
     });
   } else if (topic == "swarm_join") {

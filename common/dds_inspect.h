@@ -73,7 +73,7 @@ struct GossipSample {
 };
 
 using Decoded = std::variant<std::monostate, Frame, MotorCommand, EvaluationReport, WorldStatus,
-                             JoinSample, RobotStats, GossipSample>;
+                             JoinSample, RobotStats, GossipSample, LockstepWindow>;
 
 struct InspectedSample {
   std::string topic;

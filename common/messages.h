@@ -81,6 +81,19 @@ struct WorldStatus {
   uint64_t deadlines_missed = 0;
 };
 
+// The lockstep over a window of ticks (about a second), as the world
+// publishes it on swarm_lockstep: monitor/tick_watch.h builds and reads it.
+struct LockstepWindow {
+  static constexpr int kBuckets = 24;  // bucket k: waits in [2^k, 2^(k+1)) us; 0 also holds 0
+  uint64_t tick = 0;                   // the last tick in it
+  uint64_t ticks = 0;
+  uint64_t sum_us = 0, max_us = 0;
+  std::vector<uint64_t> histogram = std::vector<uint64_t>(kBuckets, 0);
+  std::vector<std::pair<uint32_t, uint64_t>> last;  // (robot, ticks its motor came last)
+  uint64_t deadlines_missed = 0;
+  uint32_t robots = 0, present_min = 0, present_max = 0, present_last = 0;
+};
+
 // A robot's own counters since it started, published about once a second:
 // what the monitor's live line and swarm_inspect read.
 struct RobotStats {

@@ -46,7 +46,9 @@ std::vector<EndpointProblem> check_endpoints(const std::vector<Endpoint>& endpoi
         matched = true;
       }
     }
-    if (!matched) out.push_back({"no reader", w.topic, w.id, "", "no reader of the swarm matches it"});
+    if (!matched && !w.for_watchers) {
+      out.push_back({"no reader", w.topic, w.id, "", "no reader of the swarm matches it"});
+    }
   }
   return out;
 }

@@ -17,6 +17,7 @@ struct Endpoint {
   bool reliable = false, transient_local = false;
   std::vector<std::string> partitions;  // empty: the default partition ""
   bool ours = false;      // an inspector's own reader: does not count as a match
+  bool for_watchers = false;  // a writer only watchers read (swarm_lockstep): no reader is fine
 };
 
 struct EndpointProblem {

@@ -78,6 +78,22 @@ Json to_json(const RobotStats& s) {
               {"rejected", rejected}};
 }
 
+Json to_json(const LockstepWindow& w) {
+  Json last = Json::array();
+  for (const auto& [robot, n] : w.last) last.push_back(Json{{"robot", robot}, {"ticks", n}});
+  return Json{{"tick", w.tick},
+              {"ticks", w.ticks},
+              {"sum_us", w.sum_us},
+              {"max_us", w.max_us},
+              {"histogram", w.histogram},
+              {"last", last},
+              {"deadlines_missed", w.deadlines_missed},
+              {"robots", w.robots},
+              {"present_min", w.present_min},
+              {"present_max", w.present_max},
+              {"present_last", w.present_last}};
+}
+
 Json join_json(uint64_t nonce, uint32_t robot_id, bool ready) {
   return Json{{"nonce", nonce},
               {"robot", robot_id == 0xFFFFFFFFu ? Json("any") : Json(robot_id)},

@@ -11,48 +11,72 @@ int bucket_of(uint64_t us) {
   return std::min(TickWatch::kBuckets - 1, static_cast<int>(std::bit_width(us)) - 1);
 }
 
+void present(LockstepWindow& w, uint32_t min, uint32_t max, uint32_t last, bool first) {
+  w.present_min = first ? min : std::min(w.present_min, min);
+  w.present_max = first ? max : std::max(w.present_max, max);
+  w.present_last = last;
+}
+
 }  // namespace
 
 void TickWatch::on_status(const WorldStatus& s) {
   if (s.finished) return;  // the final status repeats the last tick
-  if (!have_first_) {
-    have_first_ = true;
+  if (!have_deadlines_) {
+    have_deadlines_ = true;
     // The count before this tick: a deadline of this very tick is counted.
     deadlines_first_ = s.slowest_robot == WorldStatus::kNoRobot && s.deadlines_missed > 0
                            ? s.deadlines_missed - 1
                            : s.deadlines_missed;
-    present_min_ = present_max_ = s.robots_present;
   }
-  ++ticks_;
-  deadlines_last_ = std::max(deadlines_last_, s.deadlines_missed);
-  sum_us_ += static_cast<double>(s.tick_latency_us);
-  max_us_ = std::max(max_us_, s.tick_latency_us);
-  ++hist_[bucket_of(s.tick_latency_us)];
+  present(w_, s.robots_present, s.robots_present, s.robots_present, w_.ticks == 0);
+  ++w_.ticks;
+  w_.tick = s.tick;
+  w_.deadlines_missed = std::max(w_.deadlines_missed, s.deadlines_missed - std::min(s.deadlines_missed, deadlines_first_));
+  w_.sum_us += s.tick_latency_us;
+  w_.max_us = std::max(w_.max_us, s.tick_latency_us);
+  ++w_.histogram[bucket_of(s.tick_latency_us)];
   if (s.slowest_robot != WorldStatus::kNoRobot) ++last_[s.slowest_robot];
-  robots_ = s.robots;
-  present_min_ = std::min(present_min_, s.robots_present);
-  present_max_ = std::max(present_max_, s.robots_present);
-  present_last_ = s.robots_present;
+  w_.robots = s.robots;
+}
+
+void TickWatch::add(const LockstepWindow& in) {
+  if (in.ticks == 0) return;
+  present(w_, in.present_min, in.present_max, in.present_last, w_.ticks == 0);
+  w_.ticks += in.ticks;
+  w_.tick = std::max(w_.tick, in.tick);
+  w_.sum_us += in.sum_us;
+  w_.max_us = std::max(w_.max_us, in.max_us);
+  for (size_t k = 0; k < in.histogram.size() && k < w_.histogram.size(); ++k) w_.histogram[k] += in.histogram[k];
+  for (const auto& [robot, n] : in.last) last_[robot] += n;
+  w_.deadlines_missed += in.deadlines_missed;
+  w_.robots = in.robots;
+}
+
+LockstepWindow TickWatch::window() const {
+  LockstepWindow w = w_;
+  w.last.assign(last_.begin(), last_.end());
+  return w;
 }
 
 TickWatch::Summary TickWatch::summary(size_t top) const {
   Summary out;
-  out.ticks = ticks_;
-  out.deadlines_missed = ticks_ ? deadlines_last_ - std::min(deadlines_last_, deadlines_first_) : 0;
-  out.mean_us = ticks_ ? sum_us_ / static_cast<double>(ticks_) : 0.0;
-  out.max_us = max_us_;
-  out.histogram = hist_;
+  const uint64_t n = w_.ticks;
+  out.ticks = n;
+  out.deadlines_missed = w_.deadlines_missed;
+  out.mean_us = n ? static_cast<double>(w_.sum_us) / static_cast<double>(n) : 0.0;
+  out.max_us = w_.max_us;
+  out.histogram = w_.histogram;
   // Quantiles from the histogram: the upper edge of the bucket that holds
   // them (capped at the maximum seen), so they are bounds, not estimates.
   const auto quantile = [&](double q) -> uint64_t {
-    if (ticks_ == 0) return 0;
-    const auto want = static_cast<uint64_t>(q * static_cast<double>(ticks_ - 1)) + 1;
+    if (n == 0) return 0;
+    const auto want = static_cast<uint64_t>(q * static_cast<double>(n - 1)) + 1;
     uint64_t seen = 0;
     for (int k = 0; k < kBuckets; ++k) {
-      seen += hist_[k];
-      if (seen >= want) return std::min<uint64_t>(max_us_, (uint64_t{2} << k) - 1);
+      seen += w_.histogram[k];
+      if (seen >= want) return std::min<uint64_t>(w_.max_us, (uint64_t{2} << k) - 1);
     }
-    return max_us_;
+    return w_.max_us;
   };
   out.p50_us = quantile(0.50);
   out.p90_us = quantile(0.90);
@@ -62,10 +86,10 @@ TickWatch::Summary TickWatch::summary(size_t top) const {
     return a.second != b.second ? a.second > b.second : a.first < b.first;
   });
   if (out.slowest.size() > top) out.slowest.resize(top);
-  out.robots = robots_;
-  out.present_min = present_min_;
-  out.present_max = present_max_;
-  out.present_last = present_last_;
+  out.robots = w_.robots;
+  out.present_min = w_.present_min;
+  out.present_max = w_.present_max;
+  out.present_last = w_.present_last;
   return out;
 }
 

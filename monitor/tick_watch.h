@@ -2,10 +2,10 @@
 // The lockstep as the world's statuses tell it (WorldStatus::tick_latency_us,
 // slowest_robot, deadlines_missed): the wait per tick as a histogram and
 // quantiles, which robots' motors came last most often, deadlines missed and
-// robots absent. For the monitor's live line and swarm_inspect's `ticks`.
-// Pure: statuses in, a summary out.
+// robots absent. Fed status by status (the world, the monitor's live line),
+// or window by window (swarm_inspect, from the world's swarm_lockstep: one
+// sample a second instead of one a tick). Pure.
 
-#include <array>
 #include <cstdint>
 #include <map>
 #include <utility>
@@ -17,11 +17,11 @@ namespace swarm::monitor {
 
 class TickWatch {
  public:
-  // Histogram bucket k holds waits in [2^k, 2^(k+1)) microseconds (k = 0
-  // also holds 0); the last bucket everything longer.
-  static constexpr int kBuckets = 24;
+  static constexpr int kBuckets = LockstepWindow::kBuckets;
 
   void on_status(const WorldStatus& s);
+  // Adds a window another watch made (window()), as if its statuses came here.
+  void add(const LockstepWindow& w);
 
   struct Summary {
     uint64_t ticks = 0;              // statuses seen
@@ -30,24 +30,22 @@ class TickWatch {
     double mean_us = 0.0;
     // (robot, ticks it was the last to answer), most first.
     std::vector<std::pair<uint32_t, uint64_t>> slowest;
-    std::array<uint64_t, kBuckets> histogram{};
+    std::vector<uint64_t> histogram = std::vector<uint64_t>(kBuckets, 0);
     uint32_t robots = 0, present_min = 0, present_max = 0, present_last = 0;
   };
   // `top`: how many of the slowest robots to list.
   Summary summary(size_t top = 5) const;
+  // What was seen as one window (for swarm_lockstep).
+  LockstepWindow window() const;
   // Forget what was seen: the next summary covers what comes from now on.
   void reset() { *this = TickWatch(); }
-  uint64_t ticks() const { return ticks_; }
+  uint64_t ticks() const { return w_.ticks; }
 
  private:
-  uint64_t ticks_ = 0;
-  bool have_first_ = false;
-  uint64_t deadlines_first_ = 0, deadlines_last_ = 0;
-  double sum_us_ = 0.0;
-  uint64_t max_us_ = 0;
-  std::array<uint64_t, kBuckets> hist_{};
-  std::map<uint32_t, uint64_t> last_;  // robot -> times its motor came last
-  uint32_t robots_ = 0, present_min_ = 0, present_max_ = 0, present_last_ = 0;
+  LockstepWindow w_;
+  std::map<uint32_t, uint64_t> last_;   // robot -> times its motor came last
+  bool have_deadlines_ = false;
+  uint64_t deadlines_first_ = 0;        // the count before the first tick seen
 };
 
 }  // namespace swarm::monitor

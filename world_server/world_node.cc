@@ -89,6 +89,7 @@ void WorldNode::finish_tick() {
   answered_count_ = 0;
   answered_present_ = 0;
   bus_->publish(s);
+  if (after_status) after_status(s);
 }
 
 uint64_t WorldNode::rejected_total() const {

@@ -9,6 +9,7 @@
 // past tick counts as late: the robot is waited for from the next frame).
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,9 @@ class WorldNode : public MotorHandler {
   void set_lockstep_timing(uint64_t latency_us, uint32_t slowest, uint64_t deadlines_missed) {
     timing_ = {latency_us, slowest, deadlines_missed};
   }
+  // Called with every status just published (the world server sums them
+  // into its swarm_lockstep windows).
+  std::function<void(const WorldStatus&)> after_status;
   // The last status, `finished` set, for the last tick stepped: it tells the
   // robots and the monitor that the run is over.
   void publish_final_status();

@@ -38,6 +38,12 @@ TEST(EndpointCheckTest, WritersWithoutReadersAndQosMismatchesAreFlagged) {
   EXPECT_NE(p[0].why.find("type T written, U read"), std::string::npos);
 }
 
+TEST(EndpointCheckTest, AWriterForWatchersNeedsNoReader) {
+  Endpoint w = ep("w", true, true);
+  w.for_watchers = true;
+  EXPECT_TRUE(check_endpoints({w}).empty());
+}
+
 TEST(EndpointCheckTest, OnlyTheInspectorsReaderIsNoMatch) {
   Endpoint ours = ep("i", false, false);
   ours.ours = true;

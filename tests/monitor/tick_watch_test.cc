@@ -58,5 +58,28 @@ TEST(TickWatchTest, TheFinalStatusIsNotATick) {
   EXPECT_EQ(w.summary().ticks, 1u);
 }
 
+// The world sends windows; a watch fed windows sums up as one fed statuses.
+TEST(TickWatchTest, WindowsAddUpToTheStatusesTheyHold) {
+  TickWatch whole, first, second, merged;
+  for (uint64_t t = 0; t < 40; ++t) {
+    const WorldStatus s = status(t, 50 + 10 * t, t % 3, t / 20, t == 30 ? 2 : 3);
+    whole.on_status(s);
+    (t < 25 ? first : second).on_status(s);
+  }
+  merged.add(first.window());
+  merged.add(second.window());
+  const auto a = whole.summary(3), b = merged.summary(3);
+  EXPECT_EQ(a.ticks, b.ticks);
+  EXPECT_EQ(a.histogram, b.histogram);
+  EXPECT_EQ(a.slowest, b.slowest);
+  EXPECT_EQ(a.p90_us, b.p90_us);
+  EXPECT_DOUBLE_EQ(a.mean_us, b.mean_us);
+  EXPECT_EQ(a.deadlines_missed, b.deadlines_missed);
+  EXPECT_EQ(b.deadlines_missed, 1u);
+  EXPECT_EQ(b.present_min, 2u);
+  EXPECT_EQ(b.present_last, 3u);
+  EXPECT_EQ(merged.window().tick, 39u);
+}
+
 }  // namespace
 }  // namespace swarm::monitor

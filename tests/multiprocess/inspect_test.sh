@@ -26,7 +26,7 @@ I=(--domain "$DOMAIN")
 
 # ls: every topic, the world, the monitor and 3 robots (on both domains).
 "$INSPECT" ls "${I[@]}" --seconds 3 --json >"$WORK/ls.jsonl" || fail "ls exited $?"
-for t in swarm_frame swarm_motor swarm_status swarm_control swarm_report swarm_robot_stats \
+for t in swarm_frame swarm_motor swarm_status swarm_control swarm_report swarm_robot_stats swarm_lockstep \
          swarm_join swarm_join_reply swarm_gossip; do
   grep -q "\"kind\":\"topic\",\"topic\":\"$t\"" "$WORK/ls.jsonl" || fail "ls lists no topic $t"
 done
