@@ -11,7 +11,7 @@ RUN apt-get update -q \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends \
       cmake g++ make cyclonedds-dev cyclonedds-tools libeigen3-dev \
       libprotobuf-dev protobuf-compiler libspdlog-dev libgtest-dev libgmock-dev \
-      libbenchmark-dev libzstd-dev pkgconf \
+      libbenchmark-dev libzstd-dev pkgconf nlohmann-json3-dev \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 # Only what the programs are built from, so that a change to tests, docs or
@@ -23,13 +23,14 @@ COPY world_server world_server
 COPY robot_node robot_node
 COPY monitor monitor
 COPY launch launch
+COPY inspect inspect
 COPY apps apps
 # No .git in the context: the revision summary.json records comes from here.
 ARG GIT_REVISION=unknown
 RUN cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSWARM_BUILD_TESTS=OFF \
       -DSWARM_BUILD_BENCH=OFF -DSWARM_GIT_REVISION="${GIT_REVISION}" >/dev/null \
  && cmake --build build -j "$(nproc)" \
-      --target world_server robot_node monitor swarm_run swarm_sweep swarm_report
+      --target world_server robot_node monitor swarm_run swarm_sweep swarm_report swarm_inspect
 
 # Runtime stage: the shared libraries the programs link (ldd of build/bin:
 # Cyclone, which brings iceoryx and OpenSSL, protobuf, spdlog, fmt, zstd).
@@ -46,6 +47,7 @@ COPY docker/cyclonedds-peers.xml /etc/swarm/
 # Fails the build if any library is missing from this stage.
 RUN ! ldd /usr/local/bin/world_server /usr/local/bin/robot_node /usr/local/bin/monitor \
         /usr/local/bin/swarm_run /usr/local/bin/swarm_sweep /usr/local/bin/swarm_report \
+        /usr/local/bin/swarm_inspect \
       | grep "not found"
 USER swarm
 WORKDIR /home/swarm
