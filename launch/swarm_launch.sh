@@ -25,8 +25,9 @@ usage: launch/swarm_launch.sh [options] [-- experiment flags for every process]
   --radio-loss P     Cyclone drops P per mille of each robot's gossip packets
   --help             this text
 Everything after -- goes to all three programs (e.g. --config FILE --ticks N
---tau 256 --seed 3). Exit status: 0 all processes succeeded, 1 one failed,
-2 bad arguments, 130 stopped by Ctrl-C.
+--tau 256 --seed 3). Ctrl-C or SIGTERM stops every process (started with & from
+a script, bash ignores SIGINT in it: send SIGTERM). Exit status: 0 all
+processes succeeded, 1 one failed, 2 bad arguments, 130 stopped.
 USAGE
 }
 
