@@ -19,4 +19,6 @@ plot 'fig_dynamic312_normalised.dat' index 0 using ($1/1000000):3:4 with filledc
      '' index 1 using ($1/1000000):3:4 with filledcurves fc rgb '#4daf4a' notitle, \
      '' index 1 using ($1/1000000):2 with lines lw 2 lc rgb '#4daf4a' title 'tau-fixed-256 (n=3)', \
      '' index 2 using ($1/1000000):3:4 with filledcurves fc rgb '#984ea3' notitle, \
-     '' index 2 using ($1/1000000):2 with lines lw 2 lc rgb '#984ea3' title 'tau-fixed-1024 (n=2)'
+     '' index 2 using ($1/1000000):2 with lines lw 2 lc rgb '#984ea3' title 'tau-fixed-1024 (n=3)', \
+     '' index 3 using ($1/1000000):3:4 with filledcurves fc rgb '#000000' notitle, \
+     '' index 3 using ($1/1000000):2 with lines lw 3 lc rgb '#000000' title 'tau-adaptive (n=3)'

@@ -1,8 +1,8 @@
-# fig_season3_tau: season3: tau in the self-adaptive runs (mean over 3 seeds)
+# fig_season3_tau: season3: tau in the self-adaptive runs (mean over 5 seeds)
 # Written by swarm_report; re-plot with: gnuplot fig_season3_tau.gp (in this folder)
 set terminal pngcairo size 1100,620 font ',11' noenhanced
 set output 'fig_season3_tau.png'
-set title 'season3: tau in the self-adaptive runs (mean over 3 seeds)'
+set title 'season3: tau in the self-adaptive runs (mean over 5 seeds)'
 set grid
 set key outside right top
 set xlabel 'time (million ticks)'
