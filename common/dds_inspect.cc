@@ -9,6 +9,7 @@
 #include <map>
 
 #include "common/dds_bus.h"
+#include "common/wall_clock.h"
 #include "common/dds_convert.h"
 #include "swarm_dds.h"
 
@@ -42,6 +43,14 @@ const std::vector<TopicDef>& topic_defs() {
   return defs;
 }
 
+// Throws std::invalid_argument for a topic not of the swarm.
+const TopicDef* find_topic(const std::string& name) {
+  for (const auto& t : topic_defs()) {
+    if (name == t.name) return &t;
+  }
+  throw std::invalid_argument("unknown topic " + name);
+}
+
 std::string guid_text(const dds_guid_t& g) {
   static const char* hex = "0123456789abcdef";
   std::string s;
@@ -53,11 +62,6 @@ std::string guid_text(const dds_guid_t& g) {
   return s;
 }
 
-int64_t wall_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
 
 // The wire sample, decoded by Cyclone, then through the swarm's checks.
 template <class W, class F>
@@ -201,11 +205,7 @@ DdsInspector::DdsInspector(const InspectDef& def) : impl_(std::make_unique<Impl>
   m.open(m.radio, radio_domain(def.domain),
          domain_config(radio_domain(def.domain), radio_network(def.net)));
   for (const std::string& name : def.topics) {
-    const TopicDef* td = nullptr;
-    for (const auto& t : topic_defs()) {
-      if (name == t.name) td = &t;
-    }
-    if (!td) throw std::invalid_argument("unknown topic " + name);
+    const TopicDef* td = find_topic(name);
     Impl::Side& side = td->radio ? m.radio : m.body;
     Impl::Reader r;
     r.topic = name;
@@ -393,11 +393,7 @@ DdsReplayer::DdsReplayer(uint32_t domain, const NetworkDef& net, const std::vect
   m.body = create_participant(body_domain(domain), &pq);
   m.radio = create_participant(radio_domain(domain), &pq);
   for (const std::string& name : topics) {
-    const TopicDef* td = nullptr;
-    for (const auto& t : topic_defs()) {
-      if (name == t.name) td = &t;
-    }
-    if (!td) throw std::invalid_argument("unknown topic " + name);
+    const TopicDef* td = find_topic(name);
     Entity& part = td->radio ? m.radio : m.body;
     Impl::Out o;
     Qos tq;

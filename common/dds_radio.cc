@@ -8,6 +8,7 @@
 #include <random>
 
 #include "common/dds_bus.h"
+#include "common/wall_clock.h"
 
 namespace swarm::dds {
 namespace {
@@ -16,13 +17,6 @@ constexpr const char* kTopic = "swarm_gossip";
 
 std::string partition_of(uint32_t robot) { return "robot." + std::to_string(robot); }
 
-// Wall clock, not steady: sender and receiver are different processes
-// (on one host they share it; across hosts latency is as good as NTP).
-int64_t wall_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
 
 }  // namespace
 

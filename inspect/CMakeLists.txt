@@ -1,4 +1,5 @@
-# swarm_inspect's pure part: samples as JSON, topic rates, endpoint checks.
+# swarm_inspect's pure part: samples as JSON, topic rates, endpoint checks,
+# the views and their printing.
 # No DDS here; common/dds_inspect is its edge, apps/swarm_inspect.cpp its main.
 find_package(nlohmann_json REQUIRED)
 add_library(swarm_inspect_lib STATIC
@@ -7,6 +8,8 @@ add_library(swarm_inspect_lib STATIC
   endpoint_check.cc
   recording.cc
   spread_watch.cc
+  views.cc
+  print.cc
 )
 add_library(swarm::inspect ALIAS swarm_inspect_lib)
-target_link_libraries(swarm_inspect_lib PUBLIC swarm::common swarm::proto nlohmann_json::nlohmann_json)
+target_link_libraries(swarm_inspect_lib PUBLIC swarm::common swarm::monitor swarm::proto nlohmann_json::nlohmann_json)
