@@ -12,11 +12,11 @@
 #include "common/dds_bus.h"
 #include "common/identity.h"
 #include "common/dds_radio.h"
-#include "common/liveness.h"
 #include "robot_node/joiner.h"
 #include "robot_node/robot.h"
 #include "robot_node/robot_checkpoint.h"
 #include "robot_node/robot_node.h"
+#include "robot_node/world_watch.h"
 
 namespace {
 
@@ -136,41 +136,31 @@ struct Finish : swarm::StatusHandler {
 };
 
 // Frames come through the listener; this thread only watches for the end
-// (50 robots polling at 10 Hz would be 1,000 wakeups a second). False if the
-// world went silent for `idle` seconds before the run's last tick.
-//
-// The world's final status can miss a robot (the world waits a bounded time
-// for acknowledgements, then exits): a robot that has answered the last
-// tick's frame knows the run is over when the world's frame writer goes, or
-// when it falls silent.
+// (50 robots polling at 10 Hz would be 1,000 wakeups a second), by the
+// rules of robot_node/world_watch.h. False if the world is gone.
 bool run_until_finished(DdsBus& bus, const swarm::robot::RobotNode& node, const Finish& finish,
                         uint64_t ticks, uint64_t idle, const std::function<void()>& each_second) {
+  using V = swarm::robot::WorldWatch::Verdict;
   const auto t0 = Clock::now();
   double stats_at = -1.0;
-  swarm::Liveness world(static_cast<double>(idle), static_cast<double>(idle), 0.0);
-  // Before the first frame the world may still be waiting for slower robots
-  // (up to its --start-timeout, longer than our idle bound): while its frame
-  // writer stays matched it is alive (a killed or frozen world unmatches
-  // when its lease ends), and each such poll counts as news.
-  uint64_t waited = 0;
+  swarm::robot::WorldWatch world(ticks, static_cast<double>(idle), 0.0);
   while (!swarm::stop_requested() && !finish.finished) {
     bus.poll(DDS_MSECS(500));
     std::lock_guard<std::mutex> lock(bus.mutex());
     const uint64_t frames = node.last_tick() == UINT64_MAX ? 0 : node.last_tick() + 1;
-    if (frames == 0 && bus.lockstep_matched() > 0) ++waited;
-    world.observe(frames + waited, since(t0));
     if (since(t0) - stats_at >= 1.0) {
       stats_at = since(t0);
       each_second();
     }
-    const bool silent = world.silent(since(t0));
-    if (frames >= ticks && (silent || bus.lockstep_matched() == 0)) {
-      spdlog::info("the world's final status did not come; the last tick was answered");
-      return true;
-    }
-    if (silent) {
-      spdlog::warn("no frame for {} s: the world is gone", idle);
-      return false;
+    switch (world.observe(frames, bus.lockstep_matched() > 0, since(t0))) {
+      case V::kRunning:
+        break;
+      case V::kLastTickAnswered:
+        spdlog::info("the world's final status did not come; the last tick was answered");
+        return true;
+      case V::kWorldGone:
+        spdlog::warn("no frame for {} s: the world is gone", idle);
+        return false;
     }
   }
   return true;

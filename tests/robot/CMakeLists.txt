@@ -8,5 +8,6 @@ swarm_add_test(robot_tests
     newscast_validation_test.cc
     snapshot_test.cc
     joiner_test.cc
+    world_watch_test.cc
     robot_checkpoint_test.cc
   LIBS swarm::robot GTest::gmock)
