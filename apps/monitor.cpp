@@ -189,9 +189,11 @@ int main(int argc, char** argv) {
     const uint64_t ticks_done = watch.finished ? watch.last.tick + 1 : watch.last.tick;
     node.finish(ticks_done);
     const double wall = since(t0);
-    const auto summary = swarm::launch::make_summary(
+    auto summary = swarm::launch::make_summary(
         setup, node.metrics(), ticks_done, wall, wall > 0 ? ticks_done / wall : 0,
         watch.last.plants_eaten_total, watch.last.collisions_total);
+    // Each robot's FaultyRadio counts, as its latest stats said.
+    if (setup.faults.any()) swarm::launch::set_radio_faults(watch.links.fault_totals(), &summary);
     out.close();
     if (auto why = swarm::write_file_atomically(setup.out_dir, swarm::monitor::kSummaryFile,
                                                          swarm::monitor::to_json(summary));

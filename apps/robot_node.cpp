@@ -12,6 +12,7 @@
 #include "common/dds_bus.h"
 #include "common/identity.h"
 #include "common/dds_radio.h"
+#include "common/radio_faults.h"
 #include "robot_node/joiner.h"
 #include "robot_node/robot.h"
 #include "robot_node/robot_checkpoint.h"
@@ -219,7 +220,17 @@ int main(int argc, char** argv) {
     for (uint32_t i = 0; i < robots; ++i) {
       if (i != id) peers.push_back(i);
     }
-    swarm::robot::Robot robot(id, setup.robot, setup.seed, radio.get(), peers);
+    // The experiment's radio faults (partitions, bursts, delay, ...) wrap
+    // the DDS radio as they wrap the in-memory one (docs/robustness.md); a
+    // restarted robot draws and counts its faults afresh.
+    std::unique_ptr<swarm::FaultyRadio> faulty;
+    swarm::Radio* robot_radio = radio.get();
+    if (radio && setup.faults.any()) {
+      faulty = std::make_unique<swarm::FaultyRadio>(*radio, setup.faults,
+                                                    setup.seed ^ (0x9e3779b97f4a7c15ull * (id + 1ull)));
+      robot_radio = faulty.get();
+    }
+    swarm::robot::Robot robot(id, setup.robot, setup.seed, robot_radio, peers);
     swarm::robot::RobotNode node(&robot, &bus);
     bus.set_frame_slot(id);
     swarm::robot::RobotCheckpoint checkpoint(setup.out_dir + "/robots", id, o.every);
@@ -256,6 +267,7 @@ int main(int argc, char** argv) {
         const auto c = radio->counters();
         s.radio_dropped = c.dropped_queue + c.dropped_decode + c.dropped_foreign;
       }
+      if (faulty) s.faults = faulty->counters();
       try {
         bus.publish(s);
       } catch (const swarm::dds::DdsError& e) {

@@ -52,7 +52,8 @@ readers only). Commands:
                   fill, gossip in/out/lost, rejections by reason
   gossip          the overlay: who exchanged with whom, strongly connected
                   components, in-degrees, item ages, and how fast a new
-                  genome spreads (ticks to half and to all of the robots)
+                  genome spreads (ticks from birth to half, 90% and all of
+                  the watched robots)
   record FILE     samples (all topics, or --topic a,b) to FILE, as they
                   travelled (idl/recording.proto; docs/inspect.md)
   replay FILE     a recording back onto --domain (default 0), paced as it
@@ -76,9 +77,16 @@ Options:
         --genes     gossip with its genes (43 kB a message)
   gossip: --dot FILE  the overlay as Graphviz; --png FILE  rendered (Debian's
                     graphviz, `dot`)
-  hz, bw, record: --topic a,b  only these topics (swarm_frame and swarm_motor
-                    come every tick: on a unicast domain each reader of them
-                    costs every robot one more send a tick)
+        --receivers K  read the gossip to robots 0..K-1 only (default 10; 0:
+                    to every robot): the genome spread is timed on them, at
+                    K/N of the cost of reading all the swarm's gossip
+  hz, bw, record: --topic a,b  only these topics
+  hz, bw: --duty F  read the busy topics (swarm_frame, swarm_motor,
+                    swarm_status: every tick; swarm_gossip) for the first F
+                    of every 10 s (default 0.1; 1: all the time), their rates
+                    from the intervals within those bursts: on a unicast
+                    domain each reader of them costs every writer one more
+                    send a sample (docs/inspect.md, "Cost")
   replay: --rate X  pace (default 1); --wait-readers S  wait up to S seconds
                     (default 5) for a reader before the first sample
   --help            this text
@@ -97,7 +105,15 @@ struct Options {
   std::string file;                 // record, replay
   std::vector<std::string> topics;  // record --topic
   double rate = 1.0, wait_readers = 5.0;
+  double duty = 0.1;  // hz, bw: the share of time the busy topics are read
+  uint64_t receivers = 10;  // gossip: the robots whose gossip is read (0: all)
 };
+
+// Topics of every tick, or hundreds of samples a second: hz and bw read
+// them in bursts.
+bool busy_topic(const std::string& t) {
+  return t == "swarm_frame" || t == "swarm_motor" || t == "swarm_status" || t == "swarm_gossip";
+}
 
 // Which topics a command reads (the fewer, the lighter on the swarm).
 std::vector<std::string> topics_for(const Options& o) {
@@ -202,6 +218,11 @@ bool parse(const swarm::Flags& flags, Options* o) {
     }
     o->robot = static_cast<int64_t>(v);
   }
+  if (flags.has("receivers") && (!swarm::parse_u64(flags.get("receivers"), &o->receivers) ||
+                                  o->receivers > 1u << 16)) {
+    std::cerr << "swarm_inspect: --receivers takes a number of robots (0: all)\n";
+    return false;
+  }
   if (flags.has("count") && (!swarm::parse_u64(flags.get("count"), &o->count) || o->count == 0)) {
     std::cerr << "swarm_inspect: --count takes a whole number >= 1\n";
     return false;
@@ -220,6 +241,17 @@ bool parse(const swarm::Flags& flags, Options* o) {
       if (t.empty()) continue;
       if (!known_topic(t)) return false;
       o->topics.push_back(t);
+    }
+  }
+  if (flags.has("duty")) {
+    try {
+      o->duty = std::stod(flags.get("duty"));
+    } catch (const std::exception&) {
+      o->duty = -1;
+    }
+    if (!(o->duty > 0 && o->duty <= 1)) {
+      std::cerr << "swarm_inspect: --duty takes a share of the time in (0, 1]\n";
+      return false;
     }
   }
   for (const auto& [name, out] : {std::pair<const char*, double*>{"rate", &o->rate},
@@ -307,7 +339,7 @@ int replay(const Options& o, const swarm::dds::InspectDef& def) {
 
 int main(int argc, char** argv) {
   swarm::Flags flags({"domain", "dds-config", "seconds", "robot", "field", "count", "dot", "png", "topic", "rate",
-                      "wait-readers"},
+                      "wait-readers", "duty", "receivers"},
                      {"multicast", "json", "csv", "genes", "reliable"});
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "swarm_inspect: " << err << "\n";
@@ -324,6 +356,7 @@ int main(int argc, char** argv) {
   def.topics = topics_for(o);
   def.keep_cdr = o.command == "record";
   def.reliable = flags.has("reliable");
+  if (o.command == "gossip") def.gossip_receivers = static_cast<uint32_t>(o.receivers);
   swarm::install_stop_handlers();
   if (o.command == "replay") return replay(o, def);
   const bool tty = isatty(STDOUT_FILENO) && !o.json && !o.csv;
@@ -340,7 +373,17 @@ int main(int argc, char** argv) {
       }
     }
     std::string record_error;
-    swarm::inspect::Views views(def.topics);
+    swarm::inspect::Views views(def.topics, def.gossip_receivers);
+    // hz, bw: the busy topics in bursts (TopicRates), all on at the start.
+    const swarm::inspect::Bursts bursts{10.0 * o.duty, 10.0};
+    std::vector<std::string> sampled;
+    if ((o.command == "hz" || o.command == "bw") && o.duty < 1) {
+      for (const auto& t : def.topics) {
+        if (busy_topic(t)) sampled.push_back(t);
+      }
+    }
+    for (const auto& t : sampled) views.rates.set_sampled(t);
+    bool burst_on = true;
     swarm::inspect::EchoPrinter echo(o.json  ? swarm::inspect::EchoPrinter::Form::kJson
                                      : o.csv ? swarm::inspect::EchoPrinter::Form::kCsv
                                              : swarm::inspect::EchoPrinter::Form::kText);
@@ -411,6 +454,13 @@ int main(int argc, char** argv) {
         for (const auto& p : insp.participants()) any = any || (p.swarm && p.identity.role != "inspect");
         swarm_seen = any;
         if (!swarm_seen && now >= give_up) break;
+      }
+      if (!sampled.empty() && bursts.on(now) != burst_on) {
+        burst_on = !burst_on;
+        for (const auto& t : sampled) {
+          insp.listen(t, burst_on);
+          if (!burst_on) views.rates.pause(t);
+        }
       }
       insp.poll(DDS_MSECS(100), on_sample);
       if (o.command == "record") {

@@ -242,6 +242,9 @@ void to_wire(const RobotStats& r, WireRobotStats* out) {
   }
   point(out->msg.links, out->links);
   point(out->msg.rejected, out->rejected);
+  const FaultCounters& f = r.faults;
+  out->msg.faults = {f.sent, f.dropped_loss, f.dropped_down, f.dropped_partition,
+                     f.duplicated, f.forwarded, f.delivered, f.reordered};
 }
 
 std::string from_wire(const swarm_dds_RobotStats& in, uint32_t robots, RobotStats* out) {
@@ -278,6 +281,9 @@ std::string from_wire(const swarm_dds_RobotStats& in, uint32_t robots, RobotStat
     const char* name = in.rejected._buffer[i].name;
     out->rejected.emplace_back(name ? std::string(name).substr(0, 64) : "", in.rejected._buffer[i].n);
   }
+  const swarm_dds_FaultCounts& f = in.faults;
+  out->faults = {f.sent, f.dropped_loss, f.dropped_down, f.dropped_partition,
+                 f.duplicated, f.forwarded, f.delivered, f.reordered};
   return "";
 }
 

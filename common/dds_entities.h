@@ -97,6 +97,12 @@ class Qos {
     dds_qset_partition1(q_, name.c_str());
     return *this;
   }
+  Qos& partitions(const std::vector<std::string>& names) {
+    std::vector<const char*> ps;
+    for (const auto& n : names) ps.push_back(n.c_str());
+    dds_qset_partition(q_, static_cast<uint32_t>(ps.size()), ps.data());
+    return *this;
+  }
   Qos& user_data(const std::string& bytes) {
     dds_qset_userdata(q_, bytes.data(), bytes.size());
     return *this;
@@ -174,6 +180,9 @@ class WaitSet {
     conds_.push_back(std::move(cond));
     return id;
   }
+  // Detaches what attach_reader() returned `id` for (call it before the
+  // reader goes).
+  void detach(int id) { conds_.at(static_cast<size_t>(id)).reset(); }
   // Waits until a reader has data, wake() is called, or `timeout` passes.
   // Returns how many conditions triggered (0 = timeout).
   int wait(dds_duration_t timeout) {

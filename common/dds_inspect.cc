@@ -162,8 +162,9 @@ bool is_radio_topic(const std::string& topic) { return topic == "swarm_gossip"; 
 struct DdsInspector::Impl {
   struct Reader {
     std::string topic;
-    const dds_topic_descriptor_t* desc;
-    Entity topic_entity, subscriber, reader;
+    const TopicDef* def = nullptr;
+    Entity topic_entity, subscriber, reader;  // reader and subscriber only while listening
+    int attached = -1;                        // its waitset condition
   };
   struct Side {
     uint32_t domain = 0;
@@ -180,6 +181,40 @@ struct DdsInspector::Impl {
   std::map<std::string, EndpointInfo> endpoints_seen;
   std::vector<Reader> readers;  // declared after the sides: deleted first
   std::map<std::string, const Side*> side_of;
+
+  bool reliable = false;
+  uint32_t gossip_receivers = 0;
+
+  Side& side(const TopicDef& t) { return t.radio ? radio : body; }
+
+  void start(Reader& r) {
+    Side& s = side(*r.def);
+    Qos sq;
+    // Gossip is addressed (partition robot.<k>): every robot's, or the
+    // first few robots'.
+    if (r.def->radio) {
+      std::vector<std::string> ps;
+      for (uint32_t k = 0; k < gossip_receivers; ++k) ps.push_back("robot." + std::to_string(k));
+      if (ps.empty()) ps.push_back("robot.*");
+      sq.partitions(ps);
+    }
+    r.subscriber = create_subscriber(s.participant, &sq);
+    Qos rq;
+    if (reliable && !r.def->radio) {
+      rq.reliable().keep_last(256).volatile_durability();
+    } else {
+      rq.best_effort().keep_last(256).volatile_durability();
+    }
+    r.reader = create_reader(r.subscriber, r.topic_entity, rq);
+    r.attached = s.waitset->attach_reader(r.reader);
+  }
+  // Our reader gone, the swarm's writers stop sending to it.
+  void stop(Reader& r) {
+    side(*r.def).waitset->detach(r.attached);
+    r.attached = -1;
+    r.reader.reset();
+    r.subscriber.reset();
+  }
 
   void open(Side& s, uint32_t domain, const std::string& xml) {
     s.domain = domain;
@@ -204,30 +239,30 @@ DdsInspector::DdsInspector(const InspectDef& def) : impl_(std::make_unique<Impl>
   m.open(m.body, body_domain(def.domain), domain_config(body_domain(def.domain), def.net));
   m.open(m.radio, radio_domain(def.domain),
          domain_config(radio_domain(def.domain), radio_network(def.net)));
+  m.reliable = def.reliable;
+  m.gossip_receivers = def.gossip_receivers;
   for (const std::string& name : def.topics) {
     const TopicDef* td = find_topic(name);
-    Impl::Side& side = td->radio ? m.radio : m.body;
     Impl::Reader r;
     r.topic = name;
-    r.desc = td->desc;
+    r.def = td;
     Qos tq;
     tq.reliable().volatile_durability();
     if (td->radio) tq.best_effort();
-    r.topic_entity = create_topic(side.participant, td->desc, name, &tq);
-    Qos sq;
-    // Gossip is addressed (partition robot.<k>): read every robot's.
-    if (td->radio) sq.partition("robot.*");
-    r.subscriber = create_subscriber(side.participant, &sq);
-    Qos rq;
-    if (def.reliable && !td->radio) {
-      rq.reliable().keep_last(256).volatile_durability();
-    } else {
-      rq.best_effort().keep_last(256).volatile_durability();
-    }
-    r.reader = create_reader(r.subscriber, r.topic_entity, rq);
-    side.waitset->attach_reader(r.reader);
+    r.topic_entity = create_topic(m.side(*td).participant, td->desc, name, &tq);
     m.readers.push_back(std::move(r));
+    m.start(m.readers.back());
   }
+}
+
+bool DdsInspector::listen(const std::string& topic, bool on) {
+  for (Impl::Reader& r : impl_->readers) {
+    if (r.topic != topic) continue;
+    if (on && !r.reader) impl_->start(r);
+    if (!on && r.reader) impl_->stop(r);
+    return true;
+  }
+  return false;
 }
 
 DdsInspector::~DdsInspector() = default;
@@ -342,6 +377,7 @@ int DdsInspector::poll(int64_t timeout_ns, const std::function<void(const Inspec
   m.body.waitset->wait(timeout_ns);
   int total = 0;
   for (Impl::Reader& r : m.readers) {
+    if (!r.reader) continue;  // not listening
     constexpr int kBatch = 64;
     for (;;) {
       ddsi_serdata* sds[kBatch];
@@ -361,7 +397,7 @@ int DdsInspector::poll(int64_t timeout_ns, const std::function<void(const Inspec
             s.cdr.resize(s.bytes);
             ddsi_serdata_to_ser(sds[i], 0, s.bytes, s.cdr.data());
           }
-          decode_sample(r.topic, sds[i], r.desc, &s);
+          decode_sample(r.topic, sds[i], r.def->desc, &s);
           f(s);
           ++total;
         }

@@ -34,6 +34,10 @@ struct InspectDef {
   // want every sample; on a live swarm a slow reliable reader slows the
   // writers it has matched, so the default stays best-effort).
   bool reliable = false;
+  // Gossip read: that to robots 0 .. gossip_receivers - 1 only (each
+  // reader of gossip costs its senders a send of every message to it; 0:
+  // every robot's).
+  uint32_t gossip_receivers = 0;
 };
 
 class DdsInspector {
@@ -48,6 +52,10 @@ class DdsInspector {
   std::vector<ParticipantInfo> participants();
   // Readers and writers alive now on both domains, ours excluded.
   std::vector<EndpointInfo> endpoints();
+  // Starts or stops reading one of InspectDef::topics (all start on):
+  // while stopped, its reader is gone and the swarm sends it nothing.
+  // False for a topic not in InspectDef::topics.
+  bool listen(const std::string& topic, bool on);
   // Waits up to `timeout_ns` for samples, then hands each one to `f`.
   // Returns how many.
   int poll(int64_t timeout_ns, const std::function<void(const InspectedSample&)>& f);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/body_types.h"
+#include "common/fault_counters.h"
 #include "common/link_stats.h"
 
 namespace swarm {
@@ -105,6 +106,7 @@ struct RobotStats {
   uint64_t radio_dropped = 0; // a radio queue was full, or a sample undecodable
   std::vector<LinkCount> links;
   std::vector<std::pair<std::string, uint64_t>> rejected;  // newscast, by reason, non-zero
+  FaultCounters faults;  // its FaultyRadio's, when the experiment injects radio faults
 };
 
 }  // namespace swarm

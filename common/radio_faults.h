@@ -29,6 +29,7 @@
 #include <map>
 #include <vector>
 
+#include "common/fault_counters.h"
 #include "common/radio.h"
 #include "common/rng.h"
 
@@ -53,17 +54,11 @@ struct FaultDef {
     uint64_t to_tick = 0;
   };
   std::vector<Partition> partitions;
-};
 
-struct FaultCounters {
-  uint64_t sent = 0;          // calls to send()
-  uint64_t dropped_loss = 0;  // by the loss models
-  uint64_t dropped_down = 0;  // from/to a down node (at send or receive)
-  uint64_t dropped_partition = 0;  // between groups of a partition
-  uint64_t duplicated = 0;    // extra copies forwarded
-  uint64_t forwarded = 0;     // handed to the inner radio (copies included)
-  uint64_t delivered = 0;     // handed out by receive()
-  uint64_t reordered = 0;     // held longer, so that later ones overtake them
+  // Any fault on: the radio needs the wrapper.
+  bool any() const {
+    return loss > 0 || gilbert_elliott || delay > 0 || duplicate > 0 || reorder > 0 || !partitions.empty();
+  }
 };
 
 class FaultyRadio : public Radio {

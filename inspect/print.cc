@@ -102,8 +102,11 @@ void print_gossip(std::ostream& out, const Json& g) {
       << " ticks\nin-degree distribution:";
   for (const Json& h : g["in_degrees"]) out << " " << h["in_degree"] << ":" << h["robots"];
   out << "\nlinks that carried gossip during the watch: " << g["exchanged"].size() << "\n";
-  out << "new genomes seen: " << g["new_genomes"] << "; ticks to reach half the robots: median "
-      << g["spread_half_median_ticks"] << ", p90 " << g["spread_half_p90_ticks"] << "; all ("
+  out << "new genomes (born during the watch, seen in gossip): " << g["new_genomes"]
+      << "; ticks from birth to reach, of " << g["spread_watched"] << " watched robots,\n"
+      << "  half (" << g["reached_half"] << " did): median " << g["spread_half_median_ticks"] << ", p90 "
+      << g["spread_half_p90_ticks"] << "\n  90% (" << g["reached_90"] << " did): median "
+      << g["spread_90_median_ticks"] << ", p90 " << g["spread_90_p90_ticks"] << "\n  all ("
       << g["reached_all"] << " did): median " << g["spread_all_median_ticks"] << ", p90 "
       << g["spread_all_p90_ticks"] << "\n";
 }

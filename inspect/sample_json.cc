@@ -75,7 +75,15 @@ Json to_json(const RobotStats& s) {
               {"cache_fill", s.cache_fill},
               {"radio_dropped", s.radio_dropped},
               {"links", links},
-              {"rejected", rejected}};
+              {"rejected", rejected},
+              {"faults", Json{{"sent", s.faults.sent},
+                              {"dropped_loss", s.faults.dropped_loss},
+                              {"dropped_down", s.faults.dropped_down},
+                              {"dropped_partition", s.faults.dropped_partition},
+                              {"duplicated", s.faults.duplicated},
+                              {"forwarded", s.faults.forwarded},
+                              {"delivered", s.faults.delivered},
+                              {"reordered", s.faults.reordered}}}};
 }
 
 Json to_json(const LockstepWindow& w) {

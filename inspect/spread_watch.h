@@ -1,44 +1,53 @@
 #pragma once
-// How fast a new genome spreads, as the radio's traffic shows it (the
-// `gossip` command): a genome is new when its id first appears in a gossip
-// message after a warm-up (every robot's population travels in every
-// exchange, so by then every genome already alive has been seen); from the
-// tick of that message, the ticks until messages carrying it have reached
-// half of the robots, and all of them. Pure: messages in, a summary out.
+// How fast a new genome spreads (the `gossip` command). A genome is new
+// when its birth is seen: a child's evaluation report (it joins its robot's
+// population, and so its robot's gossip, when that evaluation ends). From
+// that tick, the ticks until it has reached half, 90% and all of the
+// watched robots: a robot has it from the first message that it sent or
+// received holding it (its own robot from birth).
+//
+// The watched robots are those with ids below `receivers` (0: all): the
+// inspector may read only the gossip addressed to them, which costs the
+// swarm that share of its gossip traffic. The robots a genome reaches are
+// not chosen by id, so the times for a share of the watched robots estimate
+// the times for that share of the swarm (with 10 watched: the 5th and the
+// 9th to get it). Pure: births and messages in, a summary out.
 
 #include <cstdint>
 #include <map>
-#include <set>
 #include <vector>
 
 namespace swarm::inspect {
 
 class SpreadWatch {
  public:
-  // `warmup_s`: seconds of watching before a first sighting counts as new.
-  explicit SpreadWatch(double warmup_s) : warmup_(warmup_s) {}
-  // One message from `from` to `to` sent at `tick`, holding `genomes`
-  // (their ids), seen at `t_s` into the watch.
-  void on_message(uint32_t from, uint32_t to, uint64_t tick, const std::vector<uint64_t>& genomes,
-                  double t_s);
+  explicit SpreadWatch(uint32_t receivers = 0) : receivers_(receivers) {}
+  void on_birth(uint64_t genome, uint32_t robot, uint64_t tick);
+  // One message from `from` to `to` sent at `tick`, holding `genomes`.
+  void on_message(uint32_t from, uint32_t to, uint64_t tick, const std::vector<uint64_t>& genomes);
 
   struct Summary {
-    uint64_t new_genomes = 0;
-    uint64_t reached_half = 0, reached_all = 0;
-    // Ticks from a new genome's first message to the message that brought
-    // it to the robot making half (all) of `robots`: median and 90th
-    // percentile over the genomes that got there.
-    double half_median = 0, half_p90 = 0, all_median = 0, all_p90 = 0;
+    uint32_t watched = 0;       // robots whose receipts count
+    uint64_t new_genomes = 0;   // born during the watch and seen in gossip
+    uint64_t reached_half = 0, reached_90 = 0, reached_all = 0;
+    // Ticks from birth to the watched robot that made half (90%, all) of
+    // them: median and 90th percentile over the genomes that got there.
+    double half_median = 0, half_p90 = 0, p90_median = 0, p90_p90 = 0, all_median = 0, all_p90 = 0;
   };
+  // `robots`: the swarm's size.
   Summary summary(uint32_t robots) const;
 
  private:
   struct Genome {
-    bool fresh = false;                // first seen after the warm-up
-    uint64_t first_tick = 0;
-    std::map<uint32_t, uint64_t> at;   // robot -> tick it was first sent to (or from) it
+    bool born = false;                 // its birth was seen
+    uint64_t birth = 0;
+    bool gossiped = false;             // seen in a message
+    std::map<uint32_t, uint64_t> at;   // watched robot -> tick it had it from
   };
-  double warmup_;
+  bool watched(uint32_t robot) const { return receivers_ == 0 || robot < receivers_; }
+  void reach(Genome& g, uint32_t robot, uint64_t tick);
+
+  uint32_t receivers_;
   std::map<uint64_t, Genome> genomes_;
 };
 

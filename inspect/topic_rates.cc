@@ -7,7 +7,10 @@ namespace swarm::inspect {
 
 void TopicRates::on_sample(const std::string& topic, double t_s, uint64_t bytes) {
   Acc& a = acc_[topic];
-  if (a.n > 0) {
+  if (a.paused) {
+    a.paused = false;
+    ++a.bursts;
+  } else {
     const double dt = std::max(0.0, t_s - a.last);
     if (a.intervals == 0) a.min = a.max = dt;
     a.min = std::min(a.min, dt);
@@ -32,9 +35,15 @@ std::vector<TopicRate> TopicRates::rows(double now_s, const std::vector<std::str
     if (it != acc_.end()) {
       const Acc& a = it->second;
       r.samples = a.n;
+      r.sampled = a.sampled;
+      r.bursts = a.bursts;
       r.rate_hz = static_cast<double>(a.n) / span;
+      r.size_mean = a.n ? static_cast<double>(a.bytes) / static_cast<double>(a.n) : 0.0;
       r.bytes_per_s = static_cast<double>(a.bytes) / span;
-      r.size_mean = static_cast<double>(a.bytes) / static_cast<double>(a.n);
+      if (a.sampled) {
+        r.rate_hz = a.sum > 0 ? static_cast<double>(a.intervals) / a.sum : 0.0;
+        r.bytes_per_s = r.rate_hz * r.size_mean;
+      }
       r.size_max = a.size_max;
       if (a.intervals > 0) {
         const double k = static_cast<double>(a.intervals);

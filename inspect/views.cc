@@ -52,6 +52,7 @@ bool Views::on_sample(const InspectedSample& s, double t) {
   } else if (auto* r = std::get_if<EvaluationReport>(&s.message)) {
     reports[r->robot_id] = *r;
     ++evaluations_seen[r->robot_id];
+    if (r->is_child) spread.on_birth(r->genome_id, r->robot_id, r->tick);
   } else if (auto* rs = std::get_if<RobotStats>(&s.message)) {
     links.on_stats(*rs);
     stats_at[rs->robot_id] = t;
@@ -60,7 +61,7 @@ bool Views::on_sample(const InspectedSample& s, double t) {
     for (const auto& item : g->msg.items) {
       for (const auto& genome : item.population) ids.push_back(genome.id);
     }
-    spread.on_message(g->msg.sender, g->msg.destination, g->msg.sent_tick, ids, t);
+    spread.on_message(g->msg.sender, g->msg.destination, g->msg.sent_tick, ids);
   }
   return false;
 }
@@ -146,6 +147,8 @@ std::vector<Json> rate_rows(const Views& v, double now) {
                         {"bytes_per_s", r.bytes_per_s},
                         {"size_mean", r.size_mean},
                         {"size_max", r.size_max},
+                        {"sampled", r.sampled},
+                        {"bursts", r.bursts},
                         {"hostile", hostile != v.hostile_by_topic.end() ? hostile->second : 0}});
   }
   return rows;
@@ -276,9 +279,14 @@ Json gossip_summary(const Views& v) {
               {"min_in_degree", ov.min_in_degree},
               {"in_degrees", hist},
               {"item_age_mean", age_n ? age_sum / age_n : 0.0},
+              {"spread_watched", sp.watched},
               {"new_genomes", sp.new_genomes},
+              {"reached_half", sp.reached_half},
               {"spread_half_median_ticks", sp.half_median},
               {"spread_half_p90_ticks", sp.half_p90},
+              {"reached_90", sp.reached_90},
+              {"spread_90_median_ticks", sp.p90_median},
+              {"spread_90_p90_ticks", sp.p90_p90},
               {"reached_all", sp.reached_all},
               {"spread_all_median_ticks", sp.all_median},
               {"spread_all_p90_ticks", sp.all_p90},

@@ -26,8 +26,10 @@ Json to_json(const InspectedSample& s, bool genes);
 
 // Everything the views need, fed from every sample.
 struct Views {
-  // `read`: the topics the command reads (the rate table's rows).
-  explicit Views(std::vector<std::string> read) : rates(0.0), topics(std::move(read)) {}
+  // `read`: the topics the command reads (the rate table's rows);
+  // `receivers`: the gossip read is that to robots below this id (0: all).
+  explicit Views(std::vector<std::string> read, uint32_t receivers = 0)
+      : rates(0.0), topics(std::move(read)), spread(receivers) {}
 
   // A sample seen `t_s` seconds into the watch. True when it is the first
   // of its topic to fail the swarm's checks (the caller says so, once).
@@ -37,7 +39,7 @@ struct Views {
   std::vector<std::string> topics;
   monitor::TickWatch ticks;
   monitor::LinkWatch links;
-  SpreadWatch spread{2.0};
+  SpreadWatch spread;
   std::map<uint32_t, double> stats_at;           // robot -> when its stats last came
   std::map<uint32_t, EvaluationReport> reports;  // latest per robot
   std::map<uint32_t, uint64_t> evaluations_seen;
@@ -53,7 +55,8 @@ struct Views {
 // with "kind". `any_swarm`: some participant carries a swarm identity.
 std::vector<Json> ls_rows(std::vector<ParticipantInfo> participants,
                           const std::vector<EndpointInfo>& endpoints, bool* any_swarm);
-// hz, bw: a row per topic read (then any other seen).
+// hz, bw: a row per topic read (then any other seen); "sampled" when the
+// topic was read in bursts (TopicRates).
 std::vector<Json> rate_rows(const Views& v, double now_s);
 // links: a row per (from, to), as the receiving robots count them.
 std::vector<Json> link_rows(const Views& v);

@@ -36,10 +36,8 @@ OneProcessSwarm::OneProcessSwarm(const Setup& setup, monitor::RunOutputs* out)
       world_(setup.world),
       world_node_(&world_, &bus_, /*all_present=*/true),
       monitor_(static_cast<uint32_t>(setup.world.robot_count), setup.metrics, setup.world.schedule, out) {
-  const auto& f = setup.faults;
-  const bool faults = f.loss > 0 || f.gilbert_elliott || f.delay > 0 || f.duplicate > 0 ||
-                      f.reorder > 0 || !f.partitions.empty();
-  if (faults) faulty_ = std::make_unique<FaultyRadio>(radio_, f, setup.seed);
+  const bool faults = setup.faults.any();
+  if (faults) faulty_ = std::make_unique<FaultyRadio>(radio_, setup.faults, setup.seed);
   Radio* radio = nullptr;
   if (setup.gossip) radio = faults ? static_cast<Radio*>(faulty_.get()) : &radio_;
 

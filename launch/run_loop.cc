@@ -81,21 +81,22 @@ proto::RunSummary make_summary(const OneProcessSwarm& swarm, double wall, double
       make_summary(swarm.setup(), swarm.monitor().metrics(), swarm.tick(), wall, tps,
                    swarm.world().total_plants_eaten(), swarm.world().total_collisions());
   fill_gene_stats(swarm, sum.mutable_genes());
-  if (const FaultyRadio* f = swarm.faulty_radio()) {
-    const FaultCounters& c = f->counters();
-    auto* out = sum.mutable_radio_faults();
-    out->set_sent(c.sent);
-    out->set_dropped_loss(c.dropped_loss);
-    out->set_dropped_down(c.dropped_down);
-    out->set_dropped_partition(c.dropped_partition);
-    out->set_duplicated(c.duplicated);
-    out->set_reordered(c.reordered);
-    out->set_delivered(c.delivered);
-  }
+  if (const FaultyRadio* f = swarm.faulty_radio()) set_radio_faults(f->counters(), &sum);
   return sum;
 }
 
 }  // namespace
+
+void set_radio_faults(const FaultCounters& c, proto::RunSummary* sum) {
+  auto* out = sum->mutable_radio_faults();
+  out->set_sent(c.sent);
+  out->set_dropped_loss(c.dropped_loss);
+  out->set_dropped_down(c.dropped_down);
+  out->set_dropped_partition(c.dropped_partition);
+  out->set_duplicated(c.duplicated);
+  out->set_reordered(c.reordered);
+  out->set_delivered(c.delivered);
+}
 
 const char* git_revision() { return SWARM_GIT_REVISION; }
 

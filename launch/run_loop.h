@@ -41,5 +41,8 @@ const char* git_revision();
 // summary.json's content, for the one-process runner and the DDS monitor.
 proto::RunSummary make_summary(const Setup& s, const monitor::SwarmMetrics& m, uint64_t ticks_done,
                                double wall, double tps, uint64_t plants, uint64_t collisions);
+// What the injected radio faults did (one FaultyRadio's counts, or the
+// distributed robots' summed), into summary.json's radio_faults.
+void set_radio_faults(const FaultCounters& c, proto::RunSummary* sum);
 
 }  // namespace swarm::launch

@@ -71,4 +71,20 @@ double LinkWatch::loss() const {
   return received + lost ? static_cast<double>(lost) / static_cast<double>(received + lost) : 0.0;
 }
 
+FaultCounters LinkWatch::fault_totals() const {
+  FaultCounters t;
+  for (const auto& [id, s] : latest_) {
+    const FaultCounters& f = s.faults;
+    t.sent += f.sent;
+    t.dropped_loss += f.dropped_loss;
+    t.dropped_down += f.dropped_down;
+    t.dropped_partition += f.dropped_partition;
+    t.duplicated += f.duplicated;
+    t.forwarded += f.forwarded;
+    t.delivered += f.delivered;
+    t.reordered += f.reordered;
+  }
+  return t;
+}
+
 }  // namespace swarm::monitor

@@ -33,6 +33,8 @@ class LinkWatch {
   std::vector<LinkRow> rows() const;
   // Over all links: lost / (received + lost); 0 before anything came.
   double loss() const;
+  // The robots' FaultyRadio counts, summed over their latest stats.
+  FaultCounters fault_totals() const;
   // The robots' latest stats, by id.
   const std::map<uint32_t, RobotStats>& latest() const { return latest_; }
   void reset() { *this = LinkWatch(); }

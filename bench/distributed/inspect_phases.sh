@@ -6,7 +6,8 @@
 # counts for that phase. Comparing windows of one run leaves out what
 # differs between runs (discovery, placement); the machine's drift within
 # the run is spread over both sides by the alternation. Prints the window
-# rates of every phase, then the medians and their ratio.
+# rates of every phase, then the medians and their ratio. CMD may carry the
+# command's own options: --command "hz --duty 1".
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -41,10 +42,11 @@ grep -q "starting with" "$log" 2>/dev/null || { echo "the swarm did not start" >
 echo "robots=$robots phases=$phases of ${phase_s}s, command $cmd, domain $domain"
 : >"$work/phases"
 for k in $(seq "$phases"); do
-  mode=none; [ $((k % 2)) = 0 ] && mode="$cmd"
+  mode=none; [ $((k % 2)) = 0 ] && mode=attached
   start=$(date +%s.%N)
   if [ "$mode" != none ]; then
-    "$bin/bin/swarm_inspect" "$cmd" --domain "$domain" >/dev/null 2>&1 &
+    # shellcheck disable=SC2086  # $cmd: the command and its options
+    "$bin/bin/swarm_inspect" $cmd --domain "$domain" >/dev/null 2>&1 &
     INSPECTOR=$!
   fi
   sleep "$phase_s"  # the phase itself: time passing with or without the inspector
@@ -57,9 +59,9 @@ grep ' ticks/s ' "$log" | awk '{ split($2, t, "[:.\\]]"); cmd = "date -d \"" sub
   s += ("0." t[4]) + 0; split($6, k, "/"); if (n++ > 0) printf "%.3f %.3f %.1f\n", ps, s, (k[1] - pk) / (s - ps); ps = s; pk = k[1] }' >"$work/windows"
 awk 'NR == FNR { m[NR] = $1; a[NR] = $2; b[NR] = $3; n = NR; next }
      { for (i = 1; i <= n; i++) if ($1 >= a[i] && $2 <= b[i]) print m[i], $3 }' "$work/phases" "$work/windows" >"$work/rated"
-for m in none "$cmd"; do
+for m in none attached; do
   echo "$m: $(awk -v m="$m" '$1 == m { printf "%.0f ", $2 }' "$work/rated")"
 done
-on=$(awk -v m="$cmd" '$1 == m { print $2 }' "$work/rated" | median)
+on=$(awk '$1 == "attached" { print $2 }' "$work/rated" | median)
 off=$(awk '$1 == "none" { print $2 }' "$work/rated" | median)
 awk -v a="$on" -v b="$off" -v c="$cmd" 'BEGIN { printf "swarm_inspect %s: median %.0f ticks/s attached, %.0f without: ratio %.3f\n", c, a, b, (b > 0 ? a / b : 0) }'

@@ -50,6 +50,9 @@ done
 rate() { grep "\"topic\":\"$1\"" "$WORK/hz.jsonl" | grep -o '"rate_hz":[0-9.e+]*' | cut -d: -f2; }
 awk -v f="$(rate swarm_frame)" -v s="$(rate swarm_status)" 'BEGIN { exit !(s > 0 && f > 0.9 * s && f < 1.1 * s) }' ||
   fail "frame rate $(rate swarm_frame) Hz against status rate $(rate swarm_status) Hz"
+# The busy topics in bursts by default, the others all the time.
+grep '"topic":"swarm_frame"' "$WORK/hz.jsonl" | grep -q '"sampled":true' || fail "swarm_frame not read in bursts"
+grep '"topic":"swarm_report"' "$WORK/hz.jsonl" | grep -q '"sampled":false' || fail "swarm_report read in bursts"
 
 # links: 30% +/- 7% lost from robots 0 and 1, under 2% from robot 2.
 "$INSPECT" links "${I[@]}" --seconds 6 --json >"$WORK/links.jsonl" || fail "links exited $?"
