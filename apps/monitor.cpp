@@ -2,18 +2,25 @@
 // robots' evaluation reports and the world's status, writes the same
 // timeseries.csv, evaluations.csv and summary.json as the one-process run,
 // and shows a live line: tick, ticks/s, robots present, swarm fitness, mean
-// tau, gossip messages per second.
+// tau, gossip messages per second. Checkpoints each second: started again on
+// the same run folder after a crash, it continues (monitor/monitor_checkpoint.h).
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <functional>
+
+#include <google/protobuf/util/message_differencer.h>
 
 #include "apps/process.h"
 #include "apps/progress_line.h"
 #include "common/dds_bus.h"
+#include "common/file_io.h"
 #include "common/identity.h"
 #include "common/liveness.h"
 #include "monitor/link_watch.h"
 #include "monitor/tick_watch.h"
 #include "launch/run_loop.h"
+#include "monitor/monitor_checkpoint.h"
 #include "monitor/monitor_node.h"
 #include "monitor/run_folder.h"
 #include "monitor/run_outputs.h"
@@ -41,6 +48,11 @@ constexpr const char* kUsageTail = R"(  --wait-reports-ms MS  how long a tick ma
                     300: the world waits up to 120 s for its robots)
   --quiet           no live line
   --help            this text
+It writes <run folder>/monitor_checkpoint.pb each second, after flushing its
+files. Started again on a run folder that holds one (made with the same
+experiment), it truncates the files to where the checkpoint was and goes on:
+the robots replay their last reports to it (up to 1,000 each), so a monitor
+killed and restarted within that many reports loses and repeats nothing.
 Exit status: 0 the world finished, 1 failed or the world gone, 2 bad input,
 130 stopped first.
 )";
@@ -70,7 +82,8 @@ enum class End { kFinished, kStopped, kWorldGone };
 // silent: metrics and files come from the handlers; this loop takes ticks
 // whose reports do not all come, late, and keeps the live line.
 End watch_run(DdsBus& bus, swarm::monitor::MonitorNode& node, Watch& watch,
-              uint32_t robots, const Bounds& b, swarm::apps::ProgressLine& progress) {
+              uint32_t robots, const Bounds& b, swarm::apps::ProgressLine& progress,
+              const std::function<void()>& each_second) {
   const uint64_t wait_ms = b.wait_reports_ms;
   const auto t0 = Clock::now();
   swarm::Liveness world(static_cast<double>(b.start_s), static_cast<double>(b.idle_s), 0.0);
@@ -78,6 +91,7 @@ End watch_run(DdsBus& bus, swarm::monitor::MonitorNode& node, Watch& watch,
   size_t last_waiting = 0;
   uint64_t last_tick = 0, last_gossip = 0;
   auto last_rate = Clock::now();
+  auto last_checkpoint = Clock::now();
   End end = End::kFinished;
   while (!swarm::stop_requested() && !watch.finished) {
     bus.poll(DDS_MSECS(100));
@@ -93,6 +107,10 @@ End watch_run(DdsBus& bus, swarm::monitor::MonitorNode& node, Watch& watch,
     if (waiting > 0 && since(waiting_since) * 1000 > static_cast<double>(wait_ms)) {
       spdlog::warn("took {} ticks without all their reports", waiting);
       node.force_pending();
+    }
+    if (since(last_checkpoint) >= 1.0) {
+      last_checkpoint = Clock::now();
+      each_second();
     }
     if (progress.due()) {
       const double dt = since(last_rate);
@@ -159,12 +177,52 @@ int main(int argc, char** argv) {
   const auto robots = static_cast<uint32_t>(setup.world.robot_count);
 
   try {
+    // A checkpoint in the run folder: a monitor of this run died; go on.
+    const std::string cp_path = setup.out_dir + "/" + swarm::monitor::kMonitorCheckpointFile;
+    const auto experiment = swarm::launch::effective_experiment(setup);
+    bool resuming = false;
+    swarm::monitor::MonitorNode::ResumeState resume;
+    swarm::monitor::OutputOffsets at;
+    if (std::filesystem::exists(cp_path)) {
+      std::string bytes;
+      swarm::proto::MonitorCheckpoint cp;
+      if (!swarm::read_file(cp_path, &bytes) || !cp.ParseFromString(bytes)) {
+        std::cerr << "monitor: " << cp_path << ": cannot read the checkpoint (delete it to start over)\n";
+        return 1;
+      }
+      if (!google::protobuf::util::MessageDifferencer::Equals(cp.experiment(), experiment)) {
+        std::cerr << "monitor: " << cp_path << ": made with another experiment setup; start with the "
+                     "same config and flags, or delete it to start over\n";
+        return 2;
+      }
+      if (auto why = swarm::monitor::load_monitor_checkpoint(cp, robots, &resume, &at); !why.empty()) {
+        std::cerr << "monitor: " << cp_path << ": " << why << "\n";
+        return 1;
+      }
+      resuming = true;
+    }
     swarm::monitor::RunOutputs out;
-    if (auto why = out.open(setup.out_dir, setup.outputs, false, {}); !why.empty()) {
+    if (auto why = out.open(setup.out_dir, setup.outputs, resuming, at); !why.empty()) {
       std::cerr << "monitor: " << why << "\n";
       return 1;
     }
     swarm::monitor::MonitorNode node(robots, setup.metrics, setup.world.schedule, &out);
+    if (resuming) {
+      node.resume(resume);
+      spdlog::info("resumed from {} at tick {} ({} reports written)", cp_path, resume.taken_tick,
+                   resume.released);
+    }
+    // Files flushed first, then the state that matches them.
+    const auto checkpoint = [&] {
+      swarm::proto::MonitorCheckpoint cp;
+      *cp.mutable_experiment() = experiment;
+      swarm::monitor::save_monitor_checkpoint(node.resume_state(), out.flush(), &cp);
+      if (auto why = swarm::write_file_atomically(setup.out_dir, swarm::monitor::kMonitorCheckpointFile,
+                                                  cp.SerializeAsString());
+          !why.empty()) {
+        spdlog::error("checkpoint: {}", why);
+      }
+    };
     DdsBus bus(swarm::dds::Role::kMonitor, {swarm::dds::body_domain(ps.domain), ps.net, robots, true,
                                       swarm::format_identity(swarm::this_process("monitor"))});
     Watch watch;
@@ -175,7 +233,7 @@ int main(int argc, char** argv) {
 
     swarm::apps::ProgressLine progress(flags.has("quiet"));
     const auto t0 = Clock::now();
-    const End end = watch_run(bus, node, watch, robots, bounds, progress);
+    const End end = watch_run(bus, node, watch, robots, bounds, progress, checkpoint);
     if (end == End::kWorldGone) {
       progress.end();
       const std::string why = watch.count == 0
@@ -188,6 +246,7 @@ int main(int argc, char** argv) {
     }
     const uint64_t ticks_done = watch.finished ? watch.last.tick + 1 : watch.last.tick;
     node.finish(ticks_done);
+    checkpoint();  // the run's end: a monitor started again finds it done
     const double wall = since(t0);
     auto summary = swarm::launch::make_summary(
         setup, node.metrics(), ticks_done, wall, wall > 0 ? ticks_done / wall : 0,

@@ -67,8 +67,10 @@ DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
   const Qos& frame_qos = body.frame;
   const Qos& motor_qos = body.motor;
   // Reports: none may be lost (the monitor's files are the experiment).
+  // Transient-local, the last kReportHistory per robot: a monitor started
+  // again after a crash is sent what it missed (monitor/monitor_checkpoint.h).
   Qos report_qos;
-  report_qos.reliable(DDS_SECS(1)).keep_all();
+  report_qos.reliable(DDS_SECS(1)).transient_local().keep_last(kReportHistory);
   Qos status_qos;
   status_qos.reliable().keep_last(64);
   Qos join_qos;

@@ -24,6 +24,10 @@ namespace swarm::dds {
 
 enum class Role { kWorld, kRobot, kMonitor };
 
+// Each robot's report writer keeps its last this many reports for a
+// monitor that joins late (one restarted after a crash).
+inline constexpr int32_t kReportHistory = 1000;
+
 struct BusDef {
   uint32_t domain = 0;      // the body domain id
   NetworkDef net;

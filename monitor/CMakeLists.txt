@@ -9,6 +9,7 @@ add_library(swarm_monitor STATIC
   run_folder.cc
   tick_watch.cc
   link_watch.cc
+  monitor_checkpoint.cc
 )
 add_library(swarm::monitor ALIAS swarm_monitor)
 target_link_libraries(swarm_monitor PUBLIC swarm::common)

@@ -7,7 +7,7 @@ namespace swarm::monitor {
 
 MonitorNode::MonitorNode(uint32_t robots, const MetricsDef& def, std::vector<SeasonPhase> phases,
                          RunOutputs* out)
-    : metrics_(robots, def, std::move(phases)), out_(out), next_tick_(robots, 0) {}
+    : metrics_(robots, def, std::move(phases)), out_(out), next_tick_(robots, 0), released_next_(robots, 0) {}
 
 void MonitorNode::on_report(const EvaluationReport& r) {
   if (r.robot_id >= next_tick_.size()) {
@@ -84,6 +84,7 @@ void MonitorNode::release_reports_up_to(uint64_t tick) {
   for (; n < pending_.size() && pending_[n].tick <= tick; ++n) {
     metrics_.on_report(pending_[n]);
     ++released_;
+    released_next_[pending_[n].robot_id] = pending_[n].tick + 1;
     if (out_) out_->write_evaluation(pending_[n]);
   }
   pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
@@ -109,9 +110,26 @@ void MonitorNode::restore(const SwarmMetrics::State& s) {
   pending_.clear();
   statuses_.clear();
   std::fill(next_tick_.begin(), next_tick_.end(), 0);
+  std::fill(released_next_.begin(), released_next_.end(), 0);
   released_ = 0;
   any_taken_ = false;
   taken_tick_ = 0;
+}
+
+MonitorNode::ResumeState MonitorNode::resume_state() const {
+  return {metrics_.state(), released_next_, released_, taken_tick_, any_taken_};
+}
+
+void MonitorNode::resume(const ResumeState& s) {
+  metrics_.restore(s.metrics);
+  written_ = metrics_.samples().size();
+  pending_.clear();
+  statuses_.clear();
+  next_tick_ = s.next_tick;
+  released_next_ = s.next_tick;
+  released_ = s.released;
+  taken_tick_ = s.taken_tick;
+  any_taken_ = s.any_taken;
 }
 
 }  // namespace swarm::monitor

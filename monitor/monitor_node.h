@@ -53,6 +53,21 @@ class MonitorNode : public ReportHandler, public StatusHandler {
   // REQUIRES: nothing pending (in one process: between ticks).
   void restore(const SwarmMetrics::State& s);
 
+  // What a DDS monitor needs to continue after a crash (monitor_checkpoint.h):
+  // the metrics, and per robot the tick after its last report *released*
+  // (written): reports received but still pending are not in it, so that
+  // the robots' replay of their recent reports (transient-local) brings
+  // them again, while the released ones come back as duplicates.
+  struct ResumeState {
+    SwarmMetrics::State metrics;
+    std::vector<uint64_t> next_tick;
+    uint64_t released = 0, taken_tick = 0;
+    bool any_taken = false;
+  };
+  ResumeState resume_state() const;
+  // The files (RunOutputs) must be at the offsets saved with `s`.
+  void resume(const ResumeState& s);
+
  private:
   bool complete(const WorldStatus& s) const;
   void drain();
@@ -66,6 +81,7 @@ class MonitorNode : public ReportHandler, public StatusHandler {
   std::vector<EvaluationReport> pending_;  // reports not yet released
   std::deque<WorldStatus> statuses_;       // statuses waiting for their reports
   std::vector<uint64_t> next_tick_;        // per robot: a report must be at or after this
+  std::vector<uint64_t> released_next_;    // per robot: after its last released report
   uint64_t released_ = 0;                  // reports handed to the metrics
   uint64_t taken_tick_ = 0;                // highest status tick taken
   bool any_taken_ = false;

@@ -71,7 +71,7 @@ bare_windows() {  # dds_lockstep --progress: ticks/s of every second
 }
 
 echo "robots=$robots ticks=$ticks repetitions=$repeat"
-tps_all=(); rtt_all=(); rtt2k_all=(); udp_all=(); bare_all=()
+tps_all=(); rtt_all=(); rtt2k_all=(); udp_all=(); bare_all=(); start_all=(); ratio_all=()
 for k in $(seq "$repeat"); do
   base=$(( (RANDOM % 100) * 2 + 20 ))
   r12=$(rtt $((base + 1)) 12)
@@ -88,10 +88,13 @@ for k in $(seq "$repeat"); do
   missed=$(echo "$line" | grep -o 'deadlines missed [0-9]*' | grep -o '[0-9]*$')
   start=$(grep -o "robots after [0-9.]*s" "$out/world_server.log" | grep -o "[0-9.]*s$")
   swarm_w=$(swarm_windows "$out/world_server.log")
-  echo "run $k: ${tps:-?} ticks/s (10 s windows ${swarm_w}, deadlines missed ${missed:-?}, start ${start:-?}); bare Cyclone lockstep ${bare:-?} (${bare_w}), UDP lockstep ${udp:-?} ticks/s; ddsperf round trip 50%: ${r12} us (12 B), ${r2k} us (2.2 kB)"
+  ratio=$(awk -v a="${tps:-0}" -v b="${bare:-0}" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "?" }')
+  echo "run $k: ${tps:-?} ticks/s (10 s windows ${swarm_w}, deadlines missed ${missed:-?}, start ${start:-?}); bare Cyclone lockstep ${bare:-?} (${bare_w}), UDP lockstep ${udp:-?} ticks/s; swarm / bare Cyclone ${ratio}; ddsperf round trip 50%: ${r12} us (12 B), ${r2k} us (2.2 kB)"
   tps_all+=("${tps:-0}"); rtt_all+=("$r12"); rtt2k_all+=("$r2k"); udp_all+=("${udp:-0}"); bare_all+=("${bare:-0}")
+  start_all+=("${start%s}"); ratio_all+=("$ratio")
 done
-echo "median: $(printf '%s\n' "${tps_all[@]}" | median) ticks/s with $robots robot processes;" \
+echo "median: $(printf '%s\n' "${tps_all[@]}" | median) ticks/s with $robots robot processes" \
+     "(swarm / bare Cyclone $(printf '%s\n' "${ratio_all[@]}" | median) run by run, start-up $(printf '%s\n' "${start_all[@]}" | median) s);" \
      "bare Cyclone lockstep $(printf '%s\n' "${bare_all[@]}" | median), UDP lockstep $(printf '%s\n' "${udp_all[@]}" | median) ticks/s;" \
      "ddsperf round trip $(printf '%s\n' "${rtt_all[@]}" | median) us (12 B)," \
      "$(printf '%s\n' "${rtt2k_all[@]}" | median) us (2.2 kB)"

@@ -1,5 +1,7 @@
 #include "monitor/monitor_node.h"
 
+#include "monitor/monitor_checkpoint.h"
+
 #include <gtest/gtest.h>
 
 namespace swarm::monitor {
@@ -83,6 +85,72 @@ TEST(MonitorNodeTest, StatusWaitsForItsReportsUnlessForced) {
   ASSERT_EQ(m.metrics().samples().size(), 1u);
   m.on_report(report(0, 8, 4.0));  // arrives after its tick was taken
   EXPECT_EQ(m.counters().late, 1u);
+}
+
+// A monitor that dies mid-run and one started again from its checkpoint,
+// fed what the robots replay (their recent reports, the written ones
+// again): the same samples as a monitor that never died. A report pending
+// at the checkpoint (its status not yet taken) is not in it, so its replay
+// counts.
+TEST(MonitorNodeTest, AResumedMonitorGivesTheSameSamplesAsOneThatNeverDied) {
+  std::vector<EvaluationReport> reports;
+  std::vector<WorldStatus> statuses;
+  uint64_t total = 0;
+  for (uint64_t t = 0; t < 80; ++t) {
+    if (t % 5 == 2) {
+      reports.push_back(report(static_cast<uint32_t>(t % 3), t, 0.1 * static_cast<double>(t)));
+      ++total;
+    }
+    statuses.push_back(status(t, total));
+  }
+  const auto feed = [&](MonitorNode& m, uint64_t from, uint64_t to) {
+    for (uint64_t t = from; t < to; ++t) {
+      for (const auto& r : reports) {
+        if (r.tick == t) m.on_report(r);
+      }
+      m.on_status(statuses[t]);
+    }
+  };
+  MonitorNode whole(3, {10, 20}, {}, nullptr);
+  feed(whole, 0, 80);
+
+  MonitorNode first(3, {10, 20}, {}, nullptr);
+  feed(first, 0, 37);
+  // Robot 0's report of tick 42 received before the crash, its status not taken.
+  for (const auto& r : reports) {
+    if (r.tick == 42) first.on_report(r);
+  }
+  EXPECT_EQ(first.counters().reports, 8u);  // ticks 2, 7, ..., 32 and 42
+  proto::MonitorCheckpoint cp;
+  save_monitor_checkpoint(first.resume_state(), {123, 456}, &cp);
+  proto::MonitorCheckpoint parsed;
+  ASSERT_TRUE(parsed.ParseFromString(cp.SerializeAsString()));
+  MonitorNode::ResumeState rs;
+  OutputOffsets at;
+  ASSERT_EQ(load_monitor_checkpoint(parsed, 3, &rs, &at), "");
+  EXPECT_EQ(at.timeseries, 123u);
+  EXPECT_EQ(at.evaluations, 456u);
+  EXPECT_NE(load_monitor_checkpoint(parsed, 4, &rs, &at), "");  // another swarm
+
+  MonitorNode resumed(3, {10, 20}, {}, nullptr);
+  ASSERT_EQ(load_monitor_checkpoint(parsed, 3, &rs, &at), "");
+  resumed.resume(rs);
+  // The replay: every robot's reports so far, again; then the run goes on
+  // (statuses 37..39 were missed while no monitor ran).
+  for (const auto& r : reports) {
+    if (r.tick < 45) resumed.on_report(r);
+  }
+  for (const auto& r : reports) {
+    if (r.tick >= 45) resumed.on_report(r);
+  }
+  for (uint64_t t = 40; t < 80; ++t) resumed.on_status(statuses[t]);
+  EXPECT_GT(resumed.counters().duplicates, 0u);
+  ASSERT_EQ(resumed.metrics().samples().size(), whole.metrics().samples().size());
+  for (size_t i = 0; i < whole.metrics().samples().size(); ++i) {
+    EXPECT_EQ(resumed.metrics().samples()[i].fitness_w, whole.metrics().samples()[i].fitness_w) << i;
+    EXPECT_EQ(resumed.metrics().samples()[i].tick, whole.metrics().samples()[i].tick) << i;
+  }
+  EXPECT_EQ(resumed.metrics().evaluations(), whole.metrics().evaluations());
 }
 
 }  // namespace
