@@ -232,6 +232,7 @@ std::vector<ConfigError> make_setup(const ExperimentFile& f, Setup* out) {
     if (n.has_cache_size()) nc.cache_size = n.cache_size();
     if (n.has_period()) nc.period = n.period();
     if (n.has_reply_timeout()) nc.reply_timeout = n.reply_timeout();
+    if (n.has_seed_contact()) nc.seed_contact = n.seed_contact();
   }
   if (DefError e = robot::validate(nc); !e.ok()) {
     errors.push_back(def_error(f, e.within("newscast"), robot_field_in_file));
@@ -349,6 +350,8 @@ proto::Experiment effective_experiment(const Setup& s) {
   n->set_cache_size(s.robot.newscast.cache_size);
   n->set_period(s.robot.newscast.period);
   n->set_reply_timeout(s.robot.newscast.reply_timeout);
+  // Only when on: checkpoints made before the field existed stay resumable.
+  if (s.robot.newscast.seed_contact > 0) n->set_seed_contact(s.robot.newscast.seed_contact);
   auto* r = e.mutable_radio();
   r->set_loss(s.faults.loss);
   r->set_p_good_to_bad(s.faults.gilbert_elliott ? s.faults.p_good_to_bad : 0.0);

@@ -288,11 +288,14 @@ void Newscast::tick(uint64_t now, const Population& own, std::vector<GossipMessa
   // connectivity: 10 robots seeded with all others settled into closed groups
   // of 2-4 that never learnt of each other.
   uint32_t peer;
+  // With a full cache, only with probability seed_contact (0: never, as
+  // specified; no draw then, so the default draws nothing more).
   const bool use_seed =
       !seed_peers_.empty() &&
       (cache_.empty() ||
        (cache_.size() < def_.cache_size &&
-        rng_.uniform() >= static_cast<double>(cache_.size()) / def_.cache_size));
+        rng_.uniform() >= static_cast<double>(cache_.size()) / def_.cache_size) ||
+       (cache_.size() >= def_.cache_size && def_.seed_contact > 0 && rng_.uniform() < def_.seed_contact));
   if (use_seed) {
     peer = seed_peers_[rng_.below(static_cast<uint32_t>(seed_peers_.size()))];
   } else if (!cache_.empty()) {

@@ -8,8 +8,9 @@
 //    kept sorted freshest first (timestamp desc, robot id asc).
 //  - Every `period` ticks (first exchange at a random phase within the first
 //    period, so a swarm does not fire on one tick) pick a peer uniformly from
-//    the cache, or from the seed peers while the cache is empty, and send it a
-//    request: our cache (minus any item about the peer) plus a fresh item
+//    the cache, or a seed peer (with probability 1 - fill/c, always while the
+//    cache is empty; with a full cache with probability seed_contact, 0 by
+//    default), and send it a request: our cache (minus any item about the peer) plus a fresh item
 //    about ourselves. The peer replies the same way, built before it merges.
 //  - Fire-and-forget: at most one exchange is pending; a reply is accepted
 //    if it arrives by sent_tick + reply_timeout, otherwise the exchange is

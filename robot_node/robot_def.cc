@@ -74,6 +74,7 @@ DefError validate(const NewscastDef& d) {
     return {"max_message_items", "must be >= cache_size + 1 (a cache plus the sender's own item)"};
   }
   if (d.max_population < 1) return {"max_population", "must be >= 1"};
+  if (!(d.seed_contact >= 0.0 && d.seed_contact <= 1.0)) return {"seed_contact", "must be in [0, 1]"};
   if (d.max_item_age != 0 && d.max_item_age < d.period) {
     return {"max_item_age", "must be 0 (off) or >= period"};
   }

@@ -59,6 +59,9 @@ struct NewscastDef {
   uint32_t cache_size = 20;    // c: items kept
   uint32_t period = 100;       // ticks between exchanges a robot starts
   uint32_t reply_timeout = 50; // ticks a request waits for its reply
+  // With a full cache, contact a seed peer with this probability (0:
+  // newscast as specified; docs/robustness.md, "A long partition").
+  double seed_contact = 0.0;
   // Validation limits for received messages (they are untrusted).
   uint32_t max_robot_id = 1023;       // valid robot ids: 0..max_robot_id (< 2^24)
   uint32_t max_message_items = 64;    // more items than this: message rejected

@@ -108,7 +108,9 @@ TEST(OneProcessSwarmTest, APartitionSplitsTheOverlayAndItHeals) {
   // The items from across the split age out (max_item_age 3000): split.
   EXPECT_EQ(at(11000).overlay_components, 2u);
   EXPECT_EQ(at(11000).overlay_largest, 5u);
-  // Healed within 30 exchange periods (period 100 ticks).
+  // Healed within 10 exchange periods (period 100 ticks): twice the largest
+  // of 20 seeds (bench/robustness/heal_bound.sh, docs/robustness.md).
+  EXPECT_EQ(at(13000).overlay_components, 1u);
   EXPECT_EQ(at(15000).overlay_components, 1u);
   EXPECT_EQ(at(20000).overlay_components, 1u);
   EXPECT_GT(at(20000).mean_item_age, 0.0);

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace swarm::robot {
 namespace {
 
@@ -53,6 +55,8 @@ TEST(RobotDefTest, ValidateNamesTheProblem) {
       {[](RobotDef& d) { d.newscast.max_message_items = 20; }, "max_message_items"},
       {[](RobotDef& d) { d.newscast.max_population = 2; }, "max_population must be >= evolution.mu"},
       {[](RobotDef& d) { d.newscast.max_item_age = 10; }, "max_item_age"},
+      {[](RobotDef& d) { d.newscast.seed_contact = 1.5; }, "seed_contact must be in [0, 1]"},
+      {[](RobotDef& d) { d.newscast.seed_contact = std::nan(""); }, "seed_contact"},
   };
   for (const Case& c : cases) {
     RobotDef d;

@@ -264,6 +264,29 @@ TEST(NewscastTest, DeadRobotsAgeOutAndTheRestStayConnected) {
   EXPECT_GE(strong, checks * 9 / 10);
 }
 
+// A partition longer than max_item_age leaves two overlays of full caches
+// that never contact each other again (newscast as specified); with
+// seed_contact a robot with a full cache sometimes contacts a seed peer,
+// and the halves find each other once the partition heals.
+TEST(NewscastTest, ALongPartitionHealsOnlyWithSeedContacts) {
+  FaultDef f;
+  f.partitions.push_back({2, 2000, 12000});  // 100 periods, max_item_age 30
+  for (double seed_contact : {0.0, 0.05}) {
+    NewscastDef def;
+    def.seed_contact = seed_contact;
+    Overlay o(f, 3, def);
+    o.run_periods(120);  // the partition, then 0 periods after it
+    EXPECT_FALSE(o.weakly_connected()) << "seed_contact " << seed_contact << ": " << o.degrees();
+    EXPECT_EQ(o.min_fill(), 20u);
+    o.run_periods(50);
+    if (seed_contact == 0.0) {
+      EXPECT_FALSE(o.weakly_connected()) << "healed without seed contacts: " << o.degrees();
+    } else {
+      EXPECT_TRUE(o.connected()) << "not one overlay 50 periods after the heal: " << o.degrees();
+    }
+  }
+}
+
 TEST(NewscastTest, ItemsAgeOutEvenWhenTheLiveSwarmCannotFillTheCache) {
   Overlay o(FaultDef{}, 6);
   o.run_periods(20);
