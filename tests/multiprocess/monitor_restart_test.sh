@@ -16,8 +16,11 @@ CFG
 start_swarm "$WORK/exp.txtpb" "$WORK/run" --deadline-ms 50
 for i in 0 1 2 3; do start "robot$i" "$BIN/bin/robot_node" "${ARGS[@]}" --id $i; done
 EV="$WORK/run/evaluations.csv"; TS="$WORK/run/timeseries.csv"
-for _ in $(seq 600); do [ -f "$EV" ] && [ "$(wc -l <"$EV")" -ge 40 ] && break; sleep 0.1; done
-[ "$(wc -l <"$EV")" -ge 40 ] || fail "the monitor wrote no evaluations in 60 s"
+# Killed once it has written 40 evaluations and a checkpoint (before its
+# first checkpoint, a second monitor would start the run's files afresh).
+CP="$WORK/run/monitor_checkpoint.pb"
+for _ in $(seq 600); do [ -f "$CP" ] && [ "$(wc -l <"$EV")" -ge 40 ] && break; sleep 0.1; done
+[ -f "$CP" ] && [ "$(wc -l <"$EV")" -ge 40 ] || fail "no checkpoint and 40 evaluations from the monitor in 60 s"
 kill -KILL "$MON"
 # The run goes on without a monitor: 40 more reports.
 "$BIN/bin/swarm_inspect" echo swarm_report --domain "$DOMAIN" --count 40 --seconds 30 --json >"$WORK/missed.jsonl" ||
