@@ -23,6 +23,9 @@ usage: launch/swarm_launch.sh [options] [-- experiment flags for every process]
                      carries multicast (launch/netns.sh), with --multicast;
                      the namespace is deleted at the end. Fastest on one machine
   --radio-loss P     Cyclone drops P per mille of each robot's gossip packets
+  --force            the run folder may hold an earlier run: its files are
+                     deleted first (without --force such a folder is refused,
+                     since its robots would resume from their checkpoints)
   --help             this text
 Everything after -- goes to all three programs (e.g. --config FILE --ticks N
 --tau 256 --seed 3). Ctrl-C or SIGTERM stops every process (started with & from
@@ -41,6 +44,7 @@ dds_config=""
 radio_loss=0
 multicast=0
 netns=""
+force=0
 extra=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -53,6 +57,7 @@ while [ $# -gt 0 ]; do
     --radio-loss) radio_loss="$2"; shift 2 ;;
     --multicast) multicast=1; shift ;;
     --netns) netns="swarm-$$"; multicast=1; shift ;;
+    --force) force=1; shift ;;
     --help|-h) usage; exit 0 ;;
     --) shift; extra=("$@"); break ;;
     *) echo "swarm_launch: unknown option $1 (see --help)" >&2; exit 2 ;;
@@ -64,6 +69,15 @@ if [ -z "$out" ]; then out="runs/distributed/$(date +%Y%m%d-%H%M%S)"; fi
 for p in bin/world_server bin/robot_node bin/monitor; do
   if [ ! -x "$bin/$p" ]; then echo "swarm_launch: $bin/$p not built (bash scripts/build.sh)" >&2; exit 2; fi
 done
+if [ -d "$out" ] && [ -n "$(ls -A "$out" 2>/dev/null)" ]; then
+  if [ $force -eq 0 ]; then
+    echo "swarm_launch: $out holds an earlier run (its robots would resume from their checkpoints); --force deletes it, or choose another --out" >&2
+    exit 2
+  fi
+  # Only what a run writes there.
+  rm -rf "$out/robots" "$out/logs" "$out"/timeseries.csv "$out"/evaluations.csv* "$out"/summary.json \
+         "$out"/monitor_checkpoint.pb "$out"/*.log
+fi
 mkdir -p "$out/logs"
 
 common=(--robots "$robots" --domain "$domain" --out "$out" "${extra[@]}")

@@ -13,6 +13,19 @@ rc=$?
 grep -q '"complete": true' "$out/summary.json" || fail "no complete summary"
 [ -s "$out/world_server.log" ] && [ -s "$out/robots/robot-2.log" ] || fail "logs missing"
 
+# The same --out again: refused, the first run untouched; with --force a
+# fresh run whose robots do not resume the old ones' checkpoints.
+sum_before=$(cksum <"$out/summary.json")
+bash "$SRC/launch/swarm_launch.sh" --bin "$BIN" --robots 3 --domain "$DOMAIN" --out "$out" \
+    -- --ticks 3000 --seasons 2 >"$WORK/again.log" 2>&1
+rc=$?
+[ $rc -eq 2 ] && grep -q "holds an earlier run" "$WORK/again.log" || fail "a second launch on one --out: exit $rc, $(tail -2 "$WORK/again.log")"
+[ "$(cksum <"$out/summary.json")" = "$sum_before" ] || fail "the refused launch changed the first run"
+bash "$SRC/launch/swarm_launch.sh" --bin "$BIN" --robots 3 --domain "$DOMAIN" --out "$out" --force \
+    -- --ticks 3000 --seasons 2 >"$WORK/forced.log" 2>&1 || fail "--force exited $?: $(tail -3 "$WORK/forced.log")"
+! grep -q "resumed from checkpoint" "$out"/robots/robot-*.log || fail "--force: robots resumed the old run's checkpoints"
+grep -q '"complete": true' "$out/summary.json" || fail "--force: no complete summary"
+
 out="$WORK/stopped"
 # Job control on, so the background script does not start with SIGINT
 # ignored (what a non-interactive shell does to its '&' commands); a Ctrl-C
@@ -34,4 +47,4 @@ wait_pid "$LAUNCH" 30
 rc=$?
 [ $rc -eq 130 ] || fail "stopped launch exited $rc, not 130"
 [ "$(leftovers "$out")" -eq 0 ] || fail "processes left after Ctrl-C: $(pgrep -af -- "--out $out")"
-echo "ok: clean exit 0 and 130, no process left"
+echo "ok: clean exit 0 and 130, no process left; a second launch on one --out refused, --force starts afresh"
