@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The robustness grid's table (docs/robustness.md): for each scenario of a
+# swarm_sweep grid (DIR/<scenario>/tau-adaptive/seed-*/), over its seeds:
+# the loss measured (radio_faults.dropped_loss / sent), the share of samples
+# from tick FROM on (default 100,000) with one strongly connected overlay
+# component, the median component count, the least in-degree seen, the mean
+# item age of the last sample, and the plateau F_W (mean and 95% confidence
+# half-width, Student t). Complete runs only (summary.json "complete": true).
+set -uo pipefail
+[ $# -ge 1 ] || { echo "usage: $0 GRID_DIR [FROM_TICK]" >&2; exit 2; }
+grid="$1"; from="${2:-100000}"
+# mawk has no asort: insertion sort of a[1..n], numerically.
+ISORT='function isort(a, n,   i, j, x) { for (i = 2; i <= n; i++) { x = a[i]; for (j = i - 1; j >= 1 && a[j] > x; j--) a[j + 1] = a[j]; a[j + 1] = x } }'
+tq() {  # two-sided 95% t quantile for n-1 degrees of freedom
+  awk -v d="$1" 'BEGIN { split("12.706 4.303 3.182 2.776 2.571 2.447 2.365 2.306 2.262 2.228", t, " ");
+    print (d >= 1 && d <= 10) ? t[d] : 1.96 }'
+}
+echo "| scenario | seeds | loss measured | connected | median components | least in-degree | item age | plateau F_W (mean ± 95% CI) |"
+echo "|---|---:|---:|---:|---:|---:|---:|---|"
+for sc in "$grid"/*/; do
+  name=$(basename "$sc")
+  rows=""
+  for run in "$sc"tau-adaptive/seed-*/; do
+    sum="$run/summary.json"; ts="$run/timeseries.csv"
+    grep -q '"complete": true' "$sum" 2>/dev/null || continue
+    plateau=$(grep -o '"plateau": [0-9.e-]*' "$sum" | head -1 | awk '{print $2}')
+    faults=$(sed -n '/"radio_faults"/,/}/p' "$sum")
+    sent=$(grep -o '"sent": "*[0-9]*' <<<"$faults" | grep -o '[0-9]*$')
+    lost=$(grep -o '"dropped_loss": "*[0-9]*' <<<"$faults" | grep -o '[0-9]*$')
+    c=$(head -1 "$ts" | tr ',' '\n' | grep -nx overlay_components | cut -d: -f1)
+    d=$(head -1 "$ts" | tr ',' '\n' | grep -nx overlay_min_in_degree | cut -d: -f1)
+    a=$(head -1 "$ts" | tr ',' '\n' | grep -nx mean_item_age | cut -d: -f1)
+    stats=$(awk -F, -v c="$c" -v d="$d" -v a="$a" -v f="$from" "$ISORT"'
+      NR > 1 && $1 >= f {
+        n++; k += ($c == 1); comp[n] = $c; if (n == 1 || $d < mind) mind = $d; age = $a }
+      END { if (!n) { print "- - - -"; exit } isort(comp, n); printf "%.2f %d %d %.0f\n", k / n, comp[int((n + 1) / 2)], mind, age }' "$ts")
+    rows+="${plateau} ${sent:-0} ${lost:-0} ${stats}"$'\n'
+  done
+  [ -n "$rows" ] || continue
+  printf '%s' "$rows" | awk -v name="$name" -v t="$(tq $(( $(printf '%s' "$rows" | grep -c .) - 1 )))" "$ISORT"'
+    { n++; p[n] = $1; s += $1; sent += $2; lost += $3; conn += $4; comp[n] = $5; if (n == 1 || $6 < mind) mind = $6; age += $7 }
+    END {
+      m = s / n; v = 0; for (i = 1; i <= n; i++) v += (p[i] - m) ^ 2; sd = n > 1 ? sqrt(v / (n - 1)) : 0
+      isort(comp, n)
+      printf "| %s | %d | %s | %.2f | %d | %d | %.0f | %.3f ± %.3f |\n", name, n,
+        (sent > 0 ? sprintf("%.1f%%", 100 * lost / sent) : "-"), conn / n, comp[int((n + 1) / 2)], mind, age / n, m, t * sd / sqrt(n)
+    }'
+done
