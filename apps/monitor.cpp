@@ -58,12 +58,14 @@ Exit status: 0 the world finished, 1 failed or the world gone, 2 bad input,
 )";
 
 struct Watch : swarm::StatusHandler {
+  uint64_t run_ticks = 0;  // statuses at or beyond it are no status of this run
   bool finished = false;
   uint64_t count = 0;  // statuses seen: the world is alive while it grows
   swarm::WorldStatus last;
   swarm::monitor::TickWatch ticks;  // since the last live line
   swarm::monitor::LinkWatch links;  // the robots' gossip counters, whole run
   void on_status(const swarm::WorldStatus& s) override {
+    if (run_ticks != 0 && s.tick >= run_ticks) return;  // MonitorNode counts it
     last = s;
     ++count;
     ticks.on_status(s);
@@ -226,6 +228,8 @@ int main(int argc, char** argv) {
     DdsBus bus(swarm::dds::Role::kMonitor, {swarm::dds::body_domain(ps.domain), ps.net, robots, true,
                                       swarm::format_identity(swarm::this_process("monitor"))});
     Watch watch;
+    watch.run_ticks = setup.ticks;
+    node.set_run_ticks(setup.ticks);
     bus.add(static_cast<swarm::ReportHandler*>(&node));
     bus.add(static_cast<swarm::StatusHandler*>(&node));
     bus.add(static_cast<swarm::StatusHandler*>(&watch));
@@ -264,11 +268,12 @@ int main(int argc, char** argv) {
     progress.end();
     std::fprintf(stderr,
                  "monitor: %llu ticks, %llu reports (%llu duplicates dropped, %llu late, %llu "
-                 "samples dropped), plateau F_W=%.4f -> %s\n",
+                 "beyond the run's end, %llu samples dropped), plateau F_W=%.4f -> %s\n",
                  static_cast<unsigned long long>(ticks_done),
                  static_cast<unsigned long long>(c.reports),
                  static_cast<unsigned long long>(c.duplicates),
                  static_cast<unsigned long long>(c.late),
+                 static_cast<unsigned long long>(c.beyond_run),
                  static_cast<unsigned long long>(bus.dropped_total()), summary.overall().plateau(),
                  setup.out_dir.c_str());
     if (end == End::kWorldGone) return 1;

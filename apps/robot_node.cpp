@@ -232,6 +232,7 @@ int main(int argc, char** argv) {
     }
     swarm::robot::Robot robot(id, setup.robot, setup.seed, robot_radio, peers);
     swarm::robot::RobotNode node(&robot, &bus);
+    node.set_run_ticks(setup.ticks);
     bus.set_frame_slot(id);
     swarm::robot::RobotCheckpoint checkpoint(setup.out_dir + "/robots", id, o.every);
     bool resumed = false;
@@ -286,7 +287,8 @@ int main(int argc, char** argv) {
       }
     }
     bus.wait_for_acks(DDS_SECS(2));
-    spdlog::info("robot {} done: {} evaluations published", id, checkpoint.published());
+    spdlog::info("robot {} done: {} evaluations published; frames dropped: {} malformed, {} stale, {} beyond the run",
+                 id, checkpoint.published(), node.frames_ignored(), node.frames_stale(), node.frames_beyond_run());
     if (!ended) {
       std::cerr << "robot_node: no frame for " << o.idle << " s: the world is gone (checkpoint "
                 << checkpoint.path() << " saved)\n";

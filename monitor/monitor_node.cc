@@ -14,6 +14,10 @@ void MonitorNode::on_report(const EvaluationReport& r) {
     ++counters_.unknown_robot;
     return;
   }
+  if (run_ticks_ != 0 && r.tick >= run_ticks_) {
+    ++counters_.beyond_run;  // else it would hold back the robot's real reports as "copies"
+    return;
+  }
   // A robot's report ticks strictly increase; anything else is a copy.
   if (r.tick < next_tick_[r.robot_id]) {
     ++counters_.duplicates;
@@ -34,6 +38,10 @@ void MonitorNode::on_report(const EvaluationReport& r) {
 }
 
 void MonitorNode::on_status(const WorldStatus& s) {
+  if (run_ticks_ != 0 && s.tick >= run_ticks_) {
+    ++counters_.beyond_run;  // else rows would be written to its tick
+    return;
+  }
   statuses_.push_back(s);
   drain();
 }

@@ -26,6 +26,7 @@ struct MonitorCounters {
   uint64_t unknown_robot = 0;     // dropped: robot id out of range
   uint64_t late = 0;              // arrived after their tick was sampled (applied late)
   uint64_t statuses_forced = 0;   // taken without all their reports (see force_pending)
+  uint64_t beyond_run = 0;        // dropped: a report or status of a tick at or past the run's end
 };
 
 class MonitorNode : public ReportHandler, public StatusHandler {
@@ -33,6 +34,10 @@ class MonitorNode : public ReportHandler, public StatusHandler {
   // `out` may be null (no files: tests, benchmarks).
   MonitorNode(uint32_t robots, const MetricsDef& def, std::vector<SeasonPhase> phases,
               RunOutputs* out);
+
+  // Reports and statuses of ticks at or beyond `ticks` (the run's length)
+  // cannot be the swarm's: dropped and counted (0: no bound).
+  void set_run_ticks(uint64_t ticks) { run_ticks_ = ticks; }
 
   void on_report(const EvaluationReport& r) override;
   void on_status(const WorldStatus& s) override;
@@ -86,6 +91,7 @@ class MonitorNode : public ReportHandler, public StatusHandler {
   uint64_t taken_tick_ = 0;                // highest status tick taken
   bool any_taken_ = false;
   size_t written_ = 0;                     // samples already written
+  uint64_t run_ticks_ = 0;
   MonitorCounters counters_;
 };
 

@@ -2,12 +2,30 @@
 
 #include <optional>
 
+#include <spdlog/spdlog.h>
+
 namespace swarm::robot {
 
 void RobotNode::on_frame(const Frame& f) {
   const uint32_t id = robot_->id();
   if (id >= f.sensors.size() || id >= f.plants_eaten.size()) {
     ++frames_ignored_;
+    return;
+  }
+  // The world's ticks only grow and end with the run: a frame from beyond
+  // it, or from before the last one answered, is no frame of this world's.
+  if (run_ticks_ != 0 && f.tick >= run_ticks_) {
+    if (frames_beyond_run_++ == 0) {
+      spdlog::warn("robot {}: a frame of tick {}, beyond the run's {} ticks: dropped (and any more)", id, f.tick,
+                   run_ticks_);
+    }
+    return;
+  }
+  if (last_tick_ != UINT64_MAX && f.tick < last_tick_) {
+    if (frames_stale_++ == 0) {
+      spdlog::warn("robot {}: a frame of tick {}, before tick {} answered last: dropped (and any more; a "
+                   "checkpoint of another run?)", id, f.tick, last_tick_);
+    }
     return;
   }
   // A republished frame (the world's wait timed out before our answer came)

@@ -24,8 +24,15 @@ class RobotNode : public FrameHandler {
   // published for a state that was not saved).
   std::function<void(const EvaluationReport&)> before_report;
 
+  // Frames of ticks at or beyond `ticks` (the run's length) cannot be the
+  // world's: they are dropped and counted (0: no bound).
+  void set_run_ticks(uint64_t ticks) { run_ticks_ = ticks; }
+
   const Robot& robot() const { return *robot_; }
   uint64_t frames_ignored() const { return frames_ignored_; }
+  // Dropped: a tick before the last one answered, or beyond the run.
+  uint64_t frames_stale() const { return frames_stale_; }
+  uint64_t frames_beyond_run() const { return frames_beyond_run_; }
   uint64_t frames_repeated() const { return frames_repeated_; }
   // The last report published (for a checkpoint: republished on restart, the
   // monitor drops duplicates).
@@ -45,6 +52,9 @@ class RobotNode : public FrameHandler {
   std::optional<EvaluationReport> last_report_;
   uint64_t frames_ignored_ = 0;
   uint64_t frames_repeated_ = 0;
+  uint64_t frames_stale_ = 0;
+  uint64_t frames_beyond_run_ = 0;
+  uint64_t run_ticks_ = 0;
 };
 
 }  // namespace swarm::robot

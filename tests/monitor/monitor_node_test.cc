@@ -76,6 +76,23 @@ TEST(MonitorNodeTest, DuplicateReportsAreDroppedAndCounted) {
   EXPECT_DOUBLE_EQ(m.metrics().samples().at(0).fitness, 1.0);  // (2 + 0) / 2
 }
 
+// A report or status of a tick the run cannot reach (a forged one) is
+// dropped and counted: it neither holds back the robot's real reports as
+// "copies" nor makes the monitor write rows up to its tick.
+TEST(MonitorNodeTest, ReportsAndStatusesBeyondTheRunAreDropped) {
+  MonitorNode m(2, {10, 10}, {}, nullptr);
+  m.set_run_ticks(100);
+  m.on_report(report(1, 1000000000000000ull, 5.0));
+  m.on_status(status(5010000, 0));
+  m.on_report(report(1, 5, 2.0));  // the robot's real report still counts
+  m.on_status(status(10, 1));
+  EXPECT_EQ(m.counters().beyond_run, 2u);
+  EXPECT_EQ(m.counters().reports, 1u);
+  EXPECT_EQ(m.counters().duplicates, 0u);
+  ASSERT_EQ(m.metrics().samples().size(), 1u);  // the sample at 10, none up to 5,010,000
+  EXPECT_DOUBLE_EQ(m.metrics().samples().at(0).fitness, 1.0);
+}
+
 TEST(MonitorNodeTest, StatusWaitsForItsReportsUnlessForced) {
   MonitorNode m(1, {10, 10}, {}, nullptr);
   m.on_status(status(10, 1));  // the world counted one report we do not have

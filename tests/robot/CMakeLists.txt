@@ -9,5 +9,6 @@ swarm_add_test(robot_tests
     snapshot_test.cc
     joiner_test.cc
     world_watch_test.cc
+    robot_node_test.cc
     robot_checkpoint_test.cc
   LIBS swarm::robot GTest::gmock)
