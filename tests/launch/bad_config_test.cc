@@ -82,9 +82,9 @@ TEST(BadConfigTest, EveryShippedScenarioIsValid) {
     EXPECT_TRUE(errors.empty()) << to_string(errors);
     ++n;
   }
-  // 3 static + 6 dynamic (paper §4), 8 gene-space and 3 tau-drift tests, 11
+  // 3 static + 6 dynamic (paper §4), 8 gene-space and 3 tau-drift tests, 16
   // robustness scenarios.
-  EXPECT_EQ(n, 31);
+  EXPECT_EQ(n, 36);
 }
 
 TEST(BadConfigTest, BadOverridesNameTheFlag) {
