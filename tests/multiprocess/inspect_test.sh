@@ -24,8 +24,15 @@ for _ in $(seq 600); do [ -f "$EV" ] && [ "$(wc -l <"$EV")" -ge 20 ] && break; s
 [ -f "$EV" ] && [ "$(wc -l <"$EV")" -ge 20 ] || fail "the swarm never reported"
 I=(--domain "$DOMAIN")
 
-# ls: every topic, the world, the monitor and 3 robots (on both domains).
-"$INSPECT" ls "${I[@]}" --seconds 3 --json >"$WORK/ls.jsonl" || fail "ls exited $?"
+# ls: every topic, the world, the monitor and 3 robots (on both domains),
+# and no problem once discovery is complete. Robots 0 and 1 lose 30% of
+# their radio packets, discovery's too: a reader's announcement may take a
+# few of Cyclone's retransmission rounds, so ls is asked again (bounded)
+# while it still sees a writer without its reader.
+for attempt in 1 2 3 4 5; do
+  "$INSPECT" ls "${I[@]}" --seconds 3 --json >"$WORK/ls.jsonl" || fail "ls exited $?"
+  grep -q '"kind":"problem"' "$WORK/ls.jsonl" || break
+done
 for t in swarm_frame swarm_motor swarm_status swarm_control swarm_report swarm_robot_stats swarm_lockstep \
          swarm_join swarm_join_reply swarm_gossip; do
   grep -q "\"kind\":\"topic\",\"topic\":\"$t\"" "$WORK/ls.jsonl" || fail "ls lists no topic $t"
@@ -37,7 +44,7 @@ for k in 0 1 2; do
   [ "$(grep -c "\"kind\":\"participant\".*\"role\":\"robot\",\"robot\":$k," "$WORK/ls.jsonl")" = 2 ] ||
     fail "ls does not list robot $k on both domains"
 done
-! grep -q '"kind":"problem"' "$WORK/ls.jsonl" || fail "ls flags problems: $(grep problem "$WORK/ls.jsonl")"
+! grep -q '"kind":"problem"' "$WORK/ls.jsonl" || fail "ls flags problems after $attempt tries: $(grep problem "$WORK/ls.jsonl")"
 
 # echo: reports as the monitor writes them (robot, tick, tau, plants, genome).
 "$INSPECT" echo swarm_report "${I[@]}" --count 6 --field robot,tick,tau,plants,genome_id --csv \
