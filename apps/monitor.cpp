@@ -6,10 +6,7 @@
 // the same run folder after a crash, it continues (monitor/monitor_checkpoint.h).
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <functional>
-
-#include <google/protobuf/util/message_differencer.h>
 
 #include "apps/process.h"
 #include "apps/progress_line.h"
@@ -180,47 +177,32 @@ int main(int argc, char** argv) {
 
   try {
     // A checkpoint in the run folder: a monitor of this run died; go on.
-    const std::string cp_path = setup.out_dir + "/" + swarm::monitor::kMonitorCheckpointFile;
     const auto experiment = swarm::launch::effective_experiment(setup);
-    bool resuming = false;
-    swarm::monitor::MonitorNode::ResumeState resume;
-    swarm::monitor::OutputOffsets at;
-    if (std::filesystem::exists(cp_path)) {
-      std::string bytes;
-      swarm::proto::MonitorCheckpoint cp;
-      if (!swarm::read_file(cp_path, &bytes) || !cp.ParseFromString(bytes)) {
-        std::cerr << "monitor: " << cp_path << ": cannot read the checkpoint (delete it to start over)\n";
-        return 1;
-      }
-      if (!google::protobuf::util::MessageDifferencer::Equals(cp.experiment(), experiment)) {
-        std::cerr << "monitor: " << cp_path << ": made with another experiment setup; start with the "
-                     "same config and flags, or delete it to start over\n";
-        return 2;
-      }
-      if (auto why = swarm::monitor::load_monitor_checkpoint(cp, robots, &resume, &at); !why.empty()) {
-        std::cerr << "monitor: " << cp_path << ": " << why << "\n";
-        return 1;
-      }
-      resuming = true;
+    swarm::monitor::FoundCheckpoint resume;
+    int exit_code = 1;
+    if (auto why = swarm::monitor::find_monitor_checkpoint(setup.out_dir, experiment, robots, &resume,
+                                                           &exit_code);
+        !why.empty()) {
+      std::cerr << "monitor: " << why << "\n";
+      return exit_code;
     }
+    const bool resuming = resume.found;
     swarm::monitor::RunOutputs out;
-    if (auto why = out.open(setup.out_dir, setup.outputs, resuming, at); !why.empty()) {
+    if (auto why = out.open(setup.out_dir, setup.outputs, resuming, resume.at); !why.empty()) {
       std::cerr << "monitor: " << why << "\n";
       return 1;
     }
     swarm::monitor::MonitorNode node(robots, setup.metrics, setup.world.schedule, &out);
     if (resuming) {
-      node.resume(resume);
-      spdlog::info("resumed from {} at tick {} ({} reports written)", cp_path, resume.taken_tick,
-                   resume.released);
+      node.resume(resume.state);
+      spdlog::info("resumed from the checkpoint at tick {} ({} reports written)",
+                   resume.state.taken_tick, resume.state.released);
     }
     // Files flushed first, then the state that matches them.
     const auto checkpoint = [&] {
-      swarm::proto::MonitorCheckpoint cp;
-      *cp.mutable_experiment() = experiment;
-      swarm::monitor::save_monitor_checkpoint(node.resume_state(), out.flush(), &cp);
-      if (auto why = swarm::write_file_atomically(setup.out_dir, swarm::monitor::kMonitorCheckpointFile,
-                                                  cp.SerializeAsString());
+      const auto at = out.flush();
+      if (auto why = swarm::monitor::write_monitor_checkpoint(setup.out_dir, experiment,
+                                                              node.resume_state(), at);
           !why.empty()) {
         spdlog::error("checkpoint: {}", why);
       }

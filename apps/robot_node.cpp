@@ -43,7 +43,15 @@ constexpr const char* kUsageTail = R"(  --checkpoint-every K  checkpoint at ever
                     to its --start-timeout); a killed world unmatches when
                     its DDS lease ends (60 s)
   --discovery-timeout S  wait at most S seconds for the radio to learn the
-                    swarm's gossip writers before saying ready (default 90)
+                    swarm's gossip endpoints before saying ready (default 90)
+  --gossip-writers MODE  how gossip is addressed (every robot of a swarm
+                    must use the same; docs/distributed.md): all (a writer
+                    per destination, all made and discovered before the
+                    run; the default), cache (the same writers made on
+                    first use, at most --max-gossip-writers), one (one
+                    writer, each robot keeps what is addressed to it)
+  --max-gossip-writers K  writers kept, the least recently used goes
+                    (default 64; with cache, 2 x the newscast cache size)
   --help            this text
 Exit status: 0 done (the world said so) or stopped, 1 failed (no free id, or
 the world gone),
@@ -51,17 +59,30 @@ the world gone),
 )";
 
 struct Options {
-  uint64_t every = 1, loss = 0, idle = 30, discovery = 90;
+  uint64_t every = 1, loss = 0, idle = 30, discovery = 90, max_writers = 64;
+  swarm::dds::GossipWriters writers = swarm::dds::GossipWriters::kAll;
   uint32_t id = swarm::robot::Joiner::kAnyId;  // kAnyId: ask the world for one
 };
 
-bool parse_options(const swarm::Flags& flags, uint32_t robots, Options* o) {
+bool parse_options(const swarm::Flags& flags, uint32_t robots, uint32_t cache_size, Options* o) {
   if (!swarm::parse_u64(flags.get("checkpoint-every", "1"), &o->every) || o->every == 0 ||
       !swarm::parse_u64(flags.get("radio-loss-permille", "0"), &o->loss) || o->loss > 1000 ||
       !swarm::parse_u64(flags.get("idle-timeout", "30"), &o->idle) ||
       !swarm::parse_u64(flags.get("discovery-timeout", "90"), &o->discovery)) {
     std::cerr << "robot_node: --checkpoint-every >= 1, --radio-loss-permille in [0, 1000], "
                  "--idle-timeout and --discovery-timeout in seconds\n";
+    return false;
+  }
+  if (!swarm::dds::parse_gossip_writers(flags.get("gossip-writers", "all"), &o->writers)) {
+    std::cerr << "robot_node: --gossip-writers must be all, cache or one, got '"
+              << flags.get("gossip-writers") << "'\n";
+    return false;
+  }
+  if (o->writers == swarm::dds::GossipWriters::kCache) o->max_writers = 2ull * cache_size;
+  if (flags.has("max-gossip-writers") &&
+      (!swarm::parse_u64(flags.get("max-gossip-writers"), &o->max_writers) || o->max_writers == 0)) {
+    std::cerr << "robot_node: --max-gossip-writers must be >= 1, got '"
+              << flags.get("max-gossip-writers") << "'\n";
     return false;
   }
   uint64_t id = 0;
@@ -91,10 +112,11 @@ bool join(DdsBus& bus, swarm::robot::Joiner& joiner, bool ready, uint64_t idle) 
   return !swarm::stop_requested();
 }
 
-// The radio, once it has discovered the swarm: discovering the 2 x N x
-// (N-1) gossip endpoints during the run slows the first thousands of ticks
-// to a crawl and makes robots miss deadlines. Bounded: a swarm with robots
-// missing starts anyway; newscast absorbs messages to peers not matched yet.
+// The radio, once it has discovered the swarm (DdsRadio::ready()): with a
+// writer per destination, discovering the 2 x N x (N-1) gossip endpoints
+// during the run slows the first thousands of ticks to a crawl and makes
+// robots miss deadlines. Bounded: a swarm with robots missing starts anyway;
+// newscast absorbs messages to peers not matched yet.
 std::unique_ptr<swarm::dds::DdsRadio> open_radio(DdsBus& bus, const swarm::apps::ProcessSetup& ps,
                                                  uint32_t id, const Options& o) {
   const auto robots = static_cast<uint32_t>(ps.setup.world.robot_count);
@@ -103,18 +125,19 @@ std::unique_ptr<swarm::dds::DdsRadio> open_radio(DdsBus& bus, const swarm::apps:
   rdef.net = ps.net;
   rdef.xmit_loss_permille = static_cast<int>(o.loss);
   rdef.identity = swarm::format_identity(swarm::this_process("robot", id));
+  rdef.writers = o.writers;
+  rdef.max_writers = o.max_writers;
   for (uint32_t i = 0; i < robots; ++i) rdef.peers.push_back(i);
   auto radio = std::make_unique<swarm::dds::DdsRadio>(id, rdef);
-  const uint64_t writers =
-      static_cast<uint64_t>(robots) * std::min<uint64_t>(robots - 1, rdef.max_writers);
   const auto t0 = Clock::now();
-  while (!swarm::stop_requested() && since(t0) < static_cast<double>(o.discovery) &&
-         !(radio->discovered() && radio->gossip_writers_known() >= writers)) {
+  while (!swarm::stop_requested() && since(t0) < static_cast<double>(o.discovery) && !radio->ready()) {
     bus.poll(DDS_MSECS(20));
   }
-  spdlog::info("radio: {} of {} peers matched, {} of {} gossip writers known after {:.2f} s",
-               radio->matched_peers(), robots - 1, radio->gossip_writers_known(), writers,
-               since(t0));
+  spdlog::info("radio ({} writers): {} of {} peers matched, {} gossip writers and {} readers known "
+               "({} expected) after {:.2f} s",
+               swarm::dds::to_string(o.writers), radio->matched_peers(), robots - 1,
+               radio->gossip_writers_known(), radio->gossip_readers_known(),
+               radio->endpoints_expected(), since(t0));
   radio->stop_counting();
   return radio;
 }
@@ -171,7 +194,8 @@ bool run_until_finished(DdsBus& bus, const swarm::robot::RobotNode& node, const 
 
 int main(int argc, char** argv) {
   swarm::Flags flags(swarm::apps::process_flag_names(
-                         {"id", "checkpoint-every", "radio-loss-permille", "idle-timeout", "discovery-timeout"}),
+                         {"id", "checkpoint-every", "radio-loss-permille", "idle-timeout", "discovery-timeout",
+                          "gossip-writers", "max-gossip-writers"}),
                      swarm::apps::process_bool_flag_names({}));
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "robot_node: " << err << "\n";
@@ -186,7 +210,7 @@ int main(int argc, char** argv) {
   const auto& setup = ps.setup;
   const auto robots = static_cast<uint32_t>(setup.world.robot_count);
   Options o;
-  if (!parse_options(flags, robots, &o)) return 2;
+  if (!parse_options(flags, robots, setup.robot.newscast.cache_size, &o)) return 2;
   swarm::install_stop_handlers();
 
   try {
@@ -289,6 +313,13 @@ int main(int argc, char** argv) {
     bus.wait_for_acks(DDS_SECS(2));
     spdlog::info("robot {} done: {} evaluations published; frames dropped: {} malformed, {} stale, {} beyond the run",
                  id, checkpoint.published(), node.frames_ignored(), node.frames_stale(), node.frames_beyond_run());
+    if (radio) {
+      const auto c = radio->counters();
+      spdlog::info("radio: {} sent, {} received; dropped {} queue full, {} undecodable, {} foreign; "
+                   "{} writers made, {} evicted",
+                   c.sent, c.received, c.dropped_queue, c.dropped_decode, c.dropped_foreign,
+                   c.writers_made, c.writers_evicted);
+    }
     if (!ended) {
       std::cerr << "robot_node: no frame for " << o.idle << " s: the world is gone (checkpoint "
                 << checkpoint.path() << " saved)\n";

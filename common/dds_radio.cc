@@ -16,9 +16,51 @@ namespace {
 constexpr const char* kTopic = "swarm_gossip";
 
 std::string partition_of(uint32_t robot) { return "robot." + std::to_string(robot); }
+constexpr const char* kEveryone = "robots";     // kOne's partition
+constexpr uint32_t kAnyDestination = UINT32_MAX;  // kOne's writer, in writers_
+
+// kOne: the reader keeps only what is addressed to us (arg: our id).
+bool addressed_to(const void* sample, void* arg) {
+  return static_cast<const swarm_dds_Gossip*>(sample)->destination ==
+         static_cast<uint32_t>(reinterpret_cast<uintptr_t>(arg));
+}
+
+uint64_t count_gossip_endpoints(Entity& builtin, uint64_t* known, const char* what) {
+  if (!builtin) return *known;
+  // Each endpoint once: samples already read stay, marked read.
+  each_sample<dds_builtintopic_endpoint_t>(
+      builtin.get(),
+      [](dds_entity_t r, void** s, dds_sample_info_t* i, int n) {
+        return dds_read_mask(r, s, i, n, n, DDS_NOT_READ_SAMPLE_STATE);
+      },
+      what,
+      [&](const dds_builtintopic_endpoint_t& ep, const dds_sample_info_t&) {
+        if (std::strcmp(ep.topic_name, kTopic) == 0) ++*known;
+      });
+  return *known;
+}
 
 
 }  // namespace
+
+bool parse_gossip_writers(const std::string& s, GossipWriters* out) {
+  for (GossipWriters w : {GossipWriters::kAll, GossipWriters::kCache, GossipWriters::kOne}) {
+    if (s == to_string(w)) {
+      *out = w;
+      return true;
+    }
+  }
+  return false;
+}
+
+const char* to_string(GossipWriters w) {
+  switch (w) {
+    case GossipWriters::kAll: return "all";
+    case GossipWriters::kCache: return "cache";
+    case GossipWriters::kOne: return "one";
+  }
+  return "?";
+}
 
 DdsRadio::DdsRadio(uint32_t self, const RadioDef& def)
     : self_(self), def_(def), incarnation_(std::random_device{}()) {
@@ -30,19 +72,37 @@ DdsRadio::DdsRadio(uint32_t self, const RadioDef& def)
   Qos tq;
   tq.best_effort();
   topic_ = create_topic(participant_, &swarm_dds_Gossip_desc, kTopic, &tq);
+  const bool one = def.writers == GossipWriters::kOne;
   Qos sq;
-  sq.partition(partition_of(self));
+  sq.partition(one ? kEveryone : partition_of(self));
   subscriber_ = create_subscriber(participant_, &sq);
   Qos rq;
   rq.best_effort().keep_last(32);
-  reader_ = create_reader(subscriber_, topic_, rq);
+  if (one) {
+    // A topic entity of the reader's own: the filter would otherwise apply
+    // to our writes as well.
+    reader_topic_ = create_topic(participant_, &swarm_dds_Gossip_desc, kTopic, &tq);
+    dds_topic_filter filter{};
+    filter.mode = DDS_TOPIC_FILTER_SAMPLE_ARG;
+    filter.f.sample_arg = addressed_to;
+    filter.arg = reinterpret_cast<void*>(static_cast<uintptr_t>(self));
+    check(dds_set_topic_filter_extended(reader_topic_.get(), &filter), "dds_set_topic_filter_extended");
+  }
+  reader_ = create_reader(subscriber_, one ? reader_topic_ : topic_, rq);
   waitset_ = std::make_unique<WaitSet>(participant_);
   waitset_->attach_reader(reader_);
   publications_ = Entity(check(
       dds_create_reader(participant_.get(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr),
       "dds_create_reader(DCPSPublication)"));
-  for (uint32_t p : def_.peers) {
-    if (p != self_ && writers_.size() < def_.max_writers) writer_for(p);
+  subscriptions_ = Entity(check(
+      dds_create_reader(participant_.get(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr),
+      "dds_create_reader(DCPSSubscription)"));
+  if (one) {
+    writer_for(kAnyDestination);
+  } else if (def.writers == GossipWriters::kAll) {
+    for (uint32_t p : def_.peers) {
+      if (p != self_ && writers_.size() < def_.max_writers) writer_for(p);
+    }
   }
   thread_ = std::thread([this] { run(); });
 }
@@ -89,6 +149,11 @@ uint32_t DdsRadio::matched_peers() const {
 
 bool DdsRadio::discovered() const {
   std::lock_guard<std::mutex> lock(writers_mu_);
+  if (def_.writers == GossipWriters::kOne) {
+    const auto others = static_cast<uint32_t>(
+        def_.peers.size() - std::count(def_.peers.begin(), def_.peers.end(), self_));
+    return matched_peers_locked() >= others;
+  }
   return matched_peers_locked() >= writers_.size();
 }
 
@@ -96,7 +161,12 @@ uint32_t DdsRadio::matched_peers_locked() const {
   uint32_t out = 0;
   for (const auto& [dest, pw] : writers_) {
     dds_publication_matched_status_t st{};
-    if (dds_get_publication_matched_status(pw.second.get(), &st) >= 0 && st.current_count > 0) ++out;
+    if (dds_get_publication_matched_status(pw.second.get(), &st) < 0) continue;
+    if (def_.writers == GossipWriters::kOne) {
+      out = st.current_count;
+    } else if (st.current_count > 0) {
+      ++out;
+    }
   }
   dds_subscription_matched_status_t rs{};
   if (dds_get_subscription_matched_status(reader_.get(), &rs) < 0) return 0;
@@ -104,21 +174,36 @@ uint32_t DdsRadio::matched_peers_locked() const {
 }
 
 uint64_t DdsRadio::gossip_writers_known() {
-  if (!publications_) return writers_known_;
-  // Each publication once: samples already read stay, marked read.
-  each_sample<dds_builtintopic_endpoint_t>(
-      publications_.get(),
-      [](dds_entity_t r, void** s, dds_sample_info_t* i, int n) {
-        return dds_read_mask(r, s, i, n, n, DDS_NOT_READ_SAMPLE_STATE);
-      },
-      "dds_read_mask(DCPSPublication)",
-      [&](const dds_builtintopic_endpoint_t& ep, const dds_sample_info_t&) {
-        if (std::strcmp(ep.topic_name, kTopic) == 0) ++writers_known_;
-      });
-  return writers_known_;
+  return count_gossip_endpoints(publications_, &writers_known_, "dds_read_mask(DCPSPublication)");
 }
 
-void DdsRadio::stop_counting() { publications_.reset(); }
+uint64_t DdsRadio::gossip_readers_known() {
+  return count_gossip_endpoints(subscriptions_, &readers_known_, "dds_read_mask(DCPSSubscription)");
+}
+
+uint64_t DdsRadio::endpoints_expected() const {
+  const auto n = static_cast<uint64_t>(def_.peers.size());
+  switch (def_.writers) {
+    case GossipWriters::kAll: return n * std::min<uint64_t>(n > 0 ? n - 1 : 0, def_.max_writers);
+    case GossipWriters::kCache: return n;
+    case GossipWriters::kOne: return n;
+  }
+  return n;
+}
+
+bool DdsRadio::ready() {
+  switch (def_.writers) {
+    case GossipWriters::kAll: return discovered() && gossip_writers_known() >= endpoints_expected();
+    case GossipWriters::kCache: return gossip_readers_known() >= endpoints_expected();
+    case GossipWriters::kOne: return discovered();
+  }
+  return false;
+}
+
+void DdsRadio::stop_counting() {
+  publications_.reset();
+  subscriptions_.reset();
+}
 
 Entity& DdsRadio::writer_for(uint32_t dest) {
   auto it = writers_.find(dest);
@@ -130,9 +215,11 @@ Entity& DdsRadio::writer_for(uint32_t dest) {
   if (writers_.size() >= def_.max_writers && !lru_.empty()) {
     writers_.erase(lru_.back());
     lru_.pop_back();
+    std::lock_guard<std::mutex> lock(mu_);
+    ++counters_.writers_evicted;
   }
   Qos pq;
-  pq.partition(partition_of(dest));
+  pq.partition(dest == kAnyDestination ? kEveryone : partition_of(dest));
   Entity pub = create_publisher(participant_, &pq);
   Qos wq;
   wq.best_effort().keep_last(8);
@@ -140,6 +227,8 @@ Entity& DdsRadio::writer_for(uint32_t dest) {
   lru_.push_front(dest);
   auto& slot = writers_[dest];
   slot = {std::move(pub), std::move(w)};
+  std::lock_guard<std::mutex> lock(mu_);
+  ++counters_.writers_made;
   return slot.second;
 }
 
@@ -164,7 +253,8 @@ void DdsRadio::run() {
             wire.msg.seq = links_.next_seq(m.destination);
           }
           wire.msg.sent_ns = wall_ns();
-          rc = dds_write(writer_for(m.destination).get(), &wire.msg);
+          const bool one = def_.writers == GossipWriters::kOne;
+          rc = dds_write(writer_for(one ? kAnyDestination : m.destination).get(), &wire.msg);
         }
         std::lock_guard<std::mutex> lock(mu_);
         if (rc >= 0) ++counters_.sent;

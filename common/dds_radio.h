@@ -7,10 +7,9 @@
 // Gossip never runs on the tick's thread: send() and receive() only move
 // messages through two locked queues; a thread of its own writes, takes,
 // decodes and checks sample shapes (the newscast then validates content).
-// Writers per destination are made at start for RadioDef::peers and on
-// first use for any other (at most max_writers, the least recently used
-// goes); a message to a peer not yet matched may be lost, which newscast's
-// fire-and-forget exchanges absorb.
+// How messages find their destination is RadioDef::writers (GossipWriters);
+// whatever the choice, a message to a peer not yet matched may be lost,
+// which newscast's fire-and-forget exchanges absorb.
 
 #include <atomic>
 #include <condition_variable>
@@ -30,17 +29,41 @@
 
 namespace swarm::dds {
 
+// How a robot addresses its gossip (docs/distributed.md, "What the start-up
+// costs"). Discovery announces every writer to every participant, so the
+// swarm's writers, not its messages, decide the start-up on unicast.
+enum class GossipWriters {
+  // A writer per destination partition, made at start for every peer
+  // (RadioDef::peers, up to max_writers): N x (N-1) writers, all discovered
+  // before the run, none during it.
+  kAll,
+  // The same writers made on first use, at most max_writers of them (the
+  // least recently used goes): the robot starts once it knows the swarm's
+  // N readers, and pays for each new writer's discovery during the run.
+  kCache,
+  // One writer per robot, every message to every robot's reader, which
+  // keeps only its own (a topic filter on the destination): N writers,
+  // and each message travels to all N-1 others on unicast.
+  kOne,
+};
+
+// "all", "cache", "one"; false for anything else.
+bool parse_gossip_writers(const std::string& s, GossipWriters* out);
+const char* to_string(GossipWriters w);
+
 struct RadioDef {
   uint32_t domain = 1;        // the radio domain id
   NetworkDef net;
   int xmit_loss_permille = 0; // Cyclone drops this share of outgoing packets
   GossipLimits limits;
   size_t max_queue = 256;     // per direction; beyond, messages are dropped (counted)
+  GossipWriters writers = GossipWriters::kAll;
   size_t max_writers = 64;
-  // Writers made at start for these destinations, so that discovery of the
-  // swarm's writers happens before the run, not during it: made lazily, each
-  // new writer's discovery traffic would cost the running swarm (Cyclone's
-  // discovery thread at 20% of the CPU).
+  // The swarm's robots. kAll makes a writer at start for each, so that
+  // discovery of the swarm's writers happens before the run, not during it:
+  // made lazily, each new writer's discovery traffic costs the running swarm
+  // (Cyclone's discovery thread at 20% of the CPU). kCache and kOne wait for
+  // as many readers (ready()).
   std::vector<uint32_t> peers;
   std::string identity;  // the participant's USER_DATA (common/identity.h)
 };
@@ -51,6 +74,8 @@ struct RadioCounters {
   uint64_t dropped_queue = 0;    // a queue was full
   uint64_t dropped_decode = 0;   // a sample did not decode (shape limits)
   uint64_t dropped_foreign = 0;  // addressed to another robot (must not happen)
+  uint64_t writers_made = 0;     // gossip writers created (kCache: each one discovered by all)
+  uint64_t writers_evicted = 0;  // deleted to stay within max_writers
 };
 
 class DdsRadio : public Radio {
@@ -68,7 +93,8 @@ class DdsRadio : public Radio {
   // Peers both ways matched: our writer to them found their reader, and
   // their writer to us found ours (the smaller of the two counts).
   uint32_t matched_peers() const;
-  // Every writer made at start is matched, and so is our reader by as many.
+  // Every writer made at start is matched, and so is our reader by as many
+  // (kAll); our one writer and our reader matched by every peer (kOne).
   bool discovered() const;
   // Gossip writers (ours and everyone's) this participant has learnt of.
   // Without multicast, discovery sends every one of the swarm's N x (N-1)
@@ -78,6 +104,15 @@ class DdsRadio : public Radio {
   // moves that into the start. Reads Cyclone's DCPSPublication topic; call
   // stop_counting() once done to free it.
   uint64_t gossip_writers_known();
+  // Gossip readers (ours included) known, from DCPSSubscription likewise.
+  uint64_t gossip_readers_known();
+  // The writers (kAll: N x min(N-1, max_writers)) or readers (kCache: N)
+  // the swarm has, that ready() waits for.
+  uint64_t endpoints_expected() const;
+  // Discovery is far enough for the run: kAll discovered() and every
+  // writer of the swarm known; kCache every reader known (a writer made
+  // later matches at once on our side); kOne discovered().
+  bool ready();
   void stop_counting();
 
  private:
@@ -92,8 +127,10 @@ class DdsRadio : public Radio {
   Entity topic_;
   Entity subscriber_;
   Entity reader_;
-  Entity publications_;  // DCPSPublication, until stop_counting()
-  uint64_t writers_known_ = 0;
+  Entity reader_topic_;  // kOne: the reader's own topic entity, with the filter
+  Entity publications_;   // DCPSPublication, until stop_counting()
+  Entity subscriptions_;  // DCPSSubscription, likewise
+  uint64_t writers_known_ = 0, readers_known_ = 0;
   mutable std::mutex writers_mu_;  // writers_ and lru_ (the thread may evict)
   std::map<uint32_t, std::pair<Entity, Entity>> writers_;  // dest -> (publisher, writer)
   std::list<uint32_t> lru_;                                // most recent first

@@ -17,6 +17,18 @@ struct FaultCounters {
   uint64_t forwarded = 0;     // handed to the inner radio (copies included)
   uint64_t delivered = 0;     // handed out by receive()
   uint64_t reordered = 0;     // held longer, so that later ones overtake them
+
+  FaultCounters& operator+=(const FaultCounters& o) {
+    sent += o.sent;
+    dropped_loss += o.dropped_loss;
+    dropped_down += o.dropped_down;
+    dropped_partition += o.dropped_partition;
+    duplicated += o.duplicated;
+    forwarded += o.forwarded;
+    delivered += o.delivered;
+    reordered += o.reordered;
+    return *this;
+  }
 };
 
 }  // namespace swarm

@@ -23,6 +23,8 @@ usage: launch/swarm_launch.sh [options] [-- experiment flags for every process]
                      carries multicast (launch/netns.sh), with --multicast;
                      the namespace is deleted at the end. Fastest on one machine
   --radio-loss P     Cyclone drops P per mille of each robot's gossip packets
+  --gossip-writers MODE  how robots address gossip: all (default), cache or
+                     one (robot_node --help; docs/distributed.md)
   --force            the run folder may hold an earlier run: its files are
                      deleted first (without --force such a folder is refused,
                      since its robots would resume from their checkpoints)
@@ -42,6 +44,7 @@ out=""
 bin="$root/build"
 dds_config=""
 radio_loss=0
+gossip_writers=all
 multicast=0
 netns=""
 force=0
@@ -55,6 +58,7 @@ while [ $# -gt 0 ]; do
     --lan) dds_config="$here/cyclonedds-lan.xml"; shift ;;
     --dds-config) dds_config="$2"; shift 2 ;;
     --radio-loss) radio_loss="$2"; shift 2 ;;
+    --gossip-writers) gossip_writers="$2"; shift 2 ;;
     --multicast) multicast=1; shift ;;
     --netns) netns="swarm-$$"; multicast=1; shift ;;
     --force) force=1; shift ;;
@@ -64,6 +68,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 case "$robots" in ''|*[!0-9]*) echo "swarm_launch: --robots takes a number" >&2; exit 2 ;; esac
+case "$gossip_writers" in all|cache|one) ;; *) echo "swarm_launch: --gossip-writers takes all, cache or one" >&2; exit 2 ;; esac
 if [ -z "$domain" ]; then domain=$(( (RANDOM % 110) * 2 + 10 )); fi
 if [ -z "$out" ]; then out="runs/distributed/$(date +%Y%m%d-%H%M%S)"; fi
 for p in bin/world_server bin/robot_node bin/monitor; do
@@ -121,7 +126,8 @@ start monitor "$bin/bin/monitor" "${common[@]}"
 start world_server "$bin/bin/world_server" "${common[@]}"
 world_pid="${pids[1]}"
 for i in $(seq 0 $((robots - 1))); do
-  start "robot-$i" "$bin/bin/robot_node" "${common[@]}" --id "$i" --radio-loss-permille "$radio_loss"
+  start "robot-$i" "$bin/bin/robot_node" "${common[@]}" --id "$i" --radio-loss-permille "$radio_loss" \
+      --gossip-writers "$gossip_writers"
 done
 
 # The world's progress line is the run's; show it while it runs.

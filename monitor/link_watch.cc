@@ -73,17 +73,7 @@ double LinkWatch::loss() const {
 
 FaultCounters LinkWatch::fault_totals() const {
   FaultCounters t;
-  for (const auto& [id, s] : latest_) {
-    const FaultCounters& f = s.faults;
-    t.sent += f.sent;
-    t.dropped_loss += f.dropped_loss;
-    t.dropped_down += f.dropped_down;
-    t.dropped_partition += f.dropped_partition;
-    t.duplicated += f.duplicated;
-    t.forwarded += f.forwarded;
-    t.delivered += f.delivered;
-    t.reordered += f.reordered;
-  }
+  for (const auto& [id, s] : latest_) t += s.faults;
   return t;
 }
 

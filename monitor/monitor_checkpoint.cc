@@ -1,5 +1,10 @@
 #include "monitor/monitor_checkpoint.h"
 
+#include <google/protobuf/util/message_differencer.h>
+
+#include <filesystem>
+
+#include "common/file_io.h"
 #include "monitor/metrics_codec.h"
 
 namespace swarm::monitor {
@@ -29,6 +34,37 @@ std::string load_monitor_checkpoint(const proto::MonitorCheckpoint& in, size_t r
   at->timeseries = in.timeseries_offset();
   at->evaluations = in.evaluations_offset();
   return "";
+}
+
+std::string find_monitor_checkpoint(const std::string& dir, const proto::Experiment& experiment,
+                                    size_t robots, FoundCheckpoint* out, int* exit_code) {
+  const std::string path = dir + "/" + kMonitorCheckpointFile;
+  *out = FoundCheckpoint{};
+  *exit_code = 1;
+  if (!std::filesystem::exists(path)) return "";
+  std::string bytes;
+  proto::MonitorCheckpoint cp;
+  if (!read_file(path, &bytes) || !cp.ParseFromString(bytes)) {
+    return path + ": cannot read the checkpoint (delete it to start over)";
+  }
+  if (!google::protobuf::util::MessageDifferencer::Equals(cp.experiment(), experiment)) {
+    *exit_code = 2;
+    return path + ": made with another experiment setup; start with the same config and flags, "
+                  "or delete it to start over";
+  }
+  if (auto why = load_monitor_checkpoint(cp, robots, &out->state, &out->at); !why.empty()) {
+    return path + ": " + why;
+  }
+  out->found = true;
+  return "";
+}
+
+std::string write_monitor_checkpoint(const std::string& dir, const proto::Experiment& experiment,
+                                     const MonitorNode::ResumeState& s, const OutputOffsets& at) {
+  proto::MonitorCheckpoint cp;
+  *cp.mutable_experiment() = experiment;
+  save_monitor_checkpoint(s, at, &cp);
+  return write_file_atomically(dir, kMonitorCheckpointFile, cp.SerializeAsString());
 }
 
 }  // namespace swarm::monitor

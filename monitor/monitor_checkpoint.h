@@ -23,4 +23,20 @@ void save_monitor_checkpoint(const MonitorNode::ResumeState& s, const OutputOffs
 std::string load_monitor_checkpoint(const proto::MonitorCheckpoint& in, size_t robots,
                                     MonitorNode::ResumeState* s, OutputOffsets* at);
 
+// What a monitor of this run that died left in the run folder.
+struct FoundCheckpoint {
+  bool found = false;  // false: none there, start afresh
+  MonitorNode::ResumeState state;
+  OutputOffsets at;
+};
+// Reads <dir>/kMonitorCheckpointFile if there. "" when there is none or it
+// fits `experiment` and `robots`; else why not (naming the file), with
+// *exit_code 2 when it was made with another experiment (bad input) and 1
+// when it cannot be read.
+std::string find_monitor_checkpoint(const std::string& dir, const proto::Experiment& experiment,
+                                    size_t robots, FoundCheckpoint* out, int* exit_code);
+// Writes the checkpoint into `dir` atomically: "" or why not.
+std::string write_monitor_checkpoint(const std::string& dir, const proto::Experiment& experiment,
+                                     const MonitorNode::ResumeState& s, const OutputOffsets& at);
+
 }  // namespace swarm::monitor

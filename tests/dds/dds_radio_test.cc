@@ -25,15 +25,26 @@ GossipMessage message(uint32_t from, uint32_t to, uint64_t id) {
   return m;
 }
 
-RadioDef def_for(uint32_t domain) {
+RadioDef def_for(uint32_t domain, GossipWriters writers = GossipWriters::kAll) {
   RadioDef d;
   d.domain = domain;
+  d.writers = writers;
   return d;
 }
 
-// A message addressed to robot 1 reaches robot 1 and nobody else, intact.
-TEST(DdsRadioTest, AddressedMessageReachesOnlyItsDestination) {
-  DdsRadio r0(0, def_for(160)), r1(1, def_for(160)), r2(2, def_for(160));
+// A message addressed to robot 1 reaches robot 1 and nobody else, intact,
+// however the radio addresses it.
+class AddressingTest : public ::testing::TestWithParam<std::pair<GossipWriters, uint32_t>> {};
+
+TEST_P(AddressingTest, AddressedMessageReachesOnlyItsDestination) {
+  const auto [writers, domain] = GetParam();
+  RadioDef d = def_for(domain, writers);
+  d.peers = {0, 1, 2};
+  DdsRadio r0(0, d), r1(1, d), r2(2, d);
+  for (DdsRadio* r : {&r0, &r1, &r2}) {
+    ASSERT_TRUE(eventually([] { std::this_thread::yield(); }, [&] { return r->ready(); }))
+        << to_string(writers);
+  }
   std::vector<GossipMessage> got1, got2;
   uint64_t id = 0;
   // Best-effort and the writer is made on first use: repeat until matched.
@@ -53,7 +64,48 @@ TEST(DdsRadioTest, AddressedMessageReachesOnlyItsDestination) {
   ASSERT_EQ(m.items.size(), 1u);
   EXPECT_EQ(m.items[0].population[0].genes.size(), 85u);
   EXPECT_EQ(m.items[0].population[0].fitness, 1.5);
+  // kOne's filter keeps what is foreign out of the reader altogether.
   EXPECT_EQ(r1.counters().dropped_foreign, 0u);
+  EXPECT_EQ(r2.counters().dropped_foreign, 0u);
+  EXPECT_EQ(r2.counters().received, 0u);
+  // Writers: kAll one per peer at start; kCache the one it used; kOne one.
+  const uint64_t made = r0.counters().writers_made;
+  EXPECT_EQ(made, writers == GossipWriters::kAll ? 2u : 1u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Writers, AddressingTest,
+                         ::testing::Values(std::pair{GossipWriters::kAll, 160u},
+                                           std::pair{GossipWriters::kCache, 176u},
+                                           std::pair{GossipWriters::kOne, 178u}),
+                         [](const auto& info) { return std::string(to_string(info.param.first)); });
+
+// kCache keeps at most max_writers, the least recently used going first.
+TEST(DdsRadioTest, CacheWritersStayWithinTheirBound) {
+  RadioDef d = def_for(158, GossipWriters::kCache);
+  d.max_writers = 2;
+  d.peers = {0, 1, 2, 3};
+  DdsRadio r0(0, d), r1(1, d), r2(2, d), r3(3, d);
+  ASSERT_TRUE(eventually([] { std::this_thread::yield(); }, [&] { return r0.ready(); }));
+  EXPECT_EQ(r0.counters().writers_made, 0u);
+  std::vector<GossipMessage> got;
+  uint64_t id = 0;
+  for (uint32_t to : {1u, 2u, 1u, 3u}) {  // the second 1 reuses; 3 evicts 2
+    r0.send(message(0, to, ++id), 5);
+    ASSERT_TRUE(eventually([] { std::this_thread::yield(); },
+                           [&] { return r0.counters().sent == id; }));
+  }
+  EXPECT_EQ(r0.counters().writers_made, 3u);
+  EXPECT_EQ(r0.counters().writers_evicted, 1u);
+}
+
+TEST(GossipWritersTest, ParsesItsThreeNamesOnly) {
+  GossipWriters w = GossipWriters::kAll;
+  for (const char* s : {"all", "cache", "one"}) {
+    ASSERT_TRUE(parse_gossip_writers(s, &w)) << s;
+    EXPECT_STREQ(to_string(w), s);
+  }
+  EXPECT_FALSE(parse_gossip_writers("All", &w));
+  EXPECT_FALSE(parse_gossip_writers("", &w));
 }
 
 // Every radio learns of the swarm's N x (N - 1) gossip writers (its own

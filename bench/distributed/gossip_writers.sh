@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# How the robots address their gossip (robot_node --gossip-writers), side by
+# side: each repetition runs the same swarm once per mode, in turn, so that
+# the machine's mood falls on all of them alike. Per run: start-up (launch to
+# tick 0, as the world says), ticks/s from tick 0, gossip messages sent and
+# received, gossip writers made and evicted (summed over the robots' final
+# lines), and the discovery they took. Then the medians per mode, and each
+# mode's ticks/s and start-up over the first mode's, pair by pair.
+set -uo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+robots=50; ticks=8000; repeat=3; bin="$root/build"; modes="all cache one"; launch=(); extra=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --robots) robots="$2"; shift 2 ;;
+    --ticks) ticks="$2"; shift 2 ;;
+    --repeat) repeat="$2"; shift 2 ;;
+    --bin) bin="$2"; shift 2 ;;
+    --modes) modes="$2"; shift 2 ;;
+    --netns) launch+=(--netns); shift ;;
+    --help|-h) echo "usage: $0 [--robots N] [--ticks N] [--repeat K] [--bin BUILD] [--modes 'all cache one'] [--netns] [-- experiment flags]"; exit 0 ;;
+    --) shift; extra=("$@"); break ;;
+    *) echo "unknown option $1" >&2; exit 2 ;;
+  esac
+done
+for m in $modes; do
+  case "$m" in all|cache|one) ;; *) echo "unknown mode $m (all, cache, one)" >&2; exit 2 ;; esac
+done
+work="$(mktemp -d /tmp/swarm-writers.XXXXXX)"
+trap 'rm -rf "$work"' EXIT
+median() { sort -n | awk '{a[NR]=$1} END {if (NR) print a[int((NR+1)/2)]; else print "?"}'; }
+# Sums field $2 (a word before which a number stands) over the robots' final radio lines.
+radio_sum() { cat "$1"/robots/robot-*.log 2>/dev/null | grep 'radio: .* sent, ' |
+  grep -o "[0-9]* $2" | awk '{s += $1} END {print s + 0}'; }
+
+echo "robots=$robots ticks=$ticks repetitions=$repeat modes: $modes"
+declare -A tps start
+for k in $(seq "$repeat"); do
+  for m in $modes; do
+    base=$(( (RANDOM % 100) * 2 + 20 ))
+    out="$work/$m.$k"
+    "$root/launch/swarm_launch.sh" --bin "$bin" --robots "$robots" --domain "$base" --out "$out" \
+        --gossip-writers "$m" "${launch[@]}" -- --ticks "$ticks" --seasons 2 "${extra[@]}" >/dev/null 2>&1
+    rc=$?
+    t=$(grep "ticks in" "$out/logs/world_server.stderr" | tail -1 | grep -o '([0-9]* ticks/s)' | grep -o '[0-9]*')
+    s=$(grep -o "robots after [0-9.]*s" "$out/world_server.log" | grep -o "[0-9.]*s$")
+    disc=$(cat "$out"/robots/robot-*.log 2>/dev/null | grep -o 'known ([0-9]* expected) after [0-9.]* s' |
+      grep -o '[0-9.]* s$' | grep -o '[0-9.]*' | median)
+    echo "run $k $m: ${t:-?} ticks/s, start ${s:-?} (median robot's discovery ${disc} s);" \
+         "gossip $(radio_sum "$out" sent) sent, $(radio_sum "$out" received) received;" \
+         "writers $(radio_sum "$out" 'writers made') made, $(radio_sum "$out" evicted) evicted; launch exit $rc"
+    tps[$m.$k]="${t:-0}"; start[$m.$k]="${s%s}"
+  done
+done
+first="${modes%% *}"
+for m in $modes; do
+  line="median $m: $(for k in $(seq "$repeat"); do echo "${tps[$m.$k]}"; done | median) ticks/s, start-up"
+  line+=" $(for k in $(seq "$repeat"); do echo "${start[$m.$k]}"; done | median) s"
+  if [ "$m" != "$first" ]; then
+    r=$(for k in $(seq "$repeat"); do awk -v a="${tps[$m.$k]}" -v b="${tps[$first.$k]}" 'BEGIN {if (b > 0) printf "%.3f\n", a / b}'; done | median)
+    q=$(for k in $(seq "$repeat"); do awk -v a="${start[$m.$k]}" -v b="${start[$first.$k]}" 'BEGIN {if (b > 0) printf "%.3f\n", a / b}'; done | median)
+    line+="; over $first pair by pair: ticks/s $r, start-up $q"
+  fi
+  echo "$line"
+done
