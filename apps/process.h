@@ -5,6 +5,7 @@
 // the run folder. Header-only; the programs' own glue, included by nothing
 // outside apps/.
 
+#include <algorithm>
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -75,7 +76,12 @@ inline bool load_process_setup(const Flags& flags, const char* program, ProcessS
     std::cerr << to_string(errors);
     return false;
   }
-  return load_network_flags(flags, program, &out->domain, &out->net);
+  if (!load_network_flags(flags, program, &out->domain, &out->net)) return false;
+  // Unicast discovery reaches participant indices 0..max only: a swarm of N
+  // robots has N + 2 participants on the body domain.
+  out->net.max_participant_index =
+      std::max(out->net.max_participant_index, static_cast<int>(out->setup.world.robot_count) + 20);
+  return true;
 }
 
 inline bool load_network_flags(const Flags& flags, const char* program, uint32_t* domain_out,

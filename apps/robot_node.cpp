@@ -42,14 +42,22 @@ constexpr const char* kUsageTail = R"(  --checkpoint-every K  checkpoint at ever
                     writer is matched (the world waits for every robot up
                     to its --start-timeout); a killed world unmatches when
                     its DDS lease ends (60 s)
+  --join-timeout S  exit 1 if no world answers our join within S seconds
+                    (default: --idle-timeout; launch/swarm_launch.sh gives
+                    120, the world's --start-timeout: 100 robots starting
+                    at once on two cores take more than 30 s to discover
+                    each other)
   --discovery-timeout S  wait at most S seconds for the radio to learn the
                     swarm's gossip endpoints before saying ready (default 90)
   --gossip-writers MODE  how gossip is addressed (every robot of a swarm
-                    must use the same; docs/distributed.md): all (a writer
-                    per destination, all made and discovered before the
-                    run; the default), cache (the same writers made on
-                    first use, at most --max-gossip-writers), one (one
-                    writer, each robot keeps what is addressed to it)
+                    must use the same; docs/distributed.md): groups (the
+                    default: a writer per group of robots, --gossip-groups
+                    of them, made and discovered before the run; each
+                    robot keeps what is addressed to it), all (a writer per
+                    destination, likewise), cache (writers per destination
+                    made on first use, at most --max-gossip-writers)
+  --gossip-groups G  groups for --gossip-writers groups (default: the
+                    newscast cache size)
   --max-gossip-writers K  writers kept, the least recently used goes
                     (default 64; with cache, 2 x the newscast cache size)
   --help            this text
@@ -59,8 +67,8 @@ the world gone),
 )";
 
 struct Options {
-  uint64_t every = 1, loss = 0, idle = 30, discovery = 90, max_writers = 64;
-  swarm::dds::GossipWriters writers = swarm::dds::GossipWriters::kAll;
+  uint64_t every = 1, loss = 0, idle = 30, join = 30, discovery = 90, max_writers = 64, groups = 20;
+  swarm::dds::GossipWriters writers = swarm::dds::GossipWriters::kGroups;
   uint32_t id = swarm::robot::Joiner::kAnyId;  // kAnyId: ask the world for one
 };
 
@@ -68,17 +76,25 @@ bool parse_options(const swarm::Flags& flags, uint32_t robots, uint32_t cache_si
   if (!swarm::parse_u64(flags.get("checkpoint-every", "1"), &o->every) || o->every == 0 ||
       !swarm::parse_u64(flags.get("radio-loss-permille", "0"), &o->loss) || o->loss > 1000 ||
       !swarm::parse_u64(flags.get("idle-timeout", "30"), &o->idle) ||
+      !swarm::parse_u64(flags.get("join-timeout", flags.get("idle-timeout", "30")), &o->join) ||
       !swarm::parse_u64(flags.get("discovery-timeout", "90"), &o->discovery)) {
     std::cerr << "robot_node: --checkpoint-every >= 1, --radio-loss-permille in [0, 1000], "
-                 "--idle-timeout and --discovery-timeout in seconds\n";
+                 "--idle-timeout, --join-timeout and --discovery-timeout in seconds\n";
     return false;
   }
-  if (!swarm::dds::parse_gossip_writers(flags.get("gossip-writers", "all"), &o->writers)) {
-    std::cerr << "robot_node: --gossip-writers must be all, cache or one, got '"
+  if (!swarm::dds::parse_gossip_writers(flags.get("gossip-writers", "groups"), &o->writers)) {
+    std::cerr << "robot_node: --gossip-writers must be all, cache or groups, got '"
               << flags.get("gossip-writers") << "'\n";
     return false;
   }
   if (o->writers == swarm::dds::GossipWriters::kCache) o->max_writers = 2ull * cache_size;
+  o->groups = cache_size;
+  if (flags.has("gossip-groups") &&
+      (!swarm::parse_u64(flags.get("gossip-groups"), &o->groups) || o->groups == 0 || o->groups > robots)) {
+    std::cerr << "robot_node: --gossip-groups must be in [1, " << robots << "], got '"
+              << flags.get("gossip-groups") << "'\n";
+    return false;
+  }
   if (flags.has("max-gossip-writers") &&
       (!swarm::parse_u64(flags.get("max-gossip-writers"), &o->max_writers) || o->max_writers == 0)) {
     std::cerr << "robot_node: --max-gossip-writers must be >= 1, got '"
@@ -127,6 +143,7 @@ std::unique_ptr<swarm::dds::DdsRadio> open_radio(DdsBus& bus, const swarm::apps:
   rdef.identity = swarm::format_identity(swarm::this_process("robot", id));
   rdef.writers = o.writers;
   rdef.max_writers = o.max_writers;
+  rdef.groups = static_cast<uint32_t>(o.groups);
   for (uint32_t i = 0; i < robots; ++i) rdef.peers.push_back(i);
   auto radio = std::make_unique<swarm::dds::DdsRadio>(id, rdef);
   const auto t0 = Clock::now();
@@ -194,8 +211,8 @@ bool run_until_finished(DdsBus& bus, const swarm::robot::RobotNode& node, const 
 
 int main(int argc, char** argv) {
   swarm::Flags flags(swarm::apps::process_flag_names(
-                         {"id", "checkpoint-every", "radio-loss-permille", "idle-timeout", "discovery-timeout",
-                          "gossip-writers", "max-gossip-writers"}),
+                         {"id", "checkpoint-every", "radio-loss-permille", "idle-timeout", "join-timeout", "discovery-timeout",
+                          "gossip-writers", "gossip-groups", "max-gossip-writers"}),
                      swarm::apps::process_bool_flag_names({}));
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "robot_node: " << err << "\n";
@@ -223,7 +240,7 @@ int main(int argc, char** argv) {
         ((static_cast<uint64_t>(rd()) << 32) ^ rd() ^ static_cast<uint64_t>(getpid())) | 1;
     swarm::robot::Joiner joiner(nonce, o.id);
     bus.on_join_reply = [&](uint64_t n, uint32_t id, bool ready) { joiner.on_reply(n, id, ready); };
-    if (!join(bus, joiner, false, o.idle)) return swarm::stop_requested() ? 0 : 1;
+    if (!join(bus, joiner, false, o.join)) return swarm::stop_requested() ? 0 : 1;
     if (joiner.refused()) {
       std::cerr << "robot_node: " << joiner.why_refused() << "\n";
       return o.id == swarm::robot::Joiner::kAnyId ? 1 : 2;  // none free; bad --id
@@ -233,7 +250,7 @@ int main(int argc, char** argv) {
     std::unique_ptr<swarm::dds::DdsRadio> radio;
     if (setup.gossip) radio = open_radio(bus, ps, id, o);
     wait_lockstep_matched(bus, o.idle);
-    if (!join(bus, joiner, true, o.idle)) return swarm::stop_requested() ? 0 : 1;
+    if (!join(bus, joiner, true, o.join)) return swarm::stop_requested() ? 0 : 1;
     if (joiner.refused()) {
       std::cerr << "robot_node: " << joiner.why_refused() << "\n";
       return o.id == swarm::robot::Joiner::kAnyId ? 1 : 2;  // none free; bad --id

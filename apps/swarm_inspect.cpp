@@ -80,6 +80,8 @@ Options:
         --receivers K  read the gossip to robots 0..K-1 only (default 10; 0:
                     to every robot): the genome spread is timed on them, at
                     K/N of the cost of reading all the swarm's gossip
+        --gossip-groups G  the swarm's robots address gossip in G groups
+                    (robot_node --gossip-groups; default 20, as theirs)
   hz, bw, record: --topic a,b  only these topics
   hz, bw: --duty F  read the busy topics (swarm_frame, swarm_motor,
                     swarm_status: every tick; swarm_gossip) for the first F
@@ -107,6 +109,7 @@ struct Options {
   double rate = 1.0, wait_readers = 5.0;
   double duty = 0.1;  // hz, bw: the share of time the busy topics are read
   uint64_t receivers = 10;  // gossip: the robots whose gossip is read (0: all)
+  uint64_t gossip_groups = 20;  // gossip: the swarm's addressing groups (robot_node's default)
 };
 
 // Topics of every tick, or hundreds of samples a second: hz and bw read
@@ -221,6 +224,11 @@ bool parse(const swarm::Flags& flags, Options* o) {
   if (flags.has("receivers") && (!swarm::parse_u64(flags.get("receivers"), &o->receivers) ||
                                   o->receivers > 1u << 16)) {
     std::cerr << "swarm_inspect: --receivers takes a number of robots (0: all)\n";
+    return false;
+  }
+  if (flags.has("gossip-groups") && (!swarm::parse_u64(flags.get("gossip-groups"), &o->gossip_groups) ||
+                                      o->gossip_groups == 0 || o->gossip_groups > 1u << 16)) {
+    std::cerr << "swarm_inspect: --gossip-groups takes a number of groups >= 1\n";
     return false;
   }
   if (flags.has("count") && (!swarm::parse_u64(flags.get("count"), &o->count) || o->count == 0)) {
@@ -339,7 +347,7 @@ int replay(const Options& o, const swarm::dds::InspectDef& def) {
 
 int main(int argc, char** argv) {
   swarm::Flags flags({"domain", "dds-config", "seconds", "robot", "field", "count", "dot", "png", "topic", "rate",
-                      "wait-readers", "duty", "receivers"},
+                      "wait-readers", "duty", "receivers", "gossip-groups"},
                      {"multicast", "json", "csv", "genes", "reliable"});
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "swarm_inspect: " << err << "\n";
@@ -357,6 +365,7 @@ int main(int argc, char** argv) {
   def.keep_cdr = o.command == "record";
   def.reliable = flags.has("reliable");
   if (o.command == "gossip") def.gossip_receivers = static_cast<uint32_t>(o.receivers);
+  def.gossip_groups = static_cast<uint32_t>(o.gossip_groups);
   swarm::install_stop_handlers();
   if (o.command == "replay") return replay(o, def);
   const bool tty = isatty(STDOUT_FILENO) && !o.json && !o.csv;

@@ -1,5 +1,7 @@
 #include "common/dds_inspect.h"
 
+#include "common/dds_radio.h"
+
 #include <dds/ddsi/ddsi_serdata.h>
 
 #include <unistd.h>
@@ -184,20 +186,16 @@ struct DdsInspector::Impl {
 
   bool reliable = false;
   uint32_t gossip_receivers = 0;
+  uint32_t gossip_groups = 0;
 
   Side& side(const TopicDef& t) { return t.radio ? radio : body; }
 
   void start(Reader& r) {
     Side& s = side(*r.def);
     Qos sq;
-    // Gossip is addressed (partition robot.<k>): every robot's, or the
-    // first few robots'.
-    if (r.def->radio) {
-      std::vector<std::string> ps;
-      for (uint32_t k = 0; k < gossip_receivers; ++k) ps.push_back("robot." + std::to_string(k));
-      if (ps.empty()) ps.push_back("robot.*");
-      sq.partitions(ps);
-    }
+    // Gossip is addressed (a partition per robot or per group of robots,
+    // common/dds_radio.h): every robot's, or the first few robots'.
+    if (r.def->radio) sq.partitions(gossip_partitions(gossip_receivers, gossip_groups));
     r.subscriber = create_subscriber(s.participant, &sq);
     Qos rq;
     if (reliable && !r.def->radio) {
@@ -241,6 +239,7 @@ DdsInspector::DdsInspector(const InspectDef& def) : impl_(std::make_unique<Impl>
          domain_config(radio_domain(def.domain), radio_network(def.net)));
   m.reliable = def.reliable;
   m.gossip_receivers = def.gossip_receivers;
+  m.gossip_groups = def.gossip_groups;
   for (const std::string& name : def.topics) {
     const TopicDef* td = find_topic(name);
     Impl::Reader r;

@@ -38,6 +38,10 @@ struct InspectDef {
   // reader of gossip costs its senders a send of every message to it; 0:
   // every robot's).
   uint32_t gossip_receivers = 0;
+  // The swarm's robots address gossip in this many groups (robot_node
+  // --gossip-groups; its default, the newscast cache size, is 20); the
+  // robots' own partitions (--gossip-writers all) are read as well.
+  uint32_t gossip_groups = 20;
 };
 
 class DdsInspector {

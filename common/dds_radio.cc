@@ -15,11 +15,11 @@ namespace {
 
 constexpr const char* kTopic = "swarm_gossip";
 
-std::string partition_of(uint32_t robot) { return "robot." + std::to_string(robot); }
-constexpr const char* kEveryone = "robots";     // kOne's partition
-constexpr uint32_t kAnyDestination = UINT32_MAX;  // kOne's writer, in writers_
+std::string partition_name(bool grouped, uint32_t group) {
+  return (grouped ? "group." : "robot.") + std::to_string(group);
+}
 
-// kOne: the reader keeps only what is addressed to us (arg: our id).
+// kGroups: the reader keeps only what is addressed to us (arg: our id).
 bool addressed_to(const void* sample, void* arg) {
   return static_cast<const swarm_dds_Gossip*>(sample)->destination ==
          static_cast<uint32_t>(reinterpret_cast<uintptr_t>(arg));
@@ -44,7 +44,7 @@ uint64_t count_gossip_endpoints(Entity& builtin, uint64_t* known, const char* wh
 }  // namespace
 
 bool parse_gossip_writers(const std::string& s, GossipWriters* out) {
-  for (GossipWriters w : {GossipWriters::kAll, GossipWriters::kCache, GossipWriters::kOne}) {
+  for (GossipWriters w : {GossipWriters::kAll, GossipWriters::kCache, GossipWriters::kGroups}) {
     if (s == to_string(w)) {
       *out = w;
       return true;
@@ -53,11 +53,22 @@ bool parse_gossip_writers(const std::string& s, GossipWriters* out) {
   return false;
 }
 
+std::vector<std::string> gossip_partitions(uint32_t receivers, uint32_t groups) {
+  if (receivers == 0) return {"robot.*", "group.*"};
+  std::vector<std::string> out;
+  const auto add = [&out](std::string p) {
+    if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(std::move(p));
+  };
+  for (uint32_t k = 0; k < receivers; ++k) add(partition_name(false, k));
+  for (uint32_t k = 0; k < receivers && groups > 0; ++k) add(partition_name(true, k % groups));
+  return out;
+}
+
 const char* to_string(GossipWriters w) {
   switch (w) {
     case GossipWriters::kAll: return "all";
     case GossipWriters::kCache: return "cache";
-    case GossipWriters::kOne: return "one";
+    case GossipWriters::kGroups: return "groups";
   }
   return "?";
 }
@@ -72,13 +83,14 @@ DdsRadio::DdsRadio(uint32_t self, const RadioDef& def)
   Qos tq;
   tq.best_effort();
   topic_ = create_topic(participant_, &swarm_dds_Gossip_desc, kTopic, &tq);
-  const bool one = def.writers == GossipWriters::kOne;
+  if (def_.writers == GossipWriters::kGroups && def_.groups == 0) def_.groups = 1;
+  const bool grouped = def_.writers == GossipWriters::kGroups;
   Qos sq;
-  sq.partition(one ? kEveryone : partition_of(self));
+  sq.partition(partition_of_group(group_of(self)));
   subscriber_ = create_subscriber(participant_, &sq);
   Qos rq;
   rq.best_effort().keep_last(32);
-  if (one) {
+  if (grouped) {
     // A topic entity of the reader's own: the filter would otherwise apply
     // to our writes as well.
     reader_topic_ = create_topic(participant_, &swarm_dds_Gossip_desc, kTopic, &tq);
@@ -88,7 +100,7 @@ DdsRadio::DdsRadio(uint32_t self, const RadioDef& def)
     filter.arg = reinterpret_cast<void*>(static_cast<uintptr_t>(self));
     check(dds_set_topic_filter_extended(reader_topic_.get(), &filter), "dds_set_topic_filter_extended");
   }
-  reader_ = create_reader(subscriber_, one ? reader_topic_ : topic_, rq);
+  reader_ = create_reader(subscriber_, grouped ? reader_topic_ : topic_, rq);
   waitset_ = std::make_unique<WaitSet>(participant_);
   waitset_->attach_reader(reader_);
   publications_ = Entity(check(
@@ -97,12 +109,8 @@ DdsRadio::DdsRadio(uint32_t self, const RadioDef& def)
   subscriptions_ = Entity(check(
       dds_create_reader(participant_.get(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr),
       "dds_create_reader(DCPSSubscription)"));
-  if (one) {
-    writer_for(kAnyDestination);
-  } else if (def.writers == GossipWriters::kAll) {
-    for (uint32_t p : def_.peers) {
-      if (p != self_ && writers_.size() < def_.max_writers) writer_for(p);
-    }
+  if (def_.writers != GossipWriters::kCache) {
+    for (uint32_t g : groups_written_by(self_)) writer_for(g);
   }
   thread_ = std::thread([this] { run(); });
 }
@@ -149,24 +157,33 @@ uint32_t DdsRadio::matched_peers() const {
 
 bool DdsRadio::discovered() const {
   std::lock_guard<std::mutex> lock(writers_mu_);
-  if (def_.writers == GossipWriters::kOne) {
-    const auto others = static_cast<uint32_t>(
-        def_.peers.size() - std::count(def_.peers.begin(), def_.peers.end(), self_));
-    return matched_peers_locked() >= others;
-  }
   return matched_peers_locked() >= writers_.size();
+}
+
+uint32_t DdsRadio::group_of(uint32_t dest) const {
+  return def_.writers == GossipWriters::kGroups ? dest % def_.groups : dest;
+}
+
+std::string DdsRadio::partition_of_group(uint32_t group) const {
+  return partition_name(def_.writers == GossipWriters::kGroups, group);
+}
+
+std::vector<uint32_t> DdsRadio::groups_written_by(uint32_t r) const {
+  std::vector<uint32_t> out;
+  for (uint32_t p : def_.peers) {
+    const uint32_t g = group_of(p);
+    if (p != r && out.size() < def_.max_writers && std::find(out.begin(), out.end(), g) == out.end()) {
+      out.push_back(g);
+    }
+  }
+  return out;
 }
 
 uint32_t DdsRadio::matched_peers_locked() const {
   uint32_t out = 0;
   for (const auto& [dest, pw] : writers_) {
     dds_publication_matched_status_t st{};
-    if (dds_get_publication_matched_status(pw.second.get(), &st) < 0) continue;
-    if (def_.writers == GossipWriters::kOne) {
-      out = st.current_count;
-    } else if (st.current_count > 0) {
-      ++out;
-    }
+    if (dds_get_publication_matched_status(pw.second.get(), &st) >= 0 && st.current_count > 0) ++out;
   }
   dds_subscription_matched_status_t rs{};
   if (dds_get_subscription_matched_status(reader_.get(), &rs) < 0) return 0;
@@ -182,22 +199,15 @@ uint64_t DdsRadio::gossip_readers_known() {
 }
 
 uint64_t DdsRadio::endpoints_expected() const {
-  const auto n = static_cast<uint64_t>(def_.peers.size());
-  switch (def_.writers) {
-    case GossipWriters::kAll: return n * std::min<uint64_t>(n > 0 ? n - 1 : 0, def_.max_writers);
-    case GossipWriters::kCache: return n;
-    case GossipWriters::kOne: return n;
-  }
+  if (def_.writers == GossipWriters::kCache) return def_.peers.size();
+  uint64_t n = 0;
+  for (uint32_t r : def_.peers) n += groups_written_by(r).size();
   return n;
 }
 
 bool DdsRadio::ready() {
-  switch (def_.writers) {
-    case GossipWriters::kAll: return discovered() && gossip_writers_known() >= endpoints_expected();
-    case GossipWriters::kCache: return gossip_readers_known() >= endpoints_expected();
-    case GossipWriters::kOne: return discovered();
-  }
-  return false;
+  if (def_.writers == GossipWriters::kCache) return gossip_readers_known() >= endpoints_expected();
+  return discovered() && gossip_writers_known() >= endpoints_expected();
 }
 
 void DdsRadio::stop_counting() {
@@ -205,11 +215,11 @@ void DdsRadio::stop_counting() {
   subscriptions_.reset();
 }
 
-Entity& DdsRadio::writer_for(uint32_t dest) {
-  auto it = writers_.find(dest);
+Entity& DdsRadio::writer_for(uint32_t group) {
+  auto it = writers_.find(group);
   if (it != writers_.end()) {
-    lru_.remove(dest);
-    lru_.push_front(dest);
+    lru_.remove(group);
+    lru_.push_front(group);
     return it->second.second;
   }
   if (writers_.size() >= def_.max_writers && !lru_.empty()) {
@@ -219,13 +229,13 @@ Entity& DdsRadio::writer_for(uint32_t dest) {
     ++counters_.writers_evicted;
   }
   Qos pq;
-  pq.partition(dest == kAnyDestination ? kEveryone : partition_of(dest));
+  pq.partition(partition_of_group(group));
   Entity pub = create_publisher(participant_, &pq);
   Qos wq;
   wq.best_effort().keep_last(8);
   Entity w = create_writer(pub, topic_, wq);
-  lru_.push_front(dest);
-  auto& slot = writers_[dest];
+  lru_.push_front(group);
+  auto& slot = writers_[group];
   slot = {std::move(pub), std::move(w)};
   std::lock_guard<std::mutex> lock(mu_);
   ++counters_.writers_made;
@@ -253,8 +263,7 @@ void DdsRadio::run() {
             wire.msg.seq = links_.next_seq(m.destination);
           }
           wire.msg.sent_ns = wall_ns();
-          const bool one = def_.writers == GossipWriters::kOne;
-          rc = dds_write(writer_for(one ? kAnyDestination : m.destination).get(), &wire.msg);
+          rc = dds_write(writer_for(group_of(m.destination)).get(), &wire.msg);
         }
         std::lock_guard<std::mutex> lock(mu_);
         if (rc >= 0) ++counters_.sent;

@@ -41,15 +41,24 @@ enum class GossipWriters {
   // least recently used goes): the robot starts once it knows the swarm's
   // N readers, and pays for each new writer's discovery during the run.
   kCache,
-  // One writer per robot, every message to every robot's reader, which
-  // keeps only its own (a topic filter on the destination): N writers,
-  // and each message travels to all N-1 others on unicast.
-  kOne,
+  // The robots in RadioDef::groups groups (robot d in group d mod G), a
+  // writer per group, made at start like kAll's: min(G, N-1) writers per
+  // robot, N x G in the swarm. A message goes to every robot of its
+  // destination's group, and each reader keeps only what is addressed to
+  // it (a topic filter): on unicast about N/G copies travel. G = 1 is one
+  // writer per robot and every message to all.
+  kGroups,
 };
 
-// "all", "cache", "one"; false for anything else.
+// "all", "cache", "groups"; false for anything else.
 bool parse_gossip_writers(const std::string& s, GossipWriters* out);
 const char* to_string(GossipWriters w);
+
+// The partitions that carry the gossip to robots 0 .. receivers-1 (0: to
+// every robot): theirs (kAll, kCache) and their groups' in a swarm whose
+// robots address it in `groups` groups (kGroups). What the inspector reads:
+// a partition no writer uses costs nothing.
+std::vector<std::string> gossip_partitions(uint32_t receivers, uint32_t groups);
 
 struct RadioDef {
   uint32_t domain = 1;        // the radio domain id
@@ -57,13 +66,14 @@ struct RadioDef {
   int xmit_loss_permille = 0; // Cyclone drops this share of outgoing packets
   GossipLimits limits;
   size_t max_queue = 256;     // per direction; beyond, messages are dropped (counted)
-  GossipWriters writers = GossipWriters::kAll;
+  GossipWriters writers = GossipWriters::kGroups;
+  uint32_t groups = 20;  // kGroups: G >= 1 (robot_node: the newscast cache size c)
   size_t max_writers = 64;
   // The swarm's robots. kAll makes a writer at start for each, so that
   // discovery of the swarm's writers happens before the run, not during it:
   // made lazily, each new writer's discovery traffic costs the running swarm
-  // (Cyclone's discovery thread at 20% of the CPU). kCache and kOne wait for
-  // as many readers (ready()).
+  // (Cyclone's discovery thread at 20% of the CPU). kGroups likewise, a
+  // writer per group; kCache waits for as many readers (ready()).
   std::vector<uint32_t> peers;
   std::string identity;  // the participant's USER_DATA (common/identity.h)
 };
@@ -93,8 +103,7 @@ class DdsRadio : public Radio {
   // Peers both ways matched: our writer to them found their reader, and
   // their writer to us found ours (the smaller of the two counts).
   uint32_t matched_peers() const;
-  // Every writer made at start is matched, and so is our reader by as many
-  // (kAll); our one writer and our reader matched by every peer (kOne).
+  // Every writer made at start is matched, and so is our reader by as many.
   bool discovered() const;
   // Gossip writers (ours and everyone's) this participant has learnt of.
   // Without multicast, discovery sends every one of the swarm's N x (N-1)
@@ -106,18 +115,25 @@ class DdsRadio : public Radio {
   uint64_t gossip_writers_known();
   // Gossip readers (ours included) known, from DCPSSubscription likewise.
   uint64_t gossip_readers_known();
-  // The writers (kAll: N x min(N-1, max_writers)) or readers (kCache: N)
-  // the swarm has, that ready() waits for.
+  // The writers (kAll: N x min(N-1, max_writers); kGroups: N x min(G,
+  // max_writers), less the groups that hold only the writer's robot) or
+  // readers (kCache: N) the swarm has, that ready() waits for.
   uint64_t endpoints_expected() const;
-  // Discovery is far enough for the run: kAll discovered() and every
-  // writer of the swarm known; kCache every reader known (a writer made
-  // later matches at once on our side); kOne discovered().
+  // Discovery is far enough for the run: kAll and kGroups discovered() and
+  // every writer of the swarm known; kCache every reader known (a writer
+  // made later matches at once on our side).
   bool ready();
   void stop_counting();
 
  private:
   void run();
-  Entity& writer_for(uint32_t dest);
+  // Where a message to robot `dest` is written: its own partition, or its
+  // group's (kGroups).
+  uint32_t group_of(uint32_t dest) const;
+  std::string partition_of_group(uint32_t group) const;
+  // The groups robot `r` writes to at start (kAll, kGroups), at most max_writers.
+  std::vector<uint32_t> groups_written_by(uint32_t r) const;
+  Entity& writer_for(uint32_t group);
   uint32_t matched_peers_locked() const;  // writers_mu_ held
 
   uint32_t self_;
@@ -127,12 +143,12 @@ class DdsRadio : public Radio {
   Entity topic_;
   Entity subscriber_;
   Entity reader_;
-  Entity reader_topic_;  // kOne: the reader's own topic entity, with the filter
+  Entity reader_topic_;  // kGroups: the reader's own topic entity, with the filter
   Entity publications_;   // DCPSPublication, until stop_counting()
   Entity subscriptions_;  // DCPSSubscription, likewise
   uint64_t writers_known_ = 0, readers_known_ = 0;
   mutable std::mutex writers_mu_;  // writers_ and lru_ (the thread may evict)
-  std::map<uint32_t, std::pair<Entity, Entity>> writers_;  // dest -> (publisher, writer)
+  std::map<uint32_t, std::pair<Entity, Entity>> writers_;  // group -> (publisher, writer)
   std::list<uint32_t> lru_;                                // most recent first
   std::unique_ptr<WaitSet> waitset_;
 

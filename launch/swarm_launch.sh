@@ -23,8 +23,10 @@ usage: launch/swarm_launch.sh [options] [-- experiment flags for every process]
                      carries multicast (launch/netns.sh), with --multicast;
                      the namespace is deleted at the end. Fastest on one machine
   --radio-loss P     Cyclone drops P per mille of each robot's gossip packets
-  --gossip-writers MODE  how robots address gossip: all (default), cache or
-                     one (robot_node --help; docs/distributed.md)
+  --gossip-writers MODE  how robots address gossip: groups (default), all or
+                     cache (robot_node --help; docs/distributed.md)
+  --gossip-groups G  groups for --gossip-writers groups (default: the
+                     newscast cache size)
   --force            the run folder may hold an earlier run: its files are
                      deleted first (without --force such a folder is refused,
                      since its robots would resume from their checkpoints)
@@ -44,7 +46,8 @@ out=""
 bin="$root/build"
 dds_config=""
 radio_loss=0
-gossip_writers=all
+gossip_writers=groups
+gossip_groups=()
 multicast=0
 netns=""
 force=0
@@ -59,6 +62,7 @@ while [ $# -gt 0 ]; do
     --dds-config) dds_config="$2"; shift 2 ;;
     --radio-loss) radio_loss="$2"; shift 2 ;;
     --gossip-writers) gossip_writers="$2"; shift 2 ;;
+    --gossip-groups) gossip_groups=(--gossip-groups "$2"); shift 2 ;;
     --multicast) multicast=1; shift ;;
     --netns) netns="swarm-$$"; multicast=1; shift ;;
     --force) force=1; shift ;;
@@ -68,7 +72,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 case "$robots" in ''|*[!0-9]*) echo "swarm_launch: --robots takes a number" >&2; exit 2 ;; esac
-case "$gossip_writers" in all|cache|one) ;; *) echo "swarm_launch: --gossip-writers takes all, cache or one" >&2; exit 2 ;; esac
+case "$gossip_writers" in groups|all|cache) ;; *) echo "swarm_launch: --gossip-writers takes groups, all or cache" >&2; exit 2 ;; esac
 if [ -z "$domain" ]; then domain=$(( (RANDOM % 110) * 2 + 10 )); fi
 if [ -z "$out" ]; then out="runs/distributed/$(date +%Y%m%d-%H%M%S)"; fi
 for p in bin/world_server bin/robot_node bin/monitor; do
@@ -126,8 +130,8 @@ start monitor "$bin/bin/monitor" "${common[@]}"
 start world_server "$bin/bin/world_server" "${common[@]}"
 world_pid="${pids[1]}"
 for i in $(seq 0 $((robots - 1))); do
-  start "robot-$i" "$bin/bin/robot_node" "${common[@]}" --id "$i" --radio-loss-permille "$radio_loss" \
-      --gossip-writers "$gossip_writers"
+  start "robot-$i" "$bin/bin/robot_node" "${common[@]}" --id "$i" --radio-loss-permille "$radio_loss" --join-timeout 120 \
+      --gossip-writers "$gossip_writers" "${gossip_groups[@]}"
 done
 
 # The world's progress line is the run's; show it while it runs.

@@ -9,7 +9,7 @@
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
-robots=50; ticks=8000; repeat=3; bin="$root/build"; modes="all cache one"; launch=(); extra=()
+robots=50; ticks=8000; repeat=3; bin="$root/build"; modes="all groups:20 groups:10"; launch=(); extra=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --robots) robots="$2"; shift 2 ;;
@@ -18,13 +18,13 @@ while [ $# -gt 0 ]; do
     --bin) bin="$2"; shift 2 ;;
     --modes) modes="$2"; shift 2 ;;
     --netns) launch+=(--netns); shift ;;
-    --help|-h) echo "usage: $0 [--robots N] [--ticks N] [--repeat K] [--bin BUILD] [--modes 'all cache one'] [--netns] [-- experiment flags]"; exit 0 ;;
+    --help|-h) echo "usage: $0 [--robots N] [--ticks N] [--repeat K] [--bin BUILD] [--modes 'all cache groups:G ...'] [--netns] [-- experiment flags]"; exit 0 ;;
     --) shift; extra=("$@"); break ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
 done
 for m in $modes; do
-  case "$m" in all|cache|one) ;; *) echo "unknown mode $m (all, cache, one)" >&2; exit 2 ;; esac
+  case "$m" in all|cache|groups:[1-9]*) ;; *) echo "unknown mode $m (all, cache, groups:G)" >&2; exit 2 ;; esac
 done
 work="$(mktemp -d /tmp/swarm-writers.XXXXXX)"
 trap 'rm -rf "$work"' EXIT
@@ -39,8 +39,10 @@ for k in $(seq "$repeat"); do
   for m in $modes; do
     base=$(( (RANDOM % 100) * 2 + 20 ))
     out="$work/$m.$k"
+    how=(--gossip-writers "${m%%:*}")
+    [ "${m#groups:}" != "$m" ] && how+=(--gossip-groups "${m#groups:}")
     "$root/launch/swarm_launch.sh" --bin "$bin" --robots "$robots" --domain "$base" --out "$out" \
-        --gossip-writers "$m" "${launch[@]}" -- --ticks "$ticks" --seasons 2 "${extra[@]}" >/dev/null 2>&1
+        "${how[@]}" "${launch[@]}" -- --ticks "$ticks" --seasons 2 "${extra[@]}" >/dev/null 2>&1
     rc=$?
     t=$(grep "ticks in" "$out/logs/world_server.stderr" | tail -1 | grep -o '([0-9]* ticks/s)' | grep -o '[0-9]*')
     s=$(grep -o "robots after [0-9.]*s" "$out/world_server.log" | grep -o "[0-9.]*s$")

@@ -141,6 +141,7 @@ TEST(DdsInspectTest, DiscoveryListsEveryEndpointOfALargeSwarm) {
   DdsInspector insp(inspect_def(174, {}));
   RadioDef rd;
   rd.domain = radio_domain(174);
+  rd.writers = GossipWriters::kAll;  // a writer per peer
   for (uint32_t p = 1; p <= 80; ++p) rd.peers.push_back(p);
   rd.max_writers = 80;
   DdsRadio radio(0, rd);  // 80 gossip writers and a reader

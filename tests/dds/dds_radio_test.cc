@@ -40,6 +40,7 @@ TEST_P(AddressingTest, AddressedMessageReachesOnlyItsDestination) {
   const auto [writers, domain] = GetParam();
   RadioDef d = def_for(domain, writers);
   d.peers = {0, 1, 2};
+  d.groups = 2;  // {0, 2} and {1}
   DdsRadio r0(0, d), r1(1, d), r2(2, d);
   for (DdsRadio* r : {&r0, &r1, &r2}) {
     ASSERT_TRUE(eventually([] { std::this_thread::yield(); }, [&] { return r->ready(); }))
@@ -64,19 +65,21 @@ TEST_P(AddressingTest, AddressedMessageReachesOnlyItsDestination) {
   ASSERT_EQ(m.items.size(), 1u);
   EXPECT_EQ(m.items[0].population[0].genes.size(), 85u);
   EXPECT_EQ(m.items[0].population[0].fitness, 1.5);
-  // kOne's filter keeps what is foreign out of the reader altogether.
+  // kGroups's filter keeps what is foreign (robot 2 shares robot 0's
+  // group of 2) out of the reader altogether.
   EXPECT_EQ(r1.counters().dropped_foreign, 0u);
   EXPECT_EQ(r2.counters().dropped_foreign, 0u);
   EXPECT_EQ(r2.counters().received, 0u);
-  // Writers: kAll one per peer at start; kCache the one it used; kOne one.
+  // Writers: kAll one per peer at start; kCache the one it used; kGroups
+  // one per group, its own included (robot 2 is in it).
   const uint64_t made = r0.counters().writers_made;
-  EXPECT_EQ(made, writers == GossipWriters::kAll ? 2u : 1u);
+  EXPECT_EQ(made, writers == GossipWriters::kCache ? 1u : 2u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Writers, AddressingTest,
                          ::testing::Values(std::pair{GossipWriters::kAll, 160u},
                                            std::pair{GossipWriters::kCache, 176u},
-                                           std::pair{GossipWriters::kOne, 178u}),
+                                           std::pair{GossipWriters::kGroups, 178u}),
                          [](const auto& info) { return std::string(to_string(info.param.first)); });
 
 // kCache keeps at most max_writers, the least recently used going first.
@@ -98,13 +101,25 @@ TEST(DdsRadioTest, CacheWritersStayWithinTheirBound) {
   EXPECT_EQ(r0.counters().writers_evicted, 1u);
 }
 
+// What the inspector reads to see the gossip to robots 0..K-1.
+TEST(GossipWritersTest, PartitionsOfTheFirstReceivers) {
+  using V = std::vector<std::string>;
+  EXPECT_EQ(gossip_partitions(0, 0), (V{"robot.*", "group.*"}));
+  EXPECT_EQ(gossip_partitions(0, 7), (V{"robot.*", "group.*"}));
+  EXPECT_EQ(gossip_partitions(3, 0), (V{"robot.0", "robot.1", "robot.2"}));
+  EXPECT_EQ(gossip_partitions(4, 3),
+            (V{"robot.0", "robot.1", "robot.2", "robot.3", "group.0", "group.1", "group.2"}));
+  EXPECT_EQ(gossip_partitions(2, 3), (V{"robot.0", "robot.1", "group.0", "group.1"}));
+}
+
 TEST(GossipWritersTest, ParsesItsThreeNamesOnly) {
   GossipWriters w = GossipWriters::kAll;
-  for (const char* s : {"all", "cache", "one"}) {
+  for (const char* s : {"all", "cache", "groups"}) {
     ASSERT_TRUE(parse_gossip_writers(s, &w)) << s;
     EXPECT_STREQ(to_string(w), s);
   }
   EXPECT_FALSE(parse_gossip_writers("All", &w));
+  EXPECT_FALSE(parse_gossip_writers("one", &w));
   EXPECT_FALSE(parse_gossip_writers("", &w));
 }
 
