@@ -29,8 +29,10 @@ std::string built_in_base(uint32_t id, const NetworkDef& net) {
 
 std::string domain_config(uint32_t id, const NetworkDef& net, int xmit_loss_permille) {
   std::string role;
-  if (!net.role_fragment_size.empty() || !net.role_max_message_size.empty()) {
+  if (!net.role_fragment_size.empty() || !net.role_max_message_size.empty() ||
+      !net.role_allow_multicast.empty()) {
     role += "<General>";
+    if (!net.role_allow_multicast.empty()) role += element("AllowMulticast", net.role_allow_multicast);
     if (!net.role_fragment_size.empty()) role += element("FragmentSize", net.role_fragment_size);
     if (!net.role_max_message_size.empty()) {
       role += element("MaxMessageSize", net.role_max_message_size);

@@ -46,6 +46,9 @@ struct NetworkDef {
   bool single_receive_thread = false;  // Internal/MultipleReceiveThreads false
   std::string role_receive_buffer;     // socket receive buffer to ask for; "" = 1 MiB
   bool no_shared_memory = false;       // SharedMemory/Enable false
+  // General/AllowMulticast for this role; "" = the base's. The radio's
+  // groups take "spdp" (DdsRadio).
+  std::string role_allow_multicast;
 };
 
 // The radio's role: a full newscast message is ~43 kB; in 4000 B fragments

@@ -75,15 +75,20 @@ const char* to_string(GossipWriters w) {
 
 DdsRadio::DdsRadio(uint32_t self, const RadioDef& def)
     : self_(self), def_(def), incarnation_(std::random_device{}()) {
-  domain_ = acquire_domain(def.domain,
-                           domain_config(def.domain, radio_network(def.net), def.xmit_loss_permille));
+  if (def_.writers == GossipWriters::kGroups && def_.groups == 0) def_.groups = 1;
+  NetworkDef net = radio_network(def.net);
+  // With multicast, a writer with more than one reader sends once to the
+  // readers' multicast address, and on one host every participant takes
+  // it (Linux delivers a group's datagrams to every socket bound to the
+  // port): every robot would take every group's gossip. Discovery only.
+  if (net.multicast && def_.writers == GossipWriters::kGroups) net.role_allow_multicast = "spdp";
+  domain_ = acquire_domain(def.domain, domain_config(def.domain, net, def.xmit_loss_permille));
   Qos pq;
   if (!def.identity.empty()) pq.user_data(def.identity);
   participant_ = create_participant(def.domain, &pq);
   Qos tq;
   tq.best_effort();
   topic_ = create_topic(participant_, &swarm_dds_Gossip_desc, kTopic, &tq);
-  if (def_.writers == GossipWriters::kGroups && def_.groups == 0) def_.groups = 1;
   const bool grouped = def_.writers == GossipWriters::kGroups;
   Qos sq;
   sq.partition(partition_of_group(group_of(self)));

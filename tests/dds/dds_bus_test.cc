@@ -216,6 +216,18 @@ TEST(DdsConfigTest, RadioHasOneReceiveThreadItsLossAndItsDatagramSize) {
   EXPECT_EQ(domain_config(7, NetworkDef{}).find(','), std::string::npos);
 }
 
+// The radio's groups over multicast: discovery by multicast, data unicast.
+TEST(DdsConfigTest, ARoleMayAllowMulticastForDiscoveryOnly) {
+  NetworkDef net = radio_network(NetworkDef{});
+  net.multicast = true;
+  net.role_allow_multicast = "spdp";
+  const std::string xml = domain_config(7, net);
+  const size_t role = xml.find(",<CycloneDDS>");
+  ASSERT_NE(role, std::string::npos);
+  EXPECT_NE(xml.find("<AllowMulticast>true</AllowMulticast>"), std::string::npos);
+  EXPECT_NE(xml.find("<General><AllowMulticast>spdp</AllowMulticast>", role), std::string::npos);
+}
+
 TEST(DdsConfigTest, AGivenFileKeepsTheRadiosSettingsAndLosesItsSharedMemory) {
   NetworkDef given;
   given.config_xml = "<?xml version=\"1.0\"?><!-- a, b --><CycloneDDS><Domain id=\"any\">"
