@@ -5,7 +5,6 @@
 // the run folder. Header-only; the programs' own glue, included by nothing
 // outside apps/.
 
-#include <algorithm>
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -77,10 +76,18 @@ inline bool load_process_setup(const Flags& flags, const char* program, ProcessS
     return false;
   }
   if (!load_network_flags(flags, program, &out->domain, &out->net)) return false;
-  // Unicast discovery reaches participant indices 0..max only: a swarm of N
-  // robots has N + 2 participants on the body domain.
-  out->net.max_participant_index =
-      std::max(out->net.max_participant_index, static_cast<int>(out->setup.world.robot_count) + 20);
+  // Unicast discovery on one host gives each participant a numbered pair of
+  // ports, 2 per participant within the 250 Cyclone keeps per domain: a
+  // swarm of N robots has N + 2 participants (and an inspector) there.
+  const auto robots = static_cast<int>(out->setup.world.robot_count);
+  if (!out->net.multicast && out->net.config_xml.empty() &&
+      robots + 5 > out->net.max_participant_index) {
+    std::cerr << program << ": a unicast swarm on one host holds at most "
+              << out->net.max_participant_index - 5 << " robots (Cyclone numbers 2 ports per "
+              << "participant within 250 per domain), not " << robots
+              << "; run it with multicast (--multicast, or launch/swarm_launch.sh --netns)\n";
+    return false;
+  }
   return true;
 }
 

@@ -16,9 +16,16 @@ std::string built_in_base(uint32_t id, const NetworkDef& net) {
   }
   xml += element("AllowMulticast", net.multicast ? "true" : "false");
   xml += element("FragmentSize", net.fragment_size);
-  xml += "</General><Discovery><ParticipantIndex>auto</ParticipantIndex>";
-  xml += element("MaxAutoParticipantIndex", std::to_string(net.max_participant_index));
-  if (!net.multicast) xml += "<Peers><Peer address=\"localhost\"/></Peers>";
+  xml += "</General><Discovery>";
+  if (net.multicast) {
+    // Discovery by multicast needs no numbered ports: any number of
+    // participants (a swarm of 200 robots needs more than 250 ports).
+    xml += element("ParticipantIndex", "none");
+  } else {
+    xml += element("ParticipantIndex", "auto");
+    xml += element("MaxAutoParticipantIndex", std::to_string(net.max_participant_index));
+    xml += "<Peers><Peer address=\"localhost\"/></Peers>";
+  }
   if (!net.lease_duration.empty()) xml += element("LeaseDuration", net.lease_duration);
   if (!net.spdp_interval.empty()) xml += element("SPDPInterval", net.spdp_interval);
   xml += "</Discovery></Domain></CycloneDDS>";

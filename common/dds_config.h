@@ -17,7 +17,9 @@ namespace swarm::dds {
 struct NetworkDef {
   // Loopback without multicast (this machine's lo has none): unicast
   // discovery to localhost. MaxAutoParticipantIndex must exceed the number
-  // of processes (the default of 9 fails past 9 processes).
+  // of processes (the default of 9 fails past 9 processes), and 2 ports a
+  // participant must fit in the 250 of a domain: past 115 robots, only
+  // multicast (no numbered ports) will do.
   // multicast = true: lo (or `interface`) carries multicast, as in a network
   // namespace made for it (docs/distributed.md): the Frame leaves as one
   // send instead of one per robot and discovery needs no peer list.

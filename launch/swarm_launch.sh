@@ -27,6 +27,9 @@ usage: launch/swarm_launch.sh [options] [-- experiment flags for every process]
                      cache (robot_node --help; docs/distributed.md)
   --gossip-groups G  groups for --gossip-writers groups (default: the
                      newscast cache size)
+  --start-timeout S  the world waits at most S seconds for every robot to be
+                     ready (default 120); the robots as long to join and 3/4
+                     of it for the radio's discovery, the monitor 180 s more
   --force            the run folder may hold an earlier run: its files are
                      deleted first (without --force such a folder is refused,
                      since its robots would resume from their checkpoints)
@@ -48,6 +51,7 @@ dds_config=""
 radio_loss=0
 gossip_writers=groups
 gossip_groups=()
+start_timeout=120
 multicast=0
 netns=""
 force=0
@@ -63,6 +67,7 @@ while [ $# -gt 0 ]; do
     --radio-loss) radio_loss="$2"; shift 2 ;;
     --gossip-writers) gossip_writers="$2"; shift 2 ;;
     --gossip-groups) gossip_groups=(--gossip-groups "$2"); shift 2 ;;
+    --start-timeout) start_timeout="$2"; shift 2 ;;
     --multicast) multicast=1; shift ;;
     --netns) netns="swarm-$$"; multicast=1; shift ;;
     --force) force=1; shift ;;
@@ -72,6 +77,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 case "$robots" in ''|*[!0-9]*) echo "swarm_launch: --robots takes a number" >&2; exit 2 ;; esac
+case "$start_timeout" in ''|*[!0-9]*) echo "swarm_launch: --start-timeout takes seconds" >&2; exit 2 ;; esac
 case "$gossip_writers" in groups|all|cache) ;; *) echo "swarm_launch: --gossip-writers takes groups, all or cache" >&2; exit 2 ;; esac
 if [ -z "$domain" ]; then domain=$(( (RANDOM % 110) * 2 + 10 )); fi
 if [ -z "$out" ]; then out="runs/distributed/$(date +%Y%m%d-%H%M%S)"; fi
@@ -126,11 +132,12 @@ interrupted=0
 trap 'interrupted=1; stop_all' INT TERM
 
 echo "swarm_launch: $robots robots on DDS domain $domain${netns:+ in network namespace $netns}, run folder $out" >&2
-start monitor "$bin/bin/monitor" "${common[@]}"
-start world_server "$bin/bin/world_server" "${common[@]}"
+start monitor "$bin/bin/monitor" "${common[@]}" --start-timeout $((start_timeout + 180))
+start world_server "$bin/bin/world_server" "${common[@]}" --start-timeout "$start_timeout"
 world_pid="${pids[1]}"
 for i in $(seq 0 $((robots - 1))); do
-  start "robot-$i" "$bin/bin/robot_node" "${common[@]}" --id "$i" --radio-loss-permille "$radio_loss" --join-timeout 120 \
+  start "robot-$i" "$bin/bin/robot_node" "${common[@]}" --id "$i" --radio-loss-permille "$radio_loss" --join-timeout "$start_timeout" \
+      --discovery-timeout $((start_timeout * 3 / 4)) \
       --gossip-writers "$gossip_writers" "${gossip_groups[@]}"
 done
 

@@ -226,6 +226,9 @@ TEST(DdsConfigTest, ARoleMayAllowMulticastForDiscoveryOnly) {
   ASSERT_NE(role, std::string::npos);
   EXPECT_NE(xml.find("<AllowMulticast>true</AllowMulticast>"), std::string::npos);
   EXPECT_NE(xml.find("<General><AllowMulticast>spdp</AllowMulticast>", role), std::string::npos);
+  // No numbered ports with multicast: any number of participants.
+  EXPECT_NE(xml.find("<ParticipantIndex>none</ParticipantIndex>"), std::string::npos);
+  EXPECT_EQ(xml.find("MaxAutoParticipantIndex"), std::string::npos);
 }
 
 TEST(DdsConfigTest, AGivenFileKeepsTheRadiosSettingsAndLosesItsSharedMemory) {
