@@ -46,34 +46,36 @@ TEST_P(AddressingTest, AddressedMessageReachesOnlyItsDestination) {
     ASSERT_TRUE(eventually([] { std::this_thread::yield(); }, [&] { return r->ready(); }))
         << to_string(writers);
   }
-  std::vector<GossipMessage> got1, got2;
+  // Robot 1 writes to robot 2: in groups into group.0, which robot 0's
+  // reader shares, so only the filter keeps robot 0 from taking it.
+  std::vector<GossipMessage> got0, got2;
   uint64_t id = 0;
-  // Best-effort and the writer is made on first use: repeat until matched.
+  // Best-effort and the writer may be made on first use: repeat until matched.
   ASSERT_TRUE(eventually(
       [&] {
-        r0.send(message(0, 1, ++id), 5);
-        r1.receive(1, 6, got1);
+        r1.send(message(1, 2, ++id), 5);
+        r0.receive(0, 6, got0);
         r2.receive(2, 6, got2);
         std::this_thread::yield();
       },
-      [&] { return !got1.empty(); }));
-  r2.receive(2, 6, got2);
-  EXPECT_TRUE(got2.empty());
-  const GossipMessage& m = got1.front();
-  EXPECT_EQ(m.sender, 0u);
-  EXPECT_EQ(m.destination, 1u);
+      [&] { return !got2.empty(); }));
+  ASSERT_TRUE(eventually([] { std::this_thread::yield(); },
+                         [&] { return r2.counters().received == r1.counters().sent; }));
+  r0.receive(0, 6, got0);
+  EXPECT_TRUE(got0.empty());
+  const GossipMessage& m = got2.front();
+  EXPECT_EQ(m.sender, 1u);
+  EXPECT_EQ(m.destination, 2u);
   ASSERT_EQ(m.items.size(), 1u);
   EXPECT_EQ(m.items[0].population[0].genes.size(), 85u);
   EXPECT_EQ(m.items[0].population[0].fitness, 1.5);
-  // kGroups's filter keeps what is foreign (robot 2 shares robot 0's
-  // group of 2) out of the reader altogether.
-  EXPECT_EQ(r1.counters().dropped_foreign, 0u);
+  // What is foreign never reaches robot 0's reader: not taken, not dropped.
+  EXPECT_EQ(r0.counters().received, 0u);
+  EXPECT_EQ(r0.counters().dropped_foreign, 0u);
   EXPECT_EQ(r2.counters().dropped_foreign, 0u);
-  EXPECT_EQ(r2.counters().received, 0u);
-  // Writers: kAll one per peer at start; kCache the one it used; kGroups
-  // one per group, its own included (robot 2 is in it).
-  const uint64_t made = r0.counters().writers_made;
-  EXPECT_EQ(made, writers == GossipWriters::kCache ? 1u : 2u);
+  // Robot 1's writers: kAll one per peer at start; kCache the one it used;
+  // kGroups one for group 0 (its own group holds only itself).
+  EXPECT_EQ(r1.counters().writers_made, writers == GossipWriters::kAll ? 2u : 1u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Writers, AddressingTest,
