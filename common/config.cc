@@ -5,7 +5,9 @@
 #include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>
 
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -88,8 +90,28 @@ ConfigError ExperimentFile::error_at(const std::string& field_path,
   return err;
 }
 
+bool run_name_is_plain(const std::string& name) {
+  if (name.empty() || name.size() > 100 || name[0] == '.') return false;
+  for (unsigned char c : name) {
+    if (!(std::isalnum(c) || c == '-' || c == '_' || c == '.')) return false;
+  }
+  return true;
+}
+
 std::vector<ConfigError> ExperimentFile::load(const std::string& path) {
   file_ = path;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    return {{path, 0, 0, "", "is a folder, not an experiment file"}};
+  }
+  // An experiment file is a few hundred lines; a huge one is a mistake
+  // (and a million obstacles would run until killed).
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxExperimentFileBytes) {
+    return {{path, 0, 0, "",
+             "is " + std::to_string(size) + " bytes; an experiment file may hold at most " +
+                 std::to_string(kMaxExperimentFileBytes)}};
+  }
   std::string text;
   if (!read_file(path, &text)) return {{path, 0, 0, "", "cannot open file"}};
   return parse(text, path);
@@ -123,6 +145,10 @@ std::vector<ConfigError> ExperimentFile::parse(const std::string& text, const st
     check(!has || (finite(v) && v > 0.0), field, "must be > 0 (got " + std::to_string(v) + ")");
   };
   const auto& e = exp_;
+  // The name is a folder under runs/: one path component of plain characters.
+  check(!e.has_name() || run_name_is_plain(e.name()), "name",
+        "must be 1-100 letters, digits, '-', '_' or '.', not starting with '.' (it names the "
+        "run's folder under runs/)");
   check(!e.has_ticks() || e.ticks() >= 1, "ticks", "must be >= 1");
   check(!e.has_robots() || (e.robots() >= 1 && e.robots() <= 1000), "robots",
         "must be in [1, 1000] (got " + std::to_string(e.robots()) + ")");

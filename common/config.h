@@ -22,6 +22,12 @@ struct ConfigError {
 
 std::string to_string(const std::vector<ConfigError>& errors);
 
+// Experiment files larger than this are refused.
+inline constexpr uintmax_t kMaxExperimentFileBytes = 1u << 20;
+// A run's name names its folder under runs/: 1-100 of [A-Za-z0-9._-], not
+// starting with '.' (so no "..", no '/', nothing a file system would mangle).
+bool run_name_is_plain(const std::string& name);
+
 class ExperimentFile {
  public:
   ExperimentFile();

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 namespace swarm {
 namespace {
 
@@ -101,6 +103,38 @@ TEST(ConfigTest, MissingFileIsAnError) {
   const auto errors = f.load("/nonexistent/exp.txtpb");
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_NE(errors[0].to_string().find("cannot open"), std::string::npos);
+}
+
+TEST(ConfigTest, AFolderIsNoExperimentFile) {
+  ExperimentFile f;
+  const auto errors = f.load(::testing::TempDir());
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].to_string().find("is a folder"), std::string::npos) << errors[0].to_string();
+}
+
+TEST(ConfigTest, AHugeFileIsRefusedUnread) {
+  const std::string path = ::testing::TempDir() + "/huge.txtpb";
+  {
+    std::ofstream out(path);
+    for (int i = 0; i < 40000; ++i) out << "arena { obstacle { min_x: 1 min_y: 1 max_x: 2 max_y: 2 } }\n";
+  }
+  ExperimentFile f;
+  const auto errors = f.load(path);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].to_string().find("at most 1048576"), std::string::npos) << errors[0].to_string();
+}
+
+// The name becomes a folder under runs/: nothing that leaves it.
+TEST(ConfigTest, ANameThatIsNoPlainFolderNameIsRefusedAtItsLine) {
+  for (const char* bad : {"../../x", "a/b", ".hidden", "", "caf\xc3\xa9", "tab\there"}) {
+    const auto errors = parse(std::string("ticks: 5\nname: \"") + bad + "\"\n");
+    ASSERT_EQ(errors.size(), 1u) << bad;
+    EXPECT_EQ(errors[0].field, "name") << bad;
+    EXPECT_EQ(errors[0].line, 2) << bad;
+  }
+  EXPECT_TRUE(parse("name: \"season1-tau_256.v2\"\n").empty());
+  EXPECT_TRUE(run_name_is_plain(std::string(100, 'a')));
+  EXPECT_FALSE(run_name_is_plain(std::string(101, 'a')));
 }
 
 TEST(ConfigTest, ErrorAtPointsAtNestedField) {
