@@ -90,6 +90,13 @@ ConfigError ExperimentFile::error_at(const std::string& field_path,
   return err;
 }
 
+// 1e300 rather than 1.000000e+300.
+static std::string compact(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
 bool run_name_is_plain(const std::string& name) {
   if (name.empty() || name.size() > 100 || name[0] == '.') return false;
   for (unsigned char c : name) {
@@ -144,6 +151,17 @@ std::vector<ConfigError> ExperimentFile::parse(const std::string& text, const st
   auto positive = [&](bool has, double v, const std::string& field) {
     check(!has || (finite(v) && v > 0.0), field, "must be > 0 (got " + std::to_string(v) + ")");
   };
+  // Lengths and speeds of this world: positive and at most `max` (a body
+  // faster than 1e300 units a tick, or an arena of 1e300, runs nothing).
+  auto length = [&](bool has, double v, double max, const std::string& field) {
+    check(!has || (finite(v) && v > 0.0 && v <= max), field,
+          "must be in (0, " + compact(max) + "] (got " + compact(v) + ")");
+  };
+  // Tick counts that end within any run we can make.
+  auto ticks_within = [&](bool has, uint64_t v, uint64_t max, const std::string& field) {
+    check(!has || (v >= 1 && v <= max), field,
+          "must be in [1, " + std::to_string(max) + "] ticks (got " + std::to_string(v) + ")");
+  };
   const auto& e = exp_;
   // The name is a folder under runs/: one path component of plain characters.
   check(!e.has_name() || run_name_is_plain(e.name()), "name",
@@ -158,8 +176,8 @@ std::vector<ConfigError> ExperimentFile::parse(const std::string& text, const st
   }
   if (e.has_arena()) {
     const auto& a = e.arena();
-    positive(a.has_width(), a.width(), "arena.width");
-    positive(a.has_height(), a.height(), "arena.height");
+    length(a.has_width(), a.width(), 1e5, "arena.width");
+    length(a.has_height(), a.height(), 1e5, "arena.height");
     for (const auto& b : a.obstacle()) {
       check(finite(b.min_x() + b.min_y() + b.max_x() + b.max_y()) && b.min_x() < b.max_x() &&
                 b.min_y() < b.max_y(),
@@ -168,17 +186,17 @@ std::vector<ConfigError> ExperimentFile::parse(const std::string& text, const st
   }
   if (e.has_body()) {
     const auto& b = e.body();
-    positive(b.has_diameter(), b.diameter(), "body.diameter");
-    positive(b.has_max_speed(), b.max_speed(), "body.max_speed");
+    length(b.has_diameter(), b.diameter(), 1000, "body.diameter");
+    length(b.has_max_speed(), b.max_speed(), 1000, "body.max_speed");
     check(!b.has_max_turn_deg() || (b.max_turn_deg() > 0 && b.max_turn_deg() <= 180),
           "body.max_turn_deg", "must be in (0, 180]");
-    positive(b.has_proximity_range(), b.proximity_range(), "body.proximity_range");
-    positive(b.has_plant_ray_range(), b.plant_ray_range(), "body.plant_ray_range");
-    positive(b.has_smell_range(), b.smell_range(), "body.smell_range");
+    length(b.has_proximity_range(), b.proximity_range(), 1e5, "body.proximity_range");
+    length(b.has_plant_ray_range(), b.plant_ray_range(), 1e5, "body.plant_ray_range");
+    length(b.has_smell_range(), b.smell_range(), 1e5, "body.smell_range");
   }
   if (e.has_plants()) {
     const auto& p = e.plants();
-    positive(p.has_radius(), p.radius(), "plants.radius");
+    length(p.has_radius(), p.radius(), 1000, "plants.radius");
     for (auto [has, v, name] : {std::tuple{p.has_season1_count(), p.season1_count(), "plants.season1_count"},
                                 std::tuple{p.has_season2_count(), p.season2_count(), "plants.season2_count"},
                                 std::tuple{p.has_season3_count(), p.season3_count(), "plants.season3_count"}}) {
@@ -187,10 +205,11 @@ std::vector<ConfigError> ExperimentFile::parse(const std::string& text, const st
   }
   if (e.has_tau()) {
     const auto& t = e.tau();
-    if (t.has_fixed()) check(t.fixed() >= 1, "tau.fixed", "must be >= 1 tick");
+    ticks_within(t.has_fixed(), t.fixed(), kMaxTau, "tau.fixed");
     if (t.has_self_adaptive()) {
       const auto& s = t.self_adaptive();
-      check(!s.has_min() || s.min() >= 1, "tau.self_adaptive.min", "must be >= 1 tick");
+      ticks_within(s.has_min(), s.min(), kMaxTau, "tau.self_adaptive.min");
+      ticks_within(s.has_max(), s.max(), kMaxTau, "tau.self_adaptive.max");
       check(!(s.has_min() && s.has_max()) || s.min() <= s.max(), "tau.self_adaptive.max",
             "must be >= tau.self_adaptive.min");
     }
@@ -218,9 +237,8 @@ std::vector<ConfigError> ExperimentFile::parse(const std::string& text, const st
     const auto& n = e.newscast();
     check(!n.has_cache_size() || (n.cache_size() >= 1 && n.cache_size() <= 1000),
           "newscast.cache_size", "must be in [1, 1000]");
-    check(!n.has_period() || n.period() >= 1, "newscast.period", "must be >= 1 tick");
-    check(!n.has_reply_timeout() || n.reply_timeout() >= 1, "newscast.reply_timeout",
-          "must be >= 1 tick");
+    ticks_within(n.has_period(), n.period(), kMaxTau, "newscast.period");
+    ticks_within(n.has_reply_timeout(), n.reply_timeout(), kMaxTau, "newscast.reply_timeout");
   }
   if (e.has_radio()) {
     const auto& r = e.radio();
@@ -231,6 +249,8 @@ std::vector<ConfigError> ExperimentFile::parse(const std::string& text, const st
     prob(r.has_loss_in_bad(), r.loss_in_bad(), "radio.loss_in_bad");
     prob(r.has_duplicate(), r.duplicate(), "radio.duplicate");
     prob(r.has_reorder(), r.reorder(), "radio.reorder");
+    check(!r.has_delay() || r.delay() <= 100000, "radio.delay",
+          "must be at most 100000 ticks (got " + std::to_string(r.delay()) + ")");
     check(!r.has_reorder_max_ticks() || (r.reorder_max_ticks() >= 1 && r.reorder_max_ticks() <= 100000),
           "radio.reorder_max_ticks", "must be in [1, 100000]");
     check(!(r.reorder() > 0) || r.reorder_max_ticks() >= 1, "radio.reorder",

@@ -22,6 +22,9 @@ struct ConfigError {
 
 std::string to_string(const std::vector<ConfigError>& errors);
 
+// Evaluation times, newscast periods and timeouts longer than this (ticks)
+// are refused: 10 million, two-thirds of the paper's whole run.
+inline constexpr uint64_t kMaxTau = 10'000'000;
 // Experiment files larger than this are refused.
 inline constexpr uintmax_t kMaxExperimentFileBytes = 1u << 20;
 // A run's name names its folder under runs/: 1-100 of [A-Za-z0-9._-], not

@@ -137,6 +137,27 @@ TEST(ConfigTest, ANameThatIsNoPlainFolderNameIsRefusedAtItsLine) {
   EXPECT_FALSE(run_name_is_plain(std::string(101, 'a')));
 }
 
+// Values no run could use are refused at their field: a body faster than
+// 1e300 a tick, an evaluation or a radio delay of 4e9 ticks.
+TEST(ConfigTest, PhysicallyImpossibleValuesAreRefused) {
+  const std::pair<const char*, const char*> bad[] = {
+      {"body { max_speed: 1e300 }", "body.max_speed"},
+      {"body { diameter: 2000 }", "body.diameter"},
+      {"arena { width: 1e9 }", "arena.width"},
+      {"plants { radius: 1e6 }", "plants.radius"},
+      {"tau { fixed: 4000000000 }", "tau.fixed"},
+      {"tau { self_adaptive { max: 4000000000 } }", "tau.self_adaptive.max"},
+      {"newscast { period: 4000000000 }", "newscast.period"},
+      {"radio { delay: 4000000000 }", "radio.delay"},
+  };
+  for (const auto& [text, field] : bad) {
+    const auto errors = parse(text);
+    ASSERT_EQ(errors.size(), 1u) << text;
+    EXPECT_EQ(errors[0].field, field) << text << ": " << errors[0].to_string();
+  }
+  EXPECT_TRUE(parse("body { max_speed: 4 diameter: 9 } tau { fixed: 10000000 } radio { delay: 100000 }").empty());
+}
+
 TEST(ConfigTest, ErrorAtPointsAtNestedField) {
   ExperimentFile f;
   ASSERT_TRUE(f.parse("seed: 3\ntau {\n  self_adaptive {\n    min: 9000\n  }\n}\n", "x").empty());
