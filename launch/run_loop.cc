@@ -127,8 +127,16 @@ proto::RunSummary make_summary(const Setup& s, const monitor::SwarmMetrics& m, u
 RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::atomic<bool>& stop,
                        std::ostream& log) {
   const std::string& dir = setup.out_dir;
-  const monitor::RunFolder folder = monitor::inspect_run_folder(dir).state;
+  const monitor::RunFolderInfo info = monitor::inspect_run_folder(dir);
+  const monitor::RunFolder folder = info.state;
   if (!opt.force) {
+    // Files of a run that left no checkpoint (nothing to resume, so with
+    // --resume, as the sweep runs, it starts over): not ours to overwrite.
+    if (folder == monitor::RunFolder::kEmpty && info.has_run_files && !opt.resume) {
+      log << dir << ": holds a run's files but no run to resume (--force overwrites them, or "
+                    "choose another --out)\n";
+      return kRunRefused;
+    }
     if (folder == monitor::RunFolder::kComplete) {
       log << dir << ": this run is already complete (use --force to run it again)\n";
       return opt.resume ? kRunComplete : kRunRefused;

@@ -49,6 +49,11 @@ RunFolderInfo inspect_run_folder(const std::string& dir) {
   }
   std::error_code ec;
   if (fs::exists(fs::path(dir) / kCheckpointFile, ec)) info.state = RunFolder::kPartial;
+  const std::string files[] = {kSummaryFile, kCheckpointFile, kTimeseriesFile, kEvaluationsFile,
+                               std::string(kEvaluationsFile) + ".zst"};
+  for (const std::string& f : files) {
+    if (fs::exists(fs::path(dir) / f, ec)) info.has_run_files = true;
+  }
   return info;
 }
 

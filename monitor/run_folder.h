@@ -40,6 +40,9 @@ enum class RunFolder { kEmpty, kPartial, kComplete };
 struct RunFolderInfo {
   RunFolder state = RunFolder::kEmpty;
   uint64_t ticks_planned = 0;  // from summary.json, 0 if none
+  // Any of a run's files is there (summary, time series, evaluations,
+  // checkpoint): an empty folder with files holds what a run left behind.
+  bool has_run_files = false;
 };
 // A missing folder is empty.
 RunFolderInfo inspect_run_folder(const std::string& dir);

@@ -178,5 +178,22 @@ TEST_F(RunLoopTest, CompleteRunIsNotOverwrittenWithoutForce) {
   EXPECT_EQ(run(s, force), kRunComplete);
 }
 
+// A folder with only a run's CSVs (no checkpoint, no complete summary):
+// refused without --force; the sweep's --resume starts it over.
+TEST_F(RunLoopTest, LeftoverRunFilesAreNotOverwrittenWithoutForce) {
+  const auto s = setup("d", 2000);
+  fs::create_directories(s.out_dir);
+  std::ofstream(fs::path(s.out_dir) / monitor::kTimeseriesFile) << "mine\n";
+  EXPECT_EQ(run(s), kRunRefused);
+  EXPECT_NE(log_.find("no run to resume"), std::string::npos) << log_;
+  std::ifstream in(fs::path(s.out_dir) / monitor::kTimeseriesFile);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first, "mine");
+  RunOptions resume;
+  resume.resume = true;
+  EXPECT_EQ(run(s, resume), kRunComplete);
+}
+
 }  // namespace
 }  // namespace swarm::launch

@@ -30,8 +30,13 @@ TEST_F(RunFolderTest, StateFollowsSummaryAndCheckpoint) {
   EXPECT_EQ(inspect_run_folder(f.string()).state, RunFolder::kEmpty);  // missing
   fs::create_directories(f);
   EXPECT_EQ(inspect_run_folder(f.string()).state, RunFolder::kEmpty);
+  EXPECT_FALSE(inspect_run_folder(f.string()).has_run_files);
   spit(f / kRunLogFile, "x");
   EXPECT_EQ(inspect_run_folder(f.string()).state, RunFolder::kEmpty);
+  EXPECT_FALSE(inspect_run_folder(f.string()).has_run_files);  // the sweep's log only
+  spit(f / kTimeseriesFile, "x");
+  EXPECT_EQ(inspect_run_folder(f.string()).state, RunFolder::kEmpty);
+  EXPECT_TRUE(inspect_run_folder(f.string()).has_run_files);
   spit(f / kCheckpointFile, "x");
   EXPECT_EQ(inspect_run_folder(f.string()).state, RunFolder::kPartial);
   spit(f / kSummaryFile, "{\"complete\": false}");
