@@ -15,4 +15,13 @@ bool read_file(const std::string& path, std::string* out);
 std::string write_file_atomically(const std::string& dir, const std::string& name,
                                   const std::string& content);
 
+// Checkpoints: `payload` behind a header "swarm-checked 1 <FNV-1a 64 of the
+// payload, 16 hex digits>\n", written atomically, so that a damaged file
+// (flipped bits, a cut) is told from a good one instead of resumed.
+std::string write_checked_file_atomically(const std::string& dir, const std::string& name,
+                                          const std::string& payload);
+// "" and the payload; else why not, naming the path: cannot read, no
+// checksum (damaged, or written before checksums), or a wrong one.
+std::string read_checked_file(const std::string& path, std::string* payload);
+
 }  // namespace swarm

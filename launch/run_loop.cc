@@ -44,7 +44,7 @@ std::string write_checkpoint(const OneProcessSwarm& swarm, monitor::RunOutputs& 
   cp.set_wall_seconds(wall_seconds);
   std::string bytes;
   if (!cp.SerializeToString(&bytes)) return "cannot serialise the checkpoint";
-  return write_file_atomically(dir, monitor::kCheckpointFile, bytes);
+  return write_checked_file_atomically(dir, monitor::kCheckpointFile, bytes);
 }
 
 // Nearest-rank quantiles. REQUIRES: !v.empty().
@@ -151,9 +151,13 @@ RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::ato
   proto::Checkpoint cp;
   if (resuming) {
     std::string bytes;
-    if (!read_file(fs::path(dir) / monitor::kCheckpointFile, &bytes) ||
-        !cp.ParseFromString(bytes)) {
-      log << dir << "/" << monitor::kCheckpointFile << ": cannot read the checkpoint\n";
+    const std::string path = (fs::path(dir) / monitor::kCheckpointFile).string();
+    if (auto why = read_checked_file(path, &bytes); !why.empty()) {
+      log << why << "\n";
+      return kRunFailed;
+    }
+    if (!cp.ParseFromString(bytes)) {
+      log << path << ": cannot read the checkpoint\n";
       return kRunFailed;
     }
     // Checkpoints from before output.evaluations and output.compress wrote

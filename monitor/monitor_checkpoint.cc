@@ -44,7 +44,8 @@ std::string find_monitor_checkpoint(const std::string& dir, const proto::Experim
   if (!std::filesystem::exists(path)) return "";
   std::string bytes;
   proto::MonitorCheckpoint cp;
-  if (!read_file(path, &bytes) || !cp.ParseFromString(bytes)) {
+  if (auto why = read_checked_file(path, &bytes); !why.empty()) return why;
+  if (!cp.ParseFromString(bytes)) {
     return path + ": cannot read the checkpoint (delete it to start over)";
   }
   if (!google::protobuf::util::MessageDifferencer::Equals(cp.experiment(), experiment)) {
@@ -64,7 +65,7 @@ std::string write_monitor_checkpoint(const std::string& dir, const proto::Experi
   proto::MonitorCheckpoint cp;
   *cp.mutable_experiment() = experiment;
   save_monitor_checkpoint(s, at, &cp);
-  return write_file_atomically(dir, kMonitorCheckpointFile, cp.SerializeAsString());
+  return write_checked_file_atomically(dir, kMonitorCheckpointFile, cp.SerializeAsString());
 }
 
 }  // namespace swarm::monitor

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -38,6 +39,37 @@ TEST_F(FileIoTest, FailuresNameThePath) {
   EXPECT_NE(why.find("no/such/x.tmp"), std::string::npos) << why;
   std::string back;
   EXPECT_FALSE(read_file((dir_ / "absent").string(), &back));
+}
+
+// A checked file reads back whole; every single flipped bit, a cut, or a
+// file without the header is refused, naming the path.
+TEST_F(FileIoTest, CheckedFilesTellDamageFromAGoodFile) {
+  std::string payload(300, '\0');
+  for (size_t i = 0; i < payload.size(); ++i) payload[i] = static_cast<char>(i * 37);
+  ASSERT_EQ(write_checked_file_atomically(dir_.string(), "c.pb", payload), "");
+  const std::string path = (dir_ / "c.pb").string();
+  std::string back;
+  ASSERT_EQ(read_checked_file(path, &back), "");
+  EXPECT_EQ(back, payload);
+  std::string good;
+  ASSERT_TRUE(read_file(path, &good));
+  int refused = 0;
+  for (size_t byte = 0; byte < good.size(); ++byte) {
+    for (int bit = 0; bit < 8; ++bit) {
+      std::string bad = good;
+      bad[byte] = static_cast<char>(bad[byte] ^ (1 << bit));
+      std::ofstream(path, std::ios::binary | std::ios::trunc) << bad;
+      std::string out;
+      const std::string why = read_checked_file(path, &out);
+      refused += !why.empty() && why.find(path) != std::string::npos;
+    }
+  }
+  EXPECT_EQ(refused, static_cast<int>(good.size() * 8));
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << good.substr(0, good.size() - 1);
+  EXPECT_NE(read_checked_file(path, &back).find("does not match"), std::string::npos);
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << payload;
+  EXPECT_NE(read_checked_file(path, &back).find("no checksum"), std::string::npos);
+  EXPECT_NE(read_checked_file((dir_ / "absent").string(), &back).find("cannot read"), std::string::npos);
 }
 
 }  // namespace
