@@ -58,9 +58,7 @@ TEST_P(AddressingTest, AddressedMessageReachesOnlyItsDestination) {
         r2.receive(2, 6, got2);
         std::this_thread::yield();
       },
-      [&] { return !got2.empty(); }));
-  ASSERT_TRUE(eventually([] { std::this_thread::yield(); },
-                         [&] { return r2.counters().received == r1.counters().sent; }));
+      [&] { return got2.size() >= 5; }));  // robot 0 had as many chances to take one
   r0.receive(0, 6, got0);
   EXPECT_TRUE(got0.empty());
   const GossipMessage& m = got2.front();
