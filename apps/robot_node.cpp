@@ -67,8 +67,8 @@ the world gone),
 )";
 
 struct Options {
-  uint64_t every = 1, loss = 0, idle = 30, join = 30, discovery = 90, max_writers = 64, groups = 20;
-  swarm::dds::GossipWriters writers = swarm::dds::GossipWriters::kGroups;
+  uint64_t every = 1, loss = 0, idle = 30, join = 30, discovery = 90;
+  swarm::dds::RadioDef radio;  // the gossip flags' part
   uint32_t id = swarm::robot::Joiner::kAnyId;  // kAnyId: ask the world for one
 };
 
@@ -82,23 +82,8 @@ bool parse_options(const swarm::Flags& flags, uint32_t robots, uint32_t cache_si
                  "--idle-timeout, --join-timeout and --discovery-timeout in seconds\n";
     return false;
   }
-  if (!swarm::dds::parse_gossip_writers(flags.get("gossip-writers", "groups"), &o->writers)) {
-    std::cerr << "robot_node: --gossip-writers must be all, cache or groups, got '"
-              << flags.get("gossip-writers") << "'\n";
-    return false;
-  }
-  if (o->writers == swarm::dds::GossipWriters::kCache) o->max_writers = 2ull * cache_size;
-  o->groups = cache_size;
-  if (flags.has("gossip-groups") &&
-      (!swarm::parse_u64(flags.get("gossip-groups"), &o->groups) || o->groups == 0 || o->groups > robots)) {
-    std::cerr << "robot_node: --gossip-groups must be in [1, " << robots << "], got '"
-              << flags.get("gossip-groups") << "'\n";
-    return false;
-  }
-  if (flags.has("max-gossip-writers") &&
-      (!swarm::parse_u64(flags.get("max-gossip-writers"), &o->max_writers) || o->max_writers == 0)) {
-    std::cerr << "robot_node: --max-gossip-writers must be >= 1, got '"
-              << flags.get("max-gossip-writers") << "'\n";
+  if (auto why = swarm::dds::parse_gossip_flags(flags, robots, cache_size, &o->radio); !why.empty()) {
+    std::cerr << "robot_node: " << why << "\n";
     return false;
   }
   uint64_t id = 0;
@@ -135,27 +120,17 @@ bool join(DdsBus& bus, swarm::robot::Joiner& joiner, bool ready, uint64_t idle) 
 // newscast absorbs messages to peers not matched yet.
 std::unique_ptr<swarm::dds::DdsRadio> open_radio(DdsBus& bus, const swarm::apps::ProcessSetup& ps,
                                                  uint32_t id, const Options& o) {
-  const auto robots = static_cast<uint32_t>(ps.setup.world.robot_count);
-  swarm::dds::RadioDef rdef;
+  swarm::dds::RadioDef rdef = o.radio;
   rdef.domain = swarm::dds::radio_domain(ps.domain);
   rdef.net = ps.net;
   rdef.xmit_loss_permille = static_cast<int>(o.loss);
   rdef.identity = swarm::format_identity(swarm::this_process("robot", id));
-  rdef.writers = o.writers;
-  rdef.max_writers = o.max_writers;
-  rdef.groups = static_cast<uint32_t>(o.groups);
-  for (uint32_t i = 0; i < robots; ++i) rdef.peers.push_back(i);
+  for (int i = 0; i < ps.setup.world.robot_count; ++i) rdef.peers.push_back(static_cast<uint32_t>(i));
   auto radio = std::make_unique<swarm::dds::DdsRadio>(id, rdef);
-  const auto t0 = Clock::now();
-  while (!swarm::stop_requested() && since(t0) < static_cast<double>(o.discovery) && !radio->ready()) {
+  radio->await_ready(static_cast<double>(o.discovery), [&bus] {
     bus.poll(DDS_MSECS(20));
-  }
-  spdlog::info("radio ({} writers): {} of {} peers matched, {} gossip writers and {} readers known "
-               "({} expected) after {:.2f} s",
-               swarm::dds::to_string(o.writers), radio->matched_peers(), robots - 1,
-               radio->gossip_writers_known(), radio->gossip_readers_known(),
-               radio->endpoints_expected(), since(t0));
-  radio->stop_counting();
+    return !swarm::stop_requested();
+  });
   return radio;
 }
 
@@ -307,7 +282,7 @@ int main(int argc, char** argv) {
       if (radio) {
         s.links = radio->links();
         const auto c = radio->counters();
-        s.radio_dropped = c.dropped_queue + c.dropped_decode + c.dropped_foreign;
+        s.radio_dropped = c.dropped();
       }
       if (faulty) s.faults = faulty->counters();
       try {
@@ -330,13 +305,7 @@ int main(int argc, char** argv) {
     bus.wait_for_acks(DDS_SECS(2));
     spdlog::info("robot {} done: {} evaluations published; frames dropped: {} malformed, {} stale, {} beyond the run",
                  id, checkpoint.published(), node.frames_ignored(), node.frames_stale(), node.frames_beyond_run());
-    if (radio) {
-      const auto c = radio->counters();
-      spdlog::info("radio: {} sent, {} received; dropped {} queue full, {} undecodable, {} foreign; "
-                   "{} writers made, {} evicted",
-                   c.sent, c.received, c.dropped_queue, c.dropped_decode, c.dropped_foreign,
-                   c.writers_made, c.writers_evicted);
-    }
+    if (radio) spdlog::info("radio: {}", swarm::dds::to_string(radio->counters()));
     if (!ended) {
       std::cerr << "robot_node: no frame for " << o.idle << " s: the world is gone (checkpoint "
                 << checkpoint.path() << " saved)\n";

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "common/dds_bus.h"
+#include "common/text.h"
 #include "common/wall_clock.h"
 
 namespace swarm::dds {
@@ -40,7 +41,6 @@ uint64_t count_gossip_endpoints(Entity& builtin, uint64_t* known, const char* wh
   return *known;
 }
 
-
 }  // namespace
 
 bool parse_gossip_writers(const std::string& s, GossipWriters* out) {
@@ -62,6 +62,38 @@ std::vector<std::string> gossip_partitions(uint32_t receivers, uint32_t groups) 
   for (uint32_t k = 0; k < receivers; ++k) add(partition_name(false, k));
   for (uint32_t k = 0; k < receivers && groups > 0; ++k) add(partition_name(true, k % groups));
   return out;
+}
+
+std::string to_string(const RadioCounters& c) {
+  return std::to_string(c.sent) + " sent, " + std::to_string(c.received) + " received; dropped " +
+         std::to_string(c.dropped_queue) + " queue full, " + std::to_string(c.dropped_decode) +
+         " undecodable, " + std::to_string(c.dropped_foreign) + " foreign; " +
+         std::to_string(c.writers_made) + " writers made, " + std::to_string(c.writers_evicted) +
+         " evicted";
+}
+
+std::string parse_gossip_flags(const Flags& flags, uint32_t robots, uint32_t cache_size,
+                               RadioDef* def) {
+  if (!parse_gossip_writers(flags.get("gossip-writers", "groups"), &def->writers)) {
+    return "--gossip-writers must be all, cache or groups, got '" + flags.get("gossip-writers") + "'";
+  }
+  def->max_writers = def->writers == GossipWriters::kCache ? 2ull * cache_size : 64;
+  def->groups = cache_size;
+  uint64_t v = 0;
+  if (flags.has("gossip-groups")) {
+    if (!parse_u64(flags.get("gossip-groups"), &v) || v == 0 || v > robots) {
+      return "--gossip-groups must be in [1, " + std::to_string(robots) + "], got '" +
+             flags.get("gossip-groups") + "'";
+    }
+    def->groups = static_cast<uint32_t>(v);
+  }
+  if (flags.has("max-gossip-writers")) {
+    if (!parse_u64(flags.get("max-gossip-writers"), &v) || v == 0) {
+      return "--max-gossip-writers must be >= 1, got '" + flags.get("max-gossip-writers") + "'";
+    }
+    def->max_writers = v;
+  }
+  return "";
 }
 
 const char* to_string(GossipWriters w) {
@@ -116,6 +148,11 @@ DdsRadio::DdsRadio(uint32_t self, const RadioDef& def)
       "dds_create_reader(DCPSSubscription)"));
   if (def_.writers != GossipWriters::kCache) {
     for (uint32_t g : groups_written_by(self_)) writer_for(g);
+  }
+  if (def_.writers == GossipWriters::kCache) {
+    endpoints_expected_ = def_.peers.size();
+  } else {
+    for (uint32_t r : def_.peers) endpoints_expected_ += groups_written_by(r).size();
   }
   thread_ = std::thread([this] { run(); });
 }
@@ -203,16 +240,28 @@ uint64_t DdsRadio::gossip_readers_known() {
   return count_gossip_endpoints(subscriptions_, &readers_known_, "dds_read_mask(DCPSSubscription)");
 }
 
-uint64_t DdsRadio::endpoints_expected() const {
-  if (def_.writers == GossipWriters::kCache) return def_.peers.size();
-  uint64_t n = 0;
-  for (uint32_t r : def_.peers) n += groups_written_by(r).size();
-  return n;
-}
+uint64_t DdsRadio::endpoints_expected() const { return endpoints_expected_; }
 
 bool DdsRadio::ready() {
   if (def_.writers == GossipWriters::kCache) return gossip_readers_known() >= endpoints_expected();
   return discovered() && gossip_writers_known() >= endpoints_expected();
+}
+
+double DdsRadio::await_ready(double timeout_s, const std::function<bool()>& poll) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto since = [&t0] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  while (since() < timeout_s && !ready() && poll()) {
+  }
+  const double took = since();
+  const auto others = def_.peers.empty() ? 0 : def_.peers.size() - 1;
+  spdlog::info("radio ({} writers): {} of {} peers matched, {} gossip writers and {} readers known "
+               "({} expected) after {:.2f} s",
+               to_string(def_.writers), matched_peers(), others, gossip_writers_known(),
+               gossip_readers_known(), endpoints_expected_, took);
+  stop_counting();
+  return took;
 }
 
 void DdsRadio::stop_counting() {

@@ -14,6 +14,8 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
+#include <string>
 #include <list>
 #include <map>
 #include <memory>
@@ -24,6 +26,7 @@
 #include "common/dds_config.h"
 #include "common/dds_convert.h"
 #include "common/dds_entities.h"
+#include "common/flags.h"
 #include "common/link_stats.h"
 #include "common/radio.h"
 
@@ -86,7 +89,18 @@ struct RadioCounters {
   uint64_t dropped_foreign = 0;  // addressed to another robot (must not happen)
   uint64_t writers_made = 0;     // gossip writers created (kCache: each one discovered by all)
   uint64_t writers_evicted = 0;  // deleted to stay within max_writers
+
+  uint64_t dropped() const { return dropped_queue + dropped_decode + dropped_foreign; }
 };
+// "N sent, N received; dropped N queue full, N undecodable, N foreign; N
+// writers made, N evicted": a robot's last log line about its radio.
+std::string to_string(const RadioCounters& c);
+
+// robot_node's --gossip-writers, --gossip-groups and --max-gossip-writers
+// into `def` (defaults: groups of the newscast cache size; 64 writers, 2 x
+// the cache size with kCache). "" or what is wrong, for the user.
+std::string parse_gossip_flags(const Flags& flags, uint32_t robots, uint32_t cache_size,
+                               RadioDef* def);
 
 class DdsRadio : public Radio {
  public:
@@ -123,6 +137,10 @@ class DdsRadio : public Radio {
   // every writer of the swarm known; kCache every reader known (a writer
   // made later matches at once on our side).
   bool ready();
+  // Until ready(), `timeout_s` passes, or `poll` (called between looks, for
+  // the caller's other DDS work) returns false; logs what it found and
+  // frees the discovery readers (stop_counting()). The seconds it took.
+  double await_ready(double timeout_s, const std::function<bool()>& poll);
   void stop_counting();
 
  private:
@@ -147,6 +165,7 @@ class DdsRadio : public Radio {
   Entity publications_;   // DCPSPublication, until stop_counting()
   Entity subscriptions_;  // DCPSSubscription, likewise
   uint64_t writers_known_ = 0, readers_known_ = 0;
+  uint64_t endpoints_expected_ = 0;  // fixed by def_ at construction
   mutable std::mutex writers_mu_;  // writers_ and lru_ (the thread may evict)
   std::map<uint32_t, std::pair<Entity, Entity>> writers_;  // group -> (publisher, writer)
   std::list<uint32_t> lru_;                                // most recent first
