@@ -17,6 +17,7 @@
 
 #include "common/dds_config.h"
 #include "common/dds_entities.h"
+#include "common/gossip.h"
 #include "common/inspected.h"
 
 namespace swarm::dds {
@@ -39,9 +40,9 @@ struct InspectDef {
   // every robot's).
   uint32_t gossip_receivers = 0;
   // The swarm's robots address gossip in this many groups (robot_node
-  // --gossip-groups; its default, the newscast cache size, is 20); the
+  // --gossip-groups; by default the newscast cache size); the
   // robots' own partitions (--gossip-writers all) are read as well.
-  uint32_t gossip_groups = 20;
+  uint32_t gossip_groups = kDefaultCacheSize;
 };
 
 class DdsInspector {

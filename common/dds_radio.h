@@ -27,6 +27,7 @@
 #include "common/dds_convert.h"
 #include "common/dds_entities.h"
 #include "common/flags.h"
+#include "common/gossip.h"
 #include "common/link_stats.h"
 #include "common/radio.h"
 
@@ -70,7 +71,7 @@ struct RadioDef {
   GossipLimits limits;
   size_t max_queue = 256;     // per direction; beyond, messages are dropped (counted)
   GossipWriters writers = GossipWriters::kGroups;
-  uint32_t groups = 20;  // kGroups: G >= 1 (robot_node: the newscast cache size c)
+  uint32_t groups = kDefaultCacheSize;  // kGroups: G >= 1 (robot_node: the newscast cache size c)
   size_t max_writers = 64;
   // The swarm's robots. kAll makes a writer at start for each, so that
   // discovery of the swarm's writers happens before the run, not during it:

@@ -10,6 +10,11 @@
 
 namespace swarm {
 
+// Newscast's cache size c (DESIGN.md §5, the paper's 20). Robots address
+// their gossip in c groups by default (common/dds_radio.h), so the radio's
+// and the inspector's defaults follow it.
+constexpr uint32_t kDefaultCacheSize = 20;
+
 // One genome with its fitness, as a robot advertises it.
 // genes = x_1..x_n, sigma_1..sigma_n, x_tau (2n+1 values, n = 42).
 struct GenomeRecord {

@@ -9,6 +9,7 @@
 #include "common/body_def.h"
 #include "common/body_types.h"
 #include "common/def_error.h"
+#include "common/gossip.h"
 
 namespace swarm::robot {
 
@@ -56,7 +57,7 @@ struct EvolutionDef {
 };
 
 struct NewscastDef {
-  uint32_t cache_size = 20;    // c: items kept
+  uint32_t cache_size = kDefaultCacheSize;  // c: items kept
   uint32_t period = 100;       // ticks between exchanges a robot starts
   uint32_t reply_timeout = 50; // ticks a request waits for its reply
   // With a full cache, contact a seed peer with this probability (0:
