@@ -11,8 +11,6 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
-#include <set>
-#include <sstream>
 #include <thread>
 
 #include "apps/process.h"
@@ -20,6 +18,7 @@
 #include "common/file_io.h"
 #include "common/stop.h"
 #include "common/wall_clock.h"
+#include "inspect/command.h"
 #include "inspect/print.h"
 #include "inspect/recording.h"
 #include "inspect/views.h"
@@ -28,6 +27,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using swarm::apps::since;
+using swarm::inspect::InspectOptions;
 using swarm::inspect::Json;
 using swarm::inspect::num;
 
@@ -81,7 +81,7 @@ Options:
                     to every robot): the genome spread is timed on them, at
                     K/N of the cost of reading all the swarm's gossip
         --gossip-groups G  the swarm's robots address gossip in G groups
-                    (robot_node --gossip-groups; default 20, as theirs)
+                    (robot_node --gossip-groups; default their cache size, 20)
   hz, bw, record: --topic a,b  only these topics
   hz, bw: --duty F  read the busy topics (swarm_frame, swarm_motor,
                     swarm_status: every tick; swarm_gossip) for the first F
@@ -95,43 +95,6 @@ Options:
 Exit status: 0 done, 1 no swarm seen (after --seconds, or 10 s) or a DDS
 failure, 2 bad arguments.
 )";
-
-struct Options {
-  std::string command, topic;
-  double seconds = 0;  // 0: until Ctrl-C
-  bool json = false, csv = false, genes = false;
-  int64_t robot = -1;
-  uint64_t count = 0;
-  std::vector<std::string> fields;
-  std::string dot, png;
-  std::string file;                 // record, replay
-  std::vector<std::string> topics;  // record --topic
-  double rate = 1.0, wait_readers = 5.0;
-  double duty = 0.1;  // hz, bw: the share of time the busy topics are read
-  uint64_t receivers = 10;  // gossip: the robots whose gossip is read (0: all)
-  uint64_t gossip_groups = 20;  // gossip: the swarm's addressing groups (robot_node's default)
-};
-
-// Topics of every tick, or hundreds of samples a second: hz and bw read
-// them in bursts.
-bool busy_topic(const std::string& t) {
-  return t == "swarm_frame" || t == "swarm_motor" || t == "swarm_status" || t == "swarm_gossip";
-}
-
-// Which topics a command reads (the fewer, the lighter on the swarm).
-std::vector<std::string> topics_for(const Options& o) {
-  const std::string& c = o.command;
-  if (c == "ls") return {};
-  if (c == "echo") return {o.topic};
-  if (c == "hz" || c == "bw") return o.topics.empty() ? swarm::dds::swarm_topics() : o.topics;
-  if (c == "links") return {"swarm_robot_stats"};
-  // The world's once-a-second lockstep windows, not its status of every tick.
-  if (c == "ticks") return {"swarm_lockstep"};
-  if (c == "robots") return {"swarm_lockstep", "swarm_report", "swarm_robot_stats"};
-  if (c == "gossip") return {"swarm_lockstep", "swarm_report", "swarm_robot_stats", "swarm_gossip"};
-  if (c == "record") return o.topics.empty() ? swarm::dds::swarm_topics() : o.topics;
-  return {};
-}
 
 // Runs Graphviz: dot -Tpng IN -o OUT. "" or why not.
 std::string render_png(const std::string& in, const std::string& out) {
@@ -164,131 +127,8 @@ void write_overlay(const swarm::inspect::Views& v, std::string dot, const std::s
   if (!temp_dot.empty()) std::remove(temp_dot.c_str());
 }
 
-bool parse(const swarm::Flags& flags, Options* o) {
-  const auto& pos = flags.positional();
-  if (pos.empty()) {
-    std::cerr << "swarm_inspect: no command (see --help)\n";
-    return false;
-  }
-  o->command = pos[0];
-  static const std::set<std::string> kCommands = {"ls",     "echo",   "hz",     "bw",    "links",
-                                                  "ticks",  "robots", "gossip", "record", "replay"};
-  if (!kCommands.count(o->command)) {
-    std::cerr << "swarm_inspect: unknown command '" << o->command
-              << "' (ls, echo, hz, bw, links, ticks, robots, gossip, record, replay)\n";
-    return false;
-  }
-  const auto known_topic = [](const std::string& t) {
-    const auto& all = swarm::dds::swarm_topics();
-    if (std::find(all.begin(), all.end(), t) != all.end()) return true;
-    std::cerr << "swarm_inspect: unknown topic '" << t << "'; the swarm's topics:";
-    for (const auto& k : all) std::cerr << " " << k;
-    std::cerr << "\n";
-    return false;
-  };
-  if (o->command == "echo" || o->command == "record" || o->command == "replay") {
-    if (pos.size() != 2) {
-      std::cerr << "swarm_inspect: " << o->command << " takes one " << (o->command == "echo" ? "topic" : "file")
-                << "\n";
-      return false;
-    }
-    if (o->command == "echo") {
-      o->topic = pos[1];
-      if (!known_topic(o->topic)) return false;
-    } else {
-      o->file = pos[1];
-    }
-  } else if (pos.size() != 1) {
-    std::cerr << "swarm_inspect: " << o->command << " takes no argument ('" << pos[1] << "')\n";
-    return false;
-  }
-  uint64_t v = 0;
-  if (flags.has("seconds")) {
-    try {
-      o->seconds = std::stod(flags.get("seconds"));
-    } catch (const std::exception&) {
-      o->seconds = -1;
-    }
-    if (!(o->seconds > 0)) {
-      std::cerr << "swarm_inspect: --seconds takes a positive number\n";
-      return false;
-    }
-  }
-  if (flags.has("robot")) {
-    if (!swarm::parse_u64(flags.get("robot"), &v)) {
-      std::cerr << "swarm_inspect: --robot takes a robot id\n";
-      return false;
-    }
-    o->robot = static_cast<int64_t>(v);
-  }
-  if (flags.has("receivers") && (!swarm::parse_u64(flags.get("receivers"), &o->receivers) ||
-                                  o->receivers > 1u << 16)) {
-    std::cerr << "swarm_inspect: --receivers takes a number of robots (0: all)\n";
-    return false;
-  }
-  if (flags.has("gossip-groups") && (!swarm::parse_u64(flags.get("gossip-groups"), &o->gossip_groups) ||
-                                      o->gossip_groups == 0 || o->gossip_groups > 1u << 16)) {
-    std::cerr << "swarm_inspect: --gossip-groups takes a number of groups >= 1\n";
-    return false;
-  }
-  if (flags.has("count") && (!swarm::parse_u64(flags.get("count"), &o->count) || o->count == 0)) {
-    std::cerr << "swarm_inspect: --count takes a whole number >= 1\n";
-    return false;
-  }
-  if (flags.has("field")) {
-    std::stringstream ss(flags.get("field"));
-    std::string f;
-    while (std::getline(ss, f, ',')) {
-      if (!f.empty()) o->fields.push_back(f);
-    }
-  }
-  if (flags.has("topic")) {
-    std::stringstream ss(flags.get("topic"));
-    std::string t;
-    while (std::getline(ss, t, ',')) {
-      if (t.empty()) continue;
-      if (!known_topic(t)) return false;
-      o->topics.push_back(t);
-    }
-  }
-  if (flags.has("duty")) {
-    try {
-      o->duty = std::stod(flags.get("duty"));
-    } catch (const std::exception&) {
-      o->duty = -1;
-    }
-    if (!(o->duty > 0 && o->duty <= 1)) {
-      std::cerr << "swarm_inspect: --duty takes a share of the time in (0, 1]\n";
-      return false;
-    }
-  }
-  for (const auto& [name, out] : {std::pair<const char*, double*>{"rate", &o->rate},
-                                  std::pair<const char*, double*>{"wait-readers", &o->wait_readers}}) {
-    if (!flags.has(name)) continue;
-    try {
-      *out = std::stod(flags.get(name));
-    } catch (const std::exception&) {
-      *out = -1;
-    }
-    if (!(*out >= 0)) {
-      std::cerr << "swarm_inspect: --" << name << " takes a number >= 0\n";
-      return false;
-    }
-  }
-  o->json = flags.has("json");
-  o->csv = flags.has("csv");
-  o->genes = flags.has("genes");
-  o->dot = flags.get("dot");
-  o->png = flags.get("png");
-  if (o->json && o->csv) {
-    std::cerr << "swarm_inspect: --json or --csv, not both\n";
-    return false;
-  }
-  return true;
-}
-
 // replay FILE: paced by the recorder's receive times (x --rate).
-int replay(const Options& o, const swarm::dds::InspectDef& def) {
+int replay(const InspectOptions& o, const swarm::dds::InspectDef& def) {
   swarm::inspect::RecordReader reader;
   if (auto why = reader.open(o.file); !why.empty()) {
     std::cerr << "swarm_inspect: " << why << "\n";
@@ -322,11 +162,8 @@ int replay(const Options& o, const swarm::dds::InspectDef& def) {
     std::string why;
     while (!swarm::stop_requested() && reader.next(&s, &why)) {
       if (first < 0) first = s.received_ns();
-      if (o.rate > 0) {
-        const double due = static_cast<double>(s.received_ns() - first) / 1e9 / o.rate;
-        const double wait = due - since(t0);
-        if (wait > 0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));  // the pace asked for
-      }
+      const double wait = swarm::inspect::replay_wait(first, s.received_ns(), o.rate, since(t0));
+      if (wait > 0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));  // the pace asked for
       if (auto err = out.write(s.topic(), s.cdr()); !err.empty()) {
         std::cerr << "swarm_inspect: " << o.file << ": sample " << n + 1 << ": " << err << "\n";
       }
@@ -357,11 +194,14 @@ int main(int argc, char** argv) {
     std::cout << kUsage;
     return 0;
   }
-  Options o;
-  if (!parse(flags, &o)) return 2;
+  InspectOptions o;
+  if (auto why = swarm::inspect::parse_inspect_options(flags, swarm::dds::swarm_topics(), &o); !why.empty()) {
+    std::cerr << "swarm_inspect: " << why << "\n";
+    return 2;
+  }
   swarm::dds::InspectDef def;
   if (!swarm::apps::load_network_flags(flags, "swarm_inspect", &def.domain, &def.net)) return 2;
-  def.topics = topics_for(o);
+  def.topics = swarm::inspect::topics_for(o, swarm::dds::swarm_topics());
   def.keep_cdr = o.command == "record";
   def.reliable = flags.has("reliable");
   if (o.command == "gossip") def.gossip_receivers = static_cast<uint32_t>(o.receivers);
@@ -388,7 +228,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> sampled;
     if ((o.command == "hz" || o.command == "bw") && o.duty < 1) {
       for (const auto& t : def.topics) {
-        if (busy_topic(t)) sampled.push_back(t);
+        if (swarm::inspect::busy_topic(t)) sampled.push_back(t);
       }
     }
     for (const auto& t : sampled) views.rates.set_sampled(t);
@@ -403,33 +243,14 @@ int main(int argc, char** argv) {
     uint64_t echoed = 0;
     auto last_view = Clock::now();
     const auto show = [&](bool final_view) {
-      std::ostringstream out;
       const double now = since(t0);
-      using namespace swarm::inspect;
-      if (o.command == "ls") {
-        bool any = false;
-        print_ls(out, ls_rows(insp.participants(), insp.endpoints(), &any), o.json);
-      } else if (o.command == "hz" || o.command == "bw") {
-        print_rows(out, rate_rows(views, now), o.json);
-      } else if (o.command == "links") {
-        print_rows(out, link_rows(views), o.json);
-      } else if (o.command == "ticks") {
-        const Json t = tick_summary(views);
-        if (o.json) print_rows(out, {t}, true); else print_ticks(out, t);
-      } else if (o.command == "robots") {
-        print_rows(out, robot_rows(views, now), o.json,
-                   o.json ? std::vector<std::string>{} :
-                   std::vector<std::string>{"robot", "present", "tick", "behind", "evaluations", "tau", "fitness",
-                                            "cache_fill", "gossip_in", "gossip_out", "gossip_lost",
-                                            "radio_dropped", "rejected"});
-      } else if (o.command == "gossip") {
-        const Json g = gossip_summary(views);
-        if (o.json) print_rows(out, {g}, true); else print_gossip(out, g);
-        if (final_view && (!o.dot.empty() || !o.png.empty())) write_overlay(views, o.dot, o.png);
+      const std::string text = swarm::inspect::render_view(o, views, insp.participants(), insp.endpoints(), now);
+      if (final_view && o.command == "gossip" && (!o.dot.empty() || !o.png.empty())) {
+        write_overlay(views, o.dot, o.png);
       }
       if (tty && !final_view) std::cout << "\033[H\033[2J";
       if (!o.json && o.seconds == 0) std::cout << "swarm_inspect " << o.command << " (" << num("%.0f", now) << " s)\n";
-      std::cout << out.str() << std::flush;
+      std::cout << text << std::flush;
     };
 
     const auto on_sample = [&](const swarm::InspectedSample& s) {

@@ -10,6 +10,7 @@ add_library(swarm_inspect_lib STATIC
   spread_watch.cc
   views.cc
   print.cc
+  command.cc
 )
 add_library(swarm::inspect ALIAS swarm_inspect_lib)
 target_link_libraries(swarm_inspect_lib PUBLIC swarm::common swarm::monitor swarm::proto nlohmann_json::nlohmann_json)
