@@ -5,7 +5,6 @@
 // tau, gossip messages per second. Checkpoints each second: started again on
 // the same run folder after a crash, it continues (monitor/monitor_checkpoint.h).
 #include <chrono>
-#include <cstdio>
 #include <functional>
 
 #include "apps/process.h"
@@ -14,13 +13,13 @@
 #include "common/file_io.h"
 #include "common/identity.h"
 #include "common/liveness.h"
-#include "monitor/link_watch.h"
-#include "monitor/tick_watch.h"
 #include "launch/run_loop.h"
 #include "monitor/monitor_checkpoint.h"
+#include "monitor/monitor_lines.h"
 #include "monitor/monitor_node.h"
 #include "monitor/run_folder.h"
 #include "monitor/run_outputs.h"
+#include "monitor/status_watch.h"
 #include "monitor/summary.h"
 
 namespace {
@@ -54,21 +53,7 @@ Exit status: 0 the world finished, 1 failed or the world gone, 2 bad input,
 130 stopped first.
 )";
 
-struct Watch : swarm::StatusHandler {
-  uint64_t run_ticks = 0;  // statuses at or beyond it are no status of this run
-  bool finished = false;
-  uint64_t count = 0;  // statuses seen: the world is alive while it grows
-  swarm::WorldStatus last;
-  swarm::monitor::TickWatch ticks;  // since the last live line
-  swarm::monitor::LinkWatch links;  // the robots' gossip counters, whole run
-  void on_status(const swarm::WorldStatus& s) override {
-    if (run_ticks != 0 && s.tick >= run_ticks) return;  // MonitorNode counts it
-    last = s;
-    ++count;
-    ticks.on_status(s);
-    if (s.finished) finished = true;
-  }
-};
+using Watch = swarm::monitor::StatusWatch;
 
 struct Bounds {
   uint64_t wait_reports_ms = 2000, idle_s = 30, start_s = 300;
@@ -83,13 +68,11 @@ enum class End { kFinished, kStopped, kWorldGone };
 End watch_run(DdsBus& bus, swarm::monitor::MonitorNode& node, Watch& watch,
               uint32_t robots, const Bounds& b, swarm::apps::ProgressLine& progress,
               const std::function<void()>& each_second) {
-  const uint64_t wait_ms = b.wait_reports_ms;
   const auto t0 = Clock::now();
   swarm::Liveness world(static_cast<double>(b.start_s), static_cast<double>(b.idle_s), 0.0);
-  auto waiting_since = Clock::now();
-  size_t last_waiting = 0;
-  uint64_t last_tick = 0, last_gossip = 0;
-  auto last_rate = Clock::now();
+  swarm::monitor::ReportWait report_wait(static_cast<double>(b.wait_reports_ms) / 1000.0);
+  swarm::monitor::LiveLine live;
+  auto last_line = Clock::now();
   auto last_checkpoint = Clock::now();
   End end = End::kFinished;
   while (!swarm::stop_requested() && !watch.finished) {
@@ -99,11 +82,8 @@ End watch_run(DdsBus& bus, swarm::monitor::MonitorNode& node, Watch& watch,
       end = End::kWorldGone;
       break;
     }
-    // A robot died with a report in flight: its tick is taken without it.
     const size_t waiting = node.statuses_waiting();
-    if (waiting == 0 || waiting < last_waiting) waiting_since = Clock::now();
-    last_waiting = waiting;
-    if (waiting > 0 && since(waiting_since) * 1000 > static_cast<double>(wait_ms)) {
+    if (report_wait.overdue(waiting, since(t0))) {
       spdlog::warn("took {} ticks without all their reports", waiting);
       node.force_pending();
     }
@@ -112,32 +92,20 @@ End watch_run(DdsBus& bus, swarm::monitor::MonitorNode& node, Watch& watch,
       each_second();
     }
     if (progress.due()) {
-      const double dt = since(last_rate);
-      // From the latest reports, not the time series: its rows are
-      // output.sample_step apart, and the rate read 0 between them.
-      const uint64_t gossip = node.metrics().gossip_sent_total();
-      const double tps = (watch.last.tick - last_tick) / dt;
-      const double gps = gossip >= last_gossip ? (gossip - last_gossip) / dt : 0;
-      last_tick = watch.last.tick;
-      last_gossip = gossip;
-      last_rate = Clock::now();
-      // The robot whose motor came last most often since the last line.
-      const auto ticks = watch.ticks.summary(1);
+      const double dt = since(last_line);
+      last_line = Clock::now();
+      swarm::monitor::LiveNumbers n;
+      n.tick = watch.last.tick;
+      n.present = watch.last.robots_present;
+      n.robots = robots;
+      n.fitness = node.metrics().current_fitness();
+      n.mean_tau = node.metrics().current_mean_tau();
+      n.gossip_sent_total = node.metrics().gossip_sent_total();
+      n.gossip_loss = watch.links.loss();
+      n.reports = node.counters().reports;
+      n.ticks = watch.ticks.summary(1);
       watch.ticks.reset();
-      std::string slowest = "-";
-      if (!ticks.slowest.empty()) {
-        slowest = std::to_string(ticks.slowest.front().first) + " (" +
-                  std::to_string(100 * ticks.slowest.front().second / ticks.ticks) + "%)";
-      }
-      char line[320];
-      std::snprintf(line, sizeof line,
-                    "tick %llu  %.0f ticks/s  robots present %u/%u  F=%.3f  mean tau=%.0f  "
-                    "gossip %.0f msg/s, %.1f%% lost  slowest robot %s  reports %llu",
-                    static_cast<unsigned long long>(watch.last.tick), tps,
-                    watch.last.robots_present, robots, node.metrics().current_fitness(),
-                    node.metrics().current_mean_tau(), gps, 100.0 * watch.links.loss(),
-                    slowest.c_str(), static_cast<unsigned long long>(node.counters().reports));
-      progress.show(line);
+      progress.show(live.next(n, dt));
     }
   }
   // Whatever is still on its way (reports sent just before the end): at
@@ -246,18 +214,10 @@ int main(int argc, char** argv) {
       std::cerr << "monitor: " << why << "\n";
       return 1;
     }
-    const auto& c = node.counters();
     progress.end();
-    std::fprintf(stderr,
-                 "monitor: %llu ticks, %llu reports (%llu duplicates dropped, %llu late, %llu "
-                 "beyond the run's end, %llu samples dropped), plateau F_W=%.4f -> %s\n",
-                 static_cast<unsigned long long>(ticks_done),
-                 static_cast<unsigned long long>(c.reports),
-                 static_cast<unsigned long long>(c.duplicates),
-                 static_cast<unsigned long long>(c.late),
-                 static_cast<unsigned long long>(c.beyond_run),
-                 static_cast<unsigned long long>(bus.dropped_total()), summary.overall().plateau(),
-                 setup.out_dir.c_str());
+    std::cerr << swarm::monitor::final_line(ticks_done, node.counters(), bus.dropped_total(),
+                                            summary.overall().plateau(), setup.out_dir)
+              << "\n";
     if (end == End::kWorldGone) return 1;
     return watch.finished ? 0 : 130;
   } catch (const std::exception& e) {

@@ -10,6 +10,7 @@ add_library(swarm_monitor STATIC
   tick_watch.cc
   link_watch.cc
   monitor_checkpoint.cc
+  monitor_lines.cc
 )
 add_library(swarm::monitor ALIAS swarm_monitor)
 target_link_libraries(swarm_monitor PUBLIC swarm::common)
