@@ -14,6 +14,7 @@
 #include "world_server/join_desk.h"
 #include "world_server/lockstep.h"
 #include "world_server/world.h"
+#include "world_server/world_lines.h"
 #include "world_server/world_node.h"
 
 namespace {
@@ -89,15 +90,10 @@ void wait_for_robots(DdsBus& bus, const swarm::world::WorldNode& node, uint32_t 
   }
 }
 
-struct RunStats {
-  double seconds = 0;
-  uint64_t republished = 0, deadlines_missed = 0;
-};
-
 // The lockstep to the last tick or a stop. The motor listener advances the
 // ticks (world_server/lockstep.h); this thread keeps time: deadline,
 // republishing, joins, the progress line.
-RunStats run_lockstep(DdsBus& bus, swarm::world::WorldNode& node, uint64_t ticks,
+swarm::world::RunStats run_lockstep(DdsBus& bus, swarm::world::WorldNode& node, uint64_t ticks,
                       const Options& o, swarm::apps::ProgressLine& progress) {
   const auto robots = static_cast<uint32_t>(node.world().def().robot_count);
   swarm::world::Lockstep::Def ldef;
@@ -130,14 +126,7 @@ RunStats run_lockstep(DdsBus& bus, swarm::world::WorldNode& node, uint64_t ticks
       window.reset();
     }
     if (progress.due()) {
-      const uint64_t tick = node.world().tick();
-      const double rate = tick / since(t0);
-      char line[200];
-      std::snprintf(line, sizeof line, "tick %llu/%llu  %.0f ticks/s  robots present %u/%u  ETA %s",
-                    static_cast<unsigned long long>(tick), static_cast<unsigned long long>(ticks),
-                    rate, node.present_count(), robots,
-                    swarm::format_duration((ticks - tick) / rate).c_str());
-      progress.show(line);
+      progress.show(swarm::world::progress_line(node.world().tick(), ticks, since(t0), node.present_count(), robots));
     }
     lock.unlock();
     bus.poll(0);  // joins
@@ -191,17 +180,12 @@ int main(int argc, char** argv) {
     if (swarm::stop_requested()) return 0;
 
     swarm::apps::ProgressLine progress(flags.has("quiet"));
-    const RunStats run = run_lockstep(bus, node, setup.ticks, o, progress);
+    const swarm::world::RunStats run = run_lockstep(bus, node, setup.ticks, o, progress);
     // The last status says the run is over: robots and the monitor exit.
     node.publish_final_status();
     progress.end();
     const std::string done =
-        "world_server: " + std::to_string(world.tick()) + " ticks in " +
-        swarm::format_duration(run.seconds) + " (" +
-        std::to_string(static_cast<long long>(world.tick() / run.seconds)) +
-        " ticks/s), deadlines missed " + std::to_string(run.deadlines_missed) +
-        ", frames republished " + std::to_string(run.republished) + ", motors rejected " +
-        std::to_string(node.rejected_total()) + ", late motors " + std::to_string(node.late());
+        swarm::world::final_line(world.tick(), run, node.rejected_total(), node.late());
     spdlog::info("{}", done);
     std::fprintf(stderr, "%s\n", done.c_str());
     // The final status must reach everyone before the writer goes: wait

@@ -14,6 +14,7 @@ add_library(swarm_world STATIC
   world_node.cc
   lockstep.cc
   join_desk.cc
+  world_lines.cc
 )
 add_library(swarm::world ALIAS swarm_world)
 target_include_directories(swarm_world PUBLIC ${PROJECT_SOURCE_DIR})

@@ -13,5 +13,6 @@ swarm_add_test(world_tests
     world_node_test.cc
     lockstep_test.cc
     join_desk_test.cc
+    world_lines_test.cc
   LIBS swarm::world
 )
