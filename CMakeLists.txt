@@ -14,6 +14,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SWARM_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(SWARM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SWARM_BUILD_BENCH "Build the Google Benchmark targets" ON)
+# Sanitizers for every target: "address,undefined" (scripts/test-sanitized.sh)
+# or "thread". A finding ends the program with a report (no recovery).
+set(SWARM_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined or thread; empty: none")
 
 # Every dependency is a Debian package (scripts/install-deps.sh); a missing one
 # fails here, at configure time, with CMake's own message naming the package.
@@ -34,6 +37,10 @@ add_compile_options(-ffp-contract=off -fno-fast-math)
 add_compile_options(-Wall -Wextra)
 if(SWARM_WERROR)
   add_compile_options(-Werror)
+endif()
+if(SWARM_SANITIZE)
+  add_compile_options(-fsanitize=${SWARM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${SWARM_SANITIZE})
 endif()
 
 add_subdirectory(idl)

@@ -166,6 +166,11 @@ int main(int argc, char** argv) {
       spdlog::info("resumed from the checkpoint at tick {} ({} reports written)",
                    resume.state.taken_tick, resume.state.released);
     }
+    // Samples are untrusted here: implausible reports, and ticks from the
+    // far future, are dropped and counted (issue 17).
+    node.set_report_limits(swarm::launch::report_limits(setup));
+    const auto started = Clock::now();
+    node.bound_ticks([started] { return since(started); });
     // Files flushed first, then the state that matches them.
     const auto checkpoint = [&] {
       const auto at = out.flush();
@@ -179,6 +184,7 @@ int main(int argc, char** argv) {
                                       swarm::format_identity(swarm::this_process("monitor"))});
     Watch watch;
     watch.run_ticks = setup.ticks;
+    watch.plausible = [&node](uint64_t tick) { return node.plausible_tick(tick); };
     node.set_run_ticks(setup.ticks);
     bus.add(static_cast<swarm::ReportHandler*>(&node));
     bus.add(static_cast<swarm::StatusHandler*>(&node));
@@ -215,11 +221,11 @@ int main(int argc, char** argv) {
       return 1;
     }
     progress.end();
-    std::cerr << swarm::monitor::final_line(ticks_done, node.counters(), bus.dropped_total(),
-                                            summary.overall().plateau(), setup.out_dir)
+    const int status = end == End::kWorldGone ? 1 : watch.finished ? 0 : 130;
+    std::cerr << swarm::monitor::final_line(ticks_done, node.counters(), bus.dropped_summary(),
+                                            summary.overall().plateau(), setup.out_dir, status)
               << "\n";
-    if (end == End::kWorldGone) return 1;
-    return watch.finished ? 0 : 130;
+    return status;
   } catch (const std::exception& e) {
     spdlog::error("monitor: {}", e.what());
     std::cerr << "monitor: " << e.what() << "\n";

@@ -61,9 +61,10 @@ constexpr const char* kUsageTail = R"(  --checkpoint-every K  checkpoint at ever
   --max-gossip-writers K  writers kept, the least recently used goes
                     (default 64; with cache, 2 x the newscast cache size)
   --help            this text
-Exit status: 0 done (the world said so) or stopped, 1 failed (no free id, or
-the world gone),
-2 bad input (or --id held by another running robot).
+Exit status: 0 done (the world said so, or its last tick answered), 1 failed
+(no free id, or the world gone), 2 bad input (or --id held by another running
+robot), 130 stopped by SIGINT/SIGTERM first. The last line on stderr gives
+the samples dropped by reason and the exit status.
 )";
 
 struct Options {
@@ -144,10 +145,20 @@ void wait_lockstep_matched(DdsBus& bus, uint64_t idle) {
   }
 }
 
+// The world's word that the run is over, if it is plausible: a forged
+// `finished` from the far future is dropped and counted (issue 17). One of
+// the current tick still ends the run: only DDS Security stops that.
 struct Finish : swarm::StatusHandler {
+  const swarm::robot::RobotNode* node = nullptr;
   bool finished = false;
+  uint64_t ahead = 0;  // dropped: a tick the world cannot have reached
   void on_status(const swarm::WorldStatus& s) override {
-    if (s.finished) finished = true;
+    if (!s.finished) return;
+    if (!node->plausible_tick(s.tick)) {
+      if (ahead++ == 0) spdlog::warn("a final status of tick {}, further than the world can be: dropped", s.tick);
+      return;
+    }
+    finished = true;
   }
 };
 
@@ -215,7 +226,7 @@ int main(int argc, char** argv) {
         ((static_cast<uint64_t>(rd()) << 32) ^ rd() ^ static_cast<uint64_t>(getpid())) | 1;
     swarm::robot::Joiner joiner(nonce, o.id);
     bus.on_join_reply = [&](uint64_t n, uint32_t id, bool ready) { joiner.on_reply(n, id, ready); };
-    if (!join(bus, joiner, false, o.join)) return swarm::stop_requested() ? 0 : 1;
+    if (!join(bus, joiner, false, o.join)) return swarm::stop_requested() ? 130 : 1;
     if (joiner.refused()) {
       std::cerr << "robot_node: " << joiner.why_refused() << "\n";
       return o.id == swarm::robot::Joiner::kAnyId ? 1 : 2;  // none free; bad --id
@@ -225,7 +236,7 @@ int main(int argc, char** argv) {
     std::unique_ptr<swarm::dds::DdsRadio> radio;
     if (setup.gossip) radio = open_radio(bus, ps, id, o);
     wait_lockstep_matched(bus, o.idle);
-    if (!join(bus, joiner, true, o.join)) return swarm::stop_requested() ? 0 : 1;
+    if (!join(bus, joiner, true, o.join)) return swarm::stop_requested() ? 130 : 1;
     if (joiner.refused()) {
       std::cerr << "robot_node: " << joiner.why_refused() << "\n";
       return o.id == swarm::robot::Joiner::kAnyId ? 1 : 2;  // none free; bad --id
@@ -264,7 +275,10 @@ int main(int argc, char** argv) {
     node.before_report = [&](const swarm::EvaluationReport& r) {
       if (auto why = checkpoint.on_report(robot, r); !why.empty()) spdlog::error("checkpoint: {}", why);
     };
+    const auto t0 = Clock::now();
+    node.bound_ticks([t0] { return since(t0); });
     Finish finish;
+    finish.node = &node;
     bus.add(static_cast<swarm::FrameHandler*>(&node));
     bus.add(static_cast<swarm::StatusHandler*>(&finish));
     // Declared after the handlers, so destroyed before them, on every way
@@ -303,15 +317,23 @@ int main(int argc, char** argv) {
       }
     }
     bus.wait_for_acks(DDS_SECS(2));
-    spdlog::info("robot {} done: {} evaluations published; frames dropped: {} malformed, {} stale, {} beyond the run",
-                 id, checkpoint.published(), node.frames_ignored(), node.frames_stale(), node.frames_beyond_run());
     if (radio) spdlog::info("radio: {}", swarm::dds::to_string(radio->counters()));
     if (!ended) {
       std::cerr << "robot_node: no frame for " << o.idle << " s: the world is gone (checkpoint "
                 << checkpoint.path() << " saved)\n";
-      return 1;
     }
-    return 0;
+    const int status = !ended ? 1 : finish.finished || node.last_tick() + 1 >= setup.ticks ? 0 : 130;
+    const std::string done =
+        "robot_node: robot " + std::to_string(id) + ": " + std::to_string(checkpoint.published()) +
+        " evaluations published; dropped: frames " + std::to_string(node.frames_ignored()) + " without our slot, " +
+        std::to_string(node.frames_stale()) + " stale, " + std::to_string(node.frames_beyond_run()) +
+        " beyond the run, " + std::to_string(node.frames_ahead()) + " ahead of time; final statuses " +
+        std::to_string(finish.ahead) + " ahead of time; " + bus.dropped_summary() +
+        (radio ? "; radio dropped " + std::to_string(radio->counters().dropped()) : "") + "; " +
+        swarm::exit_meaning(status);
+    spdlog::info("{}", done);
+    std::cerr << done << "\n";
+    return status;
   } catch (const std::exception& e) {
     spdlog::error("robot_node: {}", e.what());
     std::cerr << "robot_node: " << e.what() << "\n";

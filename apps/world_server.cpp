@@ -37,7 +37,8 @@ constexpr const char* kUsageTail = R"(  --deadline-ms MS  how long a tick waits 
                     to its --discovery-timeout, 90 s, to learn the swarm)
   --quiet           no progress line
   --help            this text
-Exit status: 0 done or stopped by SIGINT/SIGTERM, 1 failed, 2 bad input.
+Exit status: 0 done, 1 failed, 2 bad input, 130 stopped by SIGINT/SIGTERM
+(the final status still goes out: robots and the monitor end too).
 )";
 
 // A frame is sent again after this long without all answers. Much shorter
@@ -177,21 +178,26 @@ int main(int argc, char** argv) {
     spdlog::info("world_server: {} robots, {} ticks, domain {}, waiting for robots", robots,
                  setup.ticks, ps.domain);
     wait_for_robots(bus, node, robots, o);
-    if (swarm::stop_requested()) return 0;
+    if (swarm::stop_requested()) {
+      std::cerr << "world_server: stopped before tick 0; " << swarm::exit_meaning(130) << "\n";
+      return 130;
+    }
 
     swarm::apps::ProgressLine progress(flags.has("quiet"));
     const swarm::world::RunStats run = run_lockstep(bus, node, setup.ticks, o, progress);
     // The last status says the run is over: robots and the monitor exit.
     node.publish_final_status();
     progress.end();
-    const std::string done =
-        swarm::world::final_line(world.tick(), run, node.rejected_total(), node.late());
+    // Stopped before the run's last tick: 130, as every program.
+    const int status = world.tick() < setup.ticks && swarm::stop_requested() ? 130 : 0;
+    const std::string done = swarm::world::final_line(world.tick(), run, node.rejected_total(), node.late(),
+                                                      bus.dropped_summary(), status);
     spdlog::info("{}", done);
     std::fprintf(stderr, "%s\n", done.c_str());
     // The final status must reach everyone before the writer goes: wait
     // until the readers have acknowledged it (bounded).
     bus.wait_for_acks(DDS_SECS(2));
-    return 0;
+    return status;
   } catch (const std::exception& e) {
     spdlog::error("world_server: {}", e.what());
     std::cerr << "world_server: " << e.what() << "\n";

@@ -186,6 +186,15 @@ uint64_t DdsBus::dropped_total() const {
   return n;
 }
 
+std::string DdsBus::dropped_summary() const {
+  std::string by;
+  for (int d = 0; d < static_cast<int>(Drop::kCount); ++d) {
+    if (dropped_[d] == 0) continue;
+    by += (by.empty() ? "" : ", ") + std::to_string(dropped_[d]) + " " + drop_name(static_cast<Drop>(d));
+  }
+  return "malformed samples " + std::to_string(dropped_total()) + (by.empty() ? "" : " (" + by + ")");
+}
+
 void DdsBus::publish(const Frame& f) {
   to_wire(f, &wire_frame_);
   check(dds_write(w_frame_.get(), &wire_frame_.msg), "dds_write(frame)");

@@ -135,6 +135,9 @@ class DdsBus : public Bus {
 
   uint64_t dropped(Drop d) const { return dropped_[static_cast<int>(d)]; }
   uint64_t dropped_total() const;
+  // The malformed samples dropped, by topic, for a final line:
+  // "malformed samples 0" or "malformed samples 3 (2 frame, 1 join)".
+  std::string dropped_summary() const;
 
  private:
   void drop(Drop d, const std::string& why);

@@ -53,4 +53,12 @@ inline std::string format_duration(double seconds) {
   return buf;
 }
 
+// What a program's exit status means, for its final line: "exit 0 (done)".
+// Every program: 0 done, 1 failed, 2 bad input, 130 stopped by a signal.
+inline std::string exit_meaning(int status) {
+  const char* word = status == 0 ? "done" : status == 1 ? "failed" : status == 2 ? "bad input"
+                                          : status == 130 ? "stopped" : "?";
+  return "exit " + std::to_string(status) + " (" + word + ")";
+}
+
 }  // namespace swarm

@@ -378,4 +378,13 @@ proto::Experiment effective_experiment(const Setup& s) {
   return e;
 }
 
+monitor::ReportLimits report_limits(const Setup& s) {
+  const auto& e = s.robot.evolution;
+  monitor::ReportLimits l;
+  l.tau_min = e.self_adaptive_tau ? e.tau_min : e.fixed_tau;
+  l.tau_max = e.self_adaptive_tau ? e.tau_max : e.fixed_tau;
+  l.max_fitness = s.robot.newscast.max_fitness;
+  return l;
+}
+
 }  // namespace swarm::launch

@@ -12,6 +12,7 @@
 #include "common/config.h"
 #include "common/radio_faults.h"
 #include "common/flags.h"
+#include "monitor/monitor_node.h"
 #include "monitor/run_outputs.h"
 #include "monitor/swarm_metrics.h"
 #include "robot_node/robot_def.h"
@@ -64,5 +65,9 @@ std::string tau_label(const robot::EvolutionDef& e);
 // The setup written back as an experiment with every field set: echoed in
 // summary.json and stored in checkpoints.
 proto::Experiment effective_experiment(const Setup& s);
+
+// What the monitor lets through as an honest evaluation report under `s`:
+// its tau range (or fixed tau) and the fitness that its plants allow.
+monitor::ReportLimits report_limits(const Setup& s);
 
 }  // namespace swarm::launch

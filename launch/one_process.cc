@@ -36,6 +36,9 @@ OneProcessSwarm::OneProcessSwarm(const Setup& setup, monitor::RunOutputs* out)
       world_(setup.world),
       world_node_(&world_, &bus_, /*all_present=*/true),
       monitor_(static_cast<uint32_t>(setup.world.robot_count), setup.metrics, setup.world.schedule, out) {
+  // Honest reports only, so every check holds here: the same checks as
+  // over DDS, and a test that no honest report is ever refused.
+  monitor_.set_report_limits(report_limits(setup));
   const bool faults = setup.faults.any();
   if (faults) faulty_ = std::make_unique<FaultyRadio>(radio_, setup.faults, setup.seed);
   Radio* radio = nullptr;

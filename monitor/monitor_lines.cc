@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "common/text.h"
+
 namespace swarm::monitor {
 
 std::string LiveLine::next(const LiveNumbers& n, double dt) {
@@ -31,17 +33,19 @@ bool ReportWait::overdue(size_t waiting, double now_s) {
   return waiting > 0 && now_s - since_ > wait_s_;
 }
 
-std::string final_line(uint64_t ticks_done, const MonitorCounters& c, uint64_t samples_dropped, double plateau,
-                       const std::string& out_dir) {
+std::string final_line(uint64_t ticks_done, const MonitorCounters& c, const std::string& malformed, double plateau,
+                       const std::string& out_dir, int exit_status) {
   char line[512];
   std::snprintf(line, sizeof line,
-                "monitor: %llu ticks, %llu reports (%llu duplicates dropped, %llu late, %llu beyond the run's end, "
-                "%llu samples dropped), plateau F_W=%.4f -> ",
+                "monitor: %llu ticks, %llu reports (%llu late); dropped: %llu duplicates, %llu beyond the run's end, "
+                "%llu ahead of time, %llu implausible, %llu unknown robot, ",
                 static_cast<unsigned long long>(ticks_done), static_cast<unsigned long long>(c.reports),
-                static_cast<unsigned long long>(c.duplicates), static_cast<unsigned long long>(c.late),
-                static_cast<unsigned long long>(c.beyond_run), static_cast<unsigned long long>(samples_dropped),
-                plateau);
-  return line + out_dir;  // a path of any length
+                static_cast<unsigned long long>(c.late), static_cast<unsigned long long>(c.duplicates),
+                static_cast<unsigned long long>(c.beyond_run), static_cast<unsigned long long>(c.ahead),
+                static_cast<unsigned long long>(c.implausible), static_cast<unsigned long long>(c.unknown_robot));
+  char fw[64];
+  std::snprintf(fw, sizeof fw, "; plateau F_W=%.4f -> ", plateau);
+  return line + malformed + fw + out_dir + "; " + exit_meaning(exit_status);  // a path of any length
 }
 
 }  // namespace swarm::monitor

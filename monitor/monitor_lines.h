@@ -47,9 +47,10 @@ class ReportWait {
   size_t last_waiting_ = 0;
 };
 
-// The last line on stderr: ticks, reports and what was dropped, F_W, the
-// run folder.
-std::string final_line(uint64_t ticks_done, const MonitorCounters& c, uint64_t samples_dropped, double plateau,
-                       const std::string& out_dir);
+// The last line on stderr: ticks, reports, what was dropped by reason,
+// F_W, the run folder, and the exit status with its meaning.
+// `malformed`: the bus's words (DdsBus::dropped_summary).
+std::string final_line(uint64_t ticks_done, const MonitorCounters& c, const std::string& malformed, double plateau,
+                       const std::string& out_dir, int exit_status);
 
 }  // namespace swarm::monitor

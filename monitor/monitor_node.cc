@@ -1,7 +1,10 @@
 #include "monitor/monitor_node.h"
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
+
+#include <spdlog/spdlog.h>
 
 namespace swarm::monitor {
 
@@ -18,9 +21,23 @@ void MonitorNode::on_report(const EvaluationReport& r) {
     ++counters_.beyond_run;  // else it would hold back the robot's real reports as "copies"
     return;
   }
+  if (bound_ && !bound_->accept(r.tick, now_s_())) {
+    if (counters_.ahead++ == 0) {
+      spdlog::warn("a report of robot {} at tick {}, further than the swarm can be: dropped (and any more)",
+                   r.robot_id, r.tick);
+    }
+    return;
+  }
   // A robot's report ticks strictly increase; anything else is a copy.
   if (r.tick < next_tick_[r.robot_id]) {
     ++counters_.duplicates;
+    return;
+  }
+  const uint64_t previous = next_tick_[r.robot_id] == 0 ? UINT64_MAX : next_tick_[r.robot_id] - 1;
+  if (auto why = limits_ ? implausible_report(r, *limits_, previous) : ""; !why.empty()) {
+    if (counters_.implausible++ == 0) {
+      spdlog::warn("a report of robot {} at tick {}: {}: dropped (and any more such)", r.robot_id, r.tick, why);
+    }
     return;
   }
   next_tick_[r.robot_id] = r.tick + 1;
@@ -40,6 +57,12 @@ void MonitorNode::on_report(const EvaluationReport& r) {
 void MonitorNode::on_status(const WorldStatus& s) {
   if (run_ticks_ != 0 && s.tick >= run_ticks_) {
     ++counters_.beyond_run;  // else rows would be written to its tick
+    return;
+  }
+  if (bound_ && !bound_->accept(s.tick, now_s_())) {
+    if (counters_.ahead++ == 0) {
+      spdlog::warn("a status of tick {}, further than the world can be: dropped (and any more)", s.tick);
+    }
     return;
   }
   statuses_.push_back(s);
@@ -127,6 +150,39 @@ void MonitorNode::restore(const SwarmMetrics::State& s) {
 MonitorNode::ResumeState MonitorNode::resume_state() const {
   return {metrics_.state(), released_next_, released_, taken_tick_, any_taken_};
 }
+
+std::string implausible_report(const EvaluationReport& r, const ReportLimits& limits, uint64_t previous_end) {
+  if (r.tau < limits.tau_min || r.tau > limits.tau_max) {
+    return "tau " + std::to_string(r.tau) + " outside [" + std::to_string(limits.tau_min) + ", " +
+           std::to_string(limits.tau_max) + "]";
+  }
+  // The robot's own formula (robot_node/robot.cc), so the same bits.
+  const double f = 100.0 * static_cast<double>(r.plants) / static_cast<double>(r.tau);
+  if (!(std::fabs(r.fitness - f) <= 1e-9 * std::max(1.0, f))) {
+    return "fitness " + std::to_string(r.fitness) + " is not 100 x " + std::to_string(r.plants) + " plants / tau " +
+           std::to_string(r.tau);
+  }
+  if (!(r.fitness <= limits.max_fitness)) return "fitness " + std::to_string(r.fitness) + " above what plants allow";
+  if (!(r.genome_fitness >= 0 && r.genome_fitness <= limits.max_fitness)) {
+    return "genome fitness " + std::to_string(r.genome_fitness) + " outside [0, " +
+           std::to_string(limits.max_fitness) + "]";
+  }
+  // Evaluations follow each other, tau frames each: one ends at least tau
+  // ticks after the previous one (the first, at tick tau - 1 or later).
+  const uint64_t earliest = previous_end == UINT64_MAX ? r.tau - 1 : previous_end + r.tau;
+  if (r.tick < earliest) {
+    return "an evaluation of tau " + std::to_string(r.tau) + " cannot end at tick " + std::to_string(r.tick) +
+           (previous_end == UINT64_MAX ? "" : ", after the previous one ended at " + std::to_string(previous_end));
+  }
+  return "";
+}
+
+void MonitorNode::bound_ticks(std::function<double()> now_s) {
+  now_s_ = std::move(now_s);
+  bound_.emplace(any_taken_ ? taken_tick_ : 0, now_s_());
+}
+
+bool MonitorNode::plausible_tick(uint64_t tick) const { return !bound_ || bound_->plausible(tick, now_s_()); }
 
 void MonitorNode::resume(const ResumeState& s) {
   metrics_.restore(s.metrics);

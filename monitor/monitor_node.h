@@ -12,9 +12,13 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "common/bus.h"
+#include "common/tick_bound.h"
 #include "monitor/run_outputs.h"
 #include "monitor/swarm_metrics.h"
 
@@ -27,7 +31,23 @@ struct MonitorCounters {
   uint64_t late = 0;              // arrived after their tick was sampled (applied late)
   uint64_t statuses_forced = 0;   // taken without all their reports (see force_pending)
   uint64_t beyond_run = 0;        // dropped: a report or status of a tick at or past the run's end
+  uint64_t ahead = 0;             // dropped: a tick further than the swarm can have reached (bound_ticks)
+  uint64_t implausible = 0;       // dropped: a report no honest evaluation can give (ReportLimits)
 };
+
+// What an honest evaluation report holds (launch/experiment.h computes it
+// from the experiment): tau within the evolution's range, fitness exactly
+// 100 plants / tau, no more plants than a robot can eat in tau ticks, and
+// an end no earlier than tau ticks after its start, and after the robot's
+// previous report. A report that breaks one is forged or corrupt: it never
+// enters the metrics or evaluations.csv (issue 17).
+struct ReportLimits {
+  uint32_t tau_min = 1, tau_max = UINT32_MAX;
+  double max_fitness = 1e300;  // also 100 x the plants a robot can eat in one tick
+};
+// "" if `r` is plausible under `limits` after the robot's previous report
+// ended at `previous_end` (UINT64_MAX: none); else what is wrong.
+std::string implausible_report(const EvaluationReport& r, const ReportLimits& limits, uint64_t previous_end);
 
 class MonitorNode : public ReportHandler, public StatusHandler {
  public:
@@ -38,6 +58,14 @@ class MonitorNode : public ReportHandler, public StatusHandler {
   // Reports and statuses of ticks at or beyond `ticks` (the run's length)
   // cannot be the swarm's: dropped and counted (0: no bound).
   void set_run_ticks(uint64_t ticks) { run_ticks_ = ticks; }
+  // Reports that break `limits` are dropped and counted (unset: none).
+  void set_report_limits(const ReportLimits& limits) { limits_ = limits; }
+  // Over DDS, where samples are untrusted: reports and statuses further
+  // ahead of our view of time than the swarm can have stepped
+  // (common/tick_bound.h) are dropped and counted. The view starts now, at
+  // the tick we resumed from or 0; `now_s` is the clock. Unset: no bound.
+  void bound_ticks(std::function<double()> now_s);
+  bool plausible_tick(uint64_t tick) const;
 
   void on_report(const EvaluationReport& r) override;
   void on_status(const WorldStatus& s) override;
@@ -92,6 +120,9 @@ class MonitorNode : public ReportHandler, public StatusHandler {
   bool any_taken_ = false;
   size_t written_ = 0;                     // samples already written
   uint64_t run_ticks_ = 0;
+  std::optional<ReportLimits> limits_;
+  std::function<double()> now_s_;
+  std::optional<TickBound> bound_;
   MonitorCounters counters_;
 };
 

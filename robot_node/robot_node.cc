@@ -21,6 +21,13 @@ void RobotNode::on_frame(const Frame& f) {
     }
     return;
   }
+  if (bound_ && !bound_->accept(f.tick, now_s_())) {
+    if (frames_ahead_++ == 0) {
+      spdlog::warn("robot {}: a frame of tick {}, beyond tick {} that the world can have reached: dropped (and "
+                   "any more)", id, f.tick, bound_->limit(now_s_()));
+    }
+    return;
+  }
   if (last_tick_ != UINT64_MAX && f.tick < last_tick_) {
     if (frames_stale_++ == 0) {
       spdlog::warn("robot {}: a frame of tick {}, before tick {} answered last: dropped (and any more; a "
@@ -47,6 +54,13 @@ void RobotNode::on_frame(const Frame& f) {
   }
   bus_->publish(MotorCommand{id, f.tick, last_motor_, report.has_value()});
 }
+
+void RobotNode::bound_ticks(std::function<double()> now_s) {
+  now_s_ = std::move(now_s);
+  bound_.emplace(last_tick_ == UINT64_MAX ? 0 : last_tick_, now_s_());
+}
+
+bool RobotNode::plausible_tick(uint64_t tick) const { return !bound_ || bound_->plausible(tick, now_s_()); }
 
 RobotStats RobotNode::stats(uint64_t evaluations) const {
   RobotStats s;

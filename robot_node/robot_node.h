@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "common/bus.h"
+#include "common/tick_bound.h"
 #include "robot_node/robot.h"
 
 namespace swarm::robot {
@@ -28,12 +29,22 @@ class RobotNode : public FrameHandler {
   // world's: they are dropped and counted (0: no bound).
   void set_run_ticks(uint64_t ticks) { run_ticks_ = ticks; }
 
+  // Over DDS, where frames are untrusted: frames further ahead of our view
+  // of time than an honest world can step (common/tick_bound.h) are dropped
+  // and counted. Our view starts at the last tick answered (a resumed
+  // robot's) or 0, now; `now_s` is the clock. Unset (one process): no bound.
+  void bound_ticks(std::function<double()> now_s);
+  // Whether a tick another sample gives (a status's) is plausible now.
+  bool plausible_tick(uint64_t tick) const;
+
   const Robot& robot() const { return *robot_; }
   uint64_t frames_ignored() const { return frames_ignored_; }
   // Dropped: a tick before the last one answered, or beyond the run.
   uint64_t frames_stale() const { return frames_stale_; }
   uint64_t frames_beyond_run() const { return frames_beyond_run_; }
   uint64_t frames_repeated() const { return frames_repeated_; }
+  // Dropped: further ahead than the world can have stepped (bound_ticks).
+  uint64_t frames_ahead() const { return frames_ahead_; }
   // The last report published (for a checkpoint: republished on restart, the
   // monitor drops duplicates).
   const std::optional<EvaluationReport>& last_report() const { return last_report_; }
@@ -54,7 +65,10 @@ class RobotNode : public FrameHandler {
   uint64_t frames_repeated_ = 0;
   uint64_t frames_stale_ = 0;
   uint64_t frames_beyond_run_ = 0;
+  uint64_t frames_ahead_ = 0;
   uint64_t run_ticks_ = 0;
+  std::function<double()> now_s_;
+  std::optional<TickBound> bound_;
 };
 
 }  // namespace swarm::robot

@@ -17,12 +17,14 @@ std::string progress_line(uint64_t tick, uint64_t ticks, double seconds, uint32_
   return line;
 }
 
-std::string final_line(uint64_t ticks_done, const RunStats& run, uint64_t motors_rejected, uint64_t late_motors) {
+std::string final_line(uint64_t ticks_done, const RunStats& run, uint64_t motors_rejected, uint64_t late_motors,
+                       const std::string& malformed, int exit_status) {
   const long long rate = run.seconds > 0 ? static_cast<long long>(static_cast<double>(ticks_done) / run.seconds) : 0;
   return "world_server: " + std::to_string(ticks_done) + " ticks in " + format_duration(run.seconds) + " (" +
          std::to_string(rate) + " ticks/s), deadlines missed " + std::to_string(run.deadlines_missed) +
-         ", frames republished " + std::to_string(run.republished) + ", motors rejected " +
-         std::to_string(motors_rejected) + ", late motors " + std::to_string(late_motors);
+         ", frames republished " + std::to_string(run.republished) + ", late motors " + std::to_string(late_motors) +
+         "; dropped: " + std::to_string(motors_rejected) + " motors rejected, " + malformed + "; " +
+         exit_meaning(exit_status);
 }
 
 }  // namespace swarm::world

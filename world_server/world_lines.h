@@ -16,7 +16,10 @@ struct RunStats {
 // over the `seconds` since tick 0.
 std::string progress_line(uint64_t tick, uint64_t ticks, double seconds, uint32_t present, uint32_t robots);
 
-// The ticks done, their rate, and what the lockstep met on the way.
-std::string final_line(uint64_t ticks_done, const RunStats& run, uint64_t motors_rejected, uint64_t late_motors);
+// The ticks done, their rate, what the lockstep met on the way, what was
+// dropped (`malformed`: the bus's words, DdsBus::dropped_summary), and the
+// exit status with its meaning.
+std::string final_line(uint64_t ticks_done, const RunStats& run, uint64_t motors_rejected, uint64_t late_motors,
+                       const std::string& malformed, int exit_status);
 
 }  // namespace swarm::world

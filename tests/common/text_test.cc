@@ -31,5 +31,12 @@ TEST(ParseU64Test, OnlyWholeNumbers) {
   EXPECT_FALSE(parse_u64("99999999999999999999999", &v));
 }
 
+TEST(TextTest, EveryExitStatusSaysWhatItMeans) {
+  EXPECT_EQ(exit_meaning(0), "exit 0 (done)");
+  EXPECT_EQ(exit_meaning(1), "exit 1 (failed)");
+  EXPECT_EQ(exit_meaning(2), "exit 2 (bad input)");
+  EXPECT_EQ(exit_meaning(130), "exit 130 (stopped)");
+}
+
 }  // namespace
 }  // namespace swarm

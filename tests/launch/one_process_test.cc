@@ -75,6 +75,9 @@ TEST(OneProcessSwarmTest, AnHonestSwarmRejectsNothingInAMillionTicks) {
       merged += st.items_merged;
     }
     EXPECT_GT(merged, 20u * 1000);  // gossip did flow
+    // The monitor's report checks (as over DDS) refuse no honest report.
+    EXPECT_EQ(s.monitor().counters().implausible, 0u) << bounds;
+    EXPECT_GT(s.monitor().counters().reports, 20u * 9000) << bounds;
     EXPECT_GT(s.robot(0).children_made(), 9000u);
   }
 }

@@ -170,5 +170,65 @@ TEST(MonitorNodeTest, AResumedMonitorGivesTheSameSamplesAsOneThatNeverDied) {
   EXPECT_EQ(resumed.metrics().evaluations(), whole.metrics().evaluations());
 }
 
+// A report as a robot makes it: fitness 100 plants / tau.
+EvaluationReport honest(uint32_t robot, uint64_t tick, uint32_t tau, uint32_t plants) {
+  EvaluationReport r = report(robot, tick, 100.0 * plants / tau);
+  r.tau = tau;
+  r.plants = plants;
+  r.genome_fitness = r.fitness;
+  return r;
+}
+
+TEST(MonitorNodeTest, AReportNoHonestEvaluationCanGiveIsDroppedAndCounted) {
+  ReportLimits limits{50, 3000, 100.0 * 30};  // 30 plants in the arena
+  EXPECT_EQ(implausible_report(honest(0, 99, 100, 7), limits, UINT64_MAX), "");
+  EXPECT_EQ(implausible_report(honest(0, 199, 100, 7), limits, 99), "");
+  EvaluationReport forged = honest(0, 99, 100, 7);
+  forged.fitness = 1e300;
+  EXPECT_NE(implausible_report(forged, limits, UINT64_MAX).find("is not 100 x 7 plants / tau 100"),
+            std::string::npos);
+  EXPECT_NE(implausible_report(honest(0, 99, 100, 3001), limits, UINT64_MAX).find("above what plants allow"),
+            std::string::npos);
+  EXPECT_NE(implausible_report(honest(0, 99, 20, 1), limits, UINT64_MAX).find("tau 20 outside [50, 3000]"),
+            std::string::npos);
+  forged = honest(0, 99, 100, 7);
+  forged.genome_fitness = 999'999;
+  EXPECT_NE(implausible_report(forged, limits, UINT64_MAX).find("genome fitness"), std::string::npos);
+  EXPECT_NE(implausible_report(honest(0, 50, 100, 7), limits, UINT64_MAX).find("cannot end at tick 50"),
+            std::string::npos);
+  EXPECT_NE(implausible_report(honest(0, 150, 100, 7), limits, 99).find("after the previous one ended at 99"),
+            std::string::npos);
+
+  MonitorNode m(1, {10, 20}, {}, nullptr);
+  m.set_report_limits(limits);
+  m.on_report(honest(0, 99, 100, 7));
+  forged = honest(0, 199, 100, 7);
+  forged.fitness = 1e300;
+  m.on_report(forged);
+  m.on_report(honest(0, 199, 100, 8));  // the real one, after the forged: taken
+  EXPECT_EQ(m.counters().reports, 2u);
+  EXPECT_EQ(m.counters().implausible, 1u);
+  EXPECT_EQ(m.counters().duplicates, 0u);
+}
+
+TEST(MonitorNodeTest, TicksFurtherAheadThanTheSwarmCanStepAreDroppedAndCounted) {
+  MonitorNode m(2, {10, 20}, {}, nullptr);
+  m.set_run_ticks(30'000);
+  double now = 0;
+  m.bound_ticks([&now] { return now; });
+  m.on_status(status(0, 0));
+  now = 0.001;
+  WorldStatus forged = status(29'999, 0);
+  forged.finished = true;
+  m.on_status(forged);
+  m.on_report(report(1, 5'000, 1.0));  // a report from the future, else the robot's next would be "duplicates"
+  EXPECT_EQ(m.counters().ahead, 2u);
+  EXPECT_FALSE(m.plausible_tick(29'999));
+  EXPECT_TRUE(m.plausible_tick(1));
+  m.on_report(report(1, 1, 1.0));
+  EXPECT_EQ(m.counters().reports, 1u);
+  EXPECT_EQ(m.counters().duplicates, 0u);
+}
+
 }  // namespace
 }  // namespace swarm::monitor

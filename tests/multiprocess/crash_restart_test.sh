@@ -58,7 +58,7 @@ dups=$(awk -F, 'NR > 1 {print $1 "," $2}' "$EV" | sort | uniq -d | wc -l)
 [ "$dups" -eq 0 ] || fail "$dups duplicated evaluations"
 for r in 6 7; do
   grep -q "resumed from checkpoint" "$WORK/run/robots/robot-$r.log" || fail "robot $r did not resume"
-  said=$(grep -o "done: [0-9]* evaluations published" "$WORK/run/robots/robot-$r.log" | tail -1 | grep -o "[0-9]*")
+  said=$(grep -o ": [0-9]* evaluations published" "$WORK/run/robots/robot-$r.log" | tail -1 | grep -o "[0-9]*")
   [ "$(reported $r)" = "$said" ] || fail "the monitor holds $(reported $r) of robot $r's $said evaluations"
 done
 echo "ok: killed at tick $killed_at, no cache held robots 6 and 7 from tick $((killed_at + 4500)) ($n reports); restarted, they rejoined; evaluations: none lost or duplicated"

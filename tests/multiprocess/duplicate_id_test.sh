@@ -30,7 +30,9 @@ before=$(robot1)
 for _ in $(seq 600); do [ "$(robot1)" -ge $((before + 3)) ] && break; sleep 0.1; done
 [ "$(robot1)" -ge $((before + 3)) ] || fail "robot 1 stopped reporting after the refusal"
 kill -TERM "$WORLD"
-wait_pid "$WORLD" 30 || fail "world_server exited $? ($(cat "$WORK/world.err"))"
+wait_pid "$WORLD" 30; status=$?
+[ "$status" = 130 ] || fail "the stopped world_server exited $status, not 130 ($(tail -2 "$WORK/world.err"))"
+tail -1 "$WORK/world.err" | grep -q "exit 130 (stopped)" || fail "the world's last line: $(tail -1 "$WORK/world.err")"
 wait_pid "$MON" 30 || fail "monitor exited $?"
 wait_pid "$R0" 30 || fail "robot 0 exited $?"
 wait_pid "$R1" 30 || fail "robot 1 exited $?"

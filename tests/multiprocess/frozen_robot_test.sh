@@ -24,6 +24,6 @@ grep -q "deadlines missed [1-9]" "$log" || fail "no deadline was missed"
 dups=$(awk -F, 'NR > 1 {print $1 "," $2}' "$ev" | sort | uniq -d | wc -l)
 [ "$dups" -eq 0 ] || fail "$dups duplicated evaluations"
 n3=$(awk -F, 'NR > 1 && $1 == 3' "$ev" | wc -l)
-said=$(grep -o "done: [0-9]* evaluations published" "$WORK/run/robots/robot-3.log" | tail -1 | grep -o "[0-9]*")
+said=$(grep -o ": [0-9]* evaluations published" "$WORK/run/robots/robot-3.log" | tail -1 | grep -o "[0-9]*")
 [ "$n3" -eq "$said" ] || fail "monitor holds $n3 of robot 3's $said evaluations"
 echo "ok: robot 3 frozen, marked absent, back ($late late motors); $n3 evaluations, none lost or duplicated"

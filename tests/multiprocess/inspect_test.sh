@@ -99,7 +99,9 @@ echo "<CycloneDDS><Domain><General>" >"$WORK/broken.xml"
   fail "broken config: exit $s, $(cat "$WORK/broken.err")"
 
 kill -TERM "$WORLD"
-wait_pid "$WORLD" 30 || fail "world_server exited $?"
+wait_pid "$WORLD" 30; status=$?
+[ "$status" = 130 ] || fail "the stopped world_server exited $status, not 130 ($(tail -2 "$WORK/world.err"))"
+tail -1 "$WORK/world.err" | grep -q "exit 130 (stopped)" || fail "the world's last line: $(tail -1 "$WORK/world.err")"
 wait_pid "$MON" 30 || fail "monitor exited $?"
 # The echoed reports are the monitor's rows (robot, tick, tau, plants, genome).
 tail -n +2 "$WORK/echo.csv" | while IFS=, read -r robot tick tau plants genome; do

@@ -25,7 +25,7 @@ grep -q "resumed from checkpoint" "$WORK/run/robots/robot-3.log" || fail "robot 
 dups=$(awk -F, 'NR > 1 {print $1 "," $2}' "$ev" | sort | uniq -d | wc -l)
 [ "$dups" -eq 0 ] || fail "$dups duplicated evaluations"
 n3=$(awk -F, 'NR > 1 && $1 == 3' "$ev" | wc -l)
-said=$(grep -o "done: [0-9]* evaluations published" "$WORK/run/robots/robot-3.log" | tail -1 | grep -o "[0-9]*")
+said=$(grep -o ": [0-9]* evaluations published" "$WORK/run/robots/robot-3.log" | tail -1 | grep -o "[0-9]*")
 [ -n "$said" ] || fail "robot 3 did not finish cleanly"
 # On failure, say what the robot resumed from, to tell a stale checkpoint
 # from a lost or extra report.

@@ -35,7 +35,7 @@ dups=$(awk -F, 'NR > 1 {print $1 "," $2}' "$EV" | sort | uniq -d | wc -l)
 [ "$dups" -eq 0 ] || fail "$dups duplicated evaluations"
 for r in 0 1 2 3; do
   n=$(awk -F, -v r=$r 'NR > 1 && $1 == r' "$EV" | wc -l)
-  said=$(grep -o "done: [0-9]* evaluations published" "$WORK/run/robots/robot-$r.log" | tail -1 | grep -o "[0-9]*")
+  said=$(grep -o ": [0-9]* evaluations published" "$WORK/run/robots/robot-$r.log" | tail -1 | grep -o "[0-9]*")
   [ "$n" = "$said" ] || fail "evaluations.csv holds $n of robot $r's $said evaluations"
 done
 # One row per 500 ticks, in order, none missing or twice.

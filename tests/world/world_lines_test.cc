@@ -16,10 +16,10 @@ TEST(WorldLinesTest, TheFinalLineCountsWhatTheLockstepMet) {
   run.seconds = 50;
   run.republished = 3;
   run.deadlines_missed = 2;
-  EXPECT_EQ(final_line(30000, run, 4, 5),
-            "world_server: 30000 ticks in 50s (600 ticks/s), deadlines missed 2, frames republished 3, motors "
-            "rejected 4, late motors 5");
-  EXPECT_EQ(final_line(0, RunStats{}, 0, 0).substr(0, 33), "world_server: 0 ticks in 0s (0 ti");
+  EXPECT_EQ(final_line(30000, run, 4, 5, "malformed samples 6 (6 motor)", 0),
+            "world_server: 30000 ticks in 50s (600 ticks/s), deadlines missed 2, frames republished 3, late motors 5; "
+            "dropped: 4 motors rejected, malformed samples 6 (6 motor); exit 0 (done)");
+  EXPECT_EQ(final_line(0, RunStats{}, 0, 0, "", 130).substr(0, 33), "world_server: 0 ticks in 0s (0 ti");
 }
 
 }  // namespace
