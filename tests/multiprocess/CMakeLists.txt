@@ -30,3 +30,10 @@ set_tests_properties(Multiprocess.TsharkDecodesEveryTopicOfACapture PROPERTIES S
 # Its swarm is in a namespace of its own; the domain id is for form's sake.
 swarm_mp_test(LaunchInANetworkNamespaceWithMulticast launch_netns_test.sh 204)
 set_tests_properties(Multiprocess.LaunchInANetworkNamespaceWithMulticast PROPERTIES SKIP_RETURN_CODE 77)
+
+# A hostile participant for the hardening tests (issue 17): forged samples of
+# one class onto a live swarm, through the swarm's own topics and QoS.
+add_executable(rogue_publisher rogue_publisher.cc)
+target_link_libraries(rogue_publisher PRIVATE swarm::dds)
+set_target_properties(rogue_publisher PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+swarm_mp_test(ForgedSamplesNeitherStopNorPoisonTheSwarm rogue_test.sh 228)

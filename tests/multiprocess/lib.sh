@@ -12,7 +12,7 @@ trap cleanup EXIT
 # On failure, the last lines of every log the run wrote (CI keeps no files).
 fail() {
   echo "FAIL: $*" >&2
-  find "$WORK" -name '*.log' 2>/dev/null | sort | while read -r f; do
+  find "$WORK" \( -name '*.log' -o -name '*.err' \) 2>/dev/null | sort | while read -r f; do
     echo "--- ${f#"$WORK"/} (last 5 lines)" >&2
     tail -n 5 "$f" >&2
   done

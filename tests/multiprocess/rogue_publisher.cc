@@ -1,0 +1,195 @@
+// rogue_publisher: a hostile participant for the multi-process tests
+// (issue 17). It joins a live swarm's domains as anyone can without DDS
+// Security and writes forged samples of one class, through the swarm's own
+// topics and QoS (common/dds_bus.h, common/dds_radio.h):
+//   frame TICK        a frame of that tick, with a slot for every robot
+//   finished TICK     a final status of that tick (swarm_status and
+//                     swarm_control), as the world sends at the run's end
+//   report TICK       a report of robot --robot at that tick, honest in form
+//   fitness           a report at the swarm's current tick + 1 with fitness
+//                     1e300 (not 100 plants / tau)
+//   genome            gossip to every robot: a fresh item of robot --robot
+//                     whose genome has fitness 999,999 (under newscast's
+//                     old limit of 1e6)
+// A TICK of the form +K is K ticks after the swarm's current tick (read
+// from its statuses first). Exit 0 once the samples were written and
+// acknowledged (bounded), 1 on a DDS failure, 2 on bad arguments.
+#include <chrono>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+#include "common/dds_bus.h"
+#include "common/dds_radio.h"
+#include "common/flags.h"
+#include "common/text.h"
+
+namespace {
+
+using swarm::dds::DdsBus;
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kUsage = R"(usage: rogue_publisher --domain D --robots N WHAT [TICK]
+WHAT: frame TICK | finished TICK | report TICK | fitness | genome
+TICK: a tick, or +K: K ticks after the swarm's current one
+Options: --robot R (default 0) --count C (default 3)
+)";
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// The swarm's current tick, from the world's statuses (a monitor's view),
+// read again right before each forged sample that must be "now".
+class SwarmClock {
+ public:
+  SwarmClock(uint32_t domain, uint32_t robots) : bus_(swarm::dds::Role::kMonitor, {domain, {}, robots, false, "role=rogue"}) {
+    bus_.add(static_cast<swarm::StatusHandler*>(&last_));
+  }
+  std::optional<uint64_t> now() {
+    const auto t0 = Clock::now();
+    bus_.poll(DDS_MSECS(20));  // the latest
+    while (!last_.tick && since(t0) < 20) bus_.poll(DDS_MSECS(100));
+    return last_.tick;
+  }
+
+ private:
+  struct Last : swarm::StatusHandler {
+    std::optional<uint64_t> tick;
+    void on_status(const swarm::WorldStatus& s) override { tick = s.tick; }
+  } last_;
+  DdsBus bus_;
+};
+
+// Waits (bounded) until `matched` readers know us: forged samples written
+// before discovery would be lost, and the test would prove nothing.
+template <typename F>
+bool await(F matched) {
+  const auto t0 = Clock::now();
+  while (!matched()) {
+    if (since(t0) > 20) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling discovery, bounded
+  }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  swarm::Flags flags({"domain", "robots", "robot", "count"}, {});
+  if (auto err = flags.parse(argc, argv); !err.empty() || flags.help()) {
+    std::cerr << (err.empty() ? "" : "rogue_publisher: " + err + "\n") << kUsage;
+    return err.empty() ? 0 : 2;
+  }
+  uint64_t domain = 0, robots = 0, robot = 0, count = 3;
+  const auto& pos = flags.positional();
+  if (!swarm::parse_u64(flags.get("domain"), &domain) || !swarm::parse_u64(flags.get("robots"), &robots) ||
+      robots == 0 || !swarm::parse_u64(flags.get("robot", "0"), &robot) ||
+      !swarm::parse_u64(flags.get("count", "3"), &count) || pos.empty()) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  const std::string what = pos[0];
+  const auto n = static_cast<uint32_t>(robots);
+  const auto body = static_cast<uint32_t>(domain);
+  try {
+    // TICK: absolute, or +K after the swarm's tick read just before the write.
+    uint64_t tick = 0, offset = 0;
+    bool relative = what == "fitness" || what == "genome";
+    // A genome's item must be fresher than the real one the robots hold
+    // (else newscast ignores it unread) and within their tolerance of 100
+    // ticks ahead; a report must be later than its robot's last one.
+    if (what == "genome") offset = 90;
+    if (what == "fitness") offset = 30;
+    if (pos.size() > 1 && pos[1][0] == '+') {
+      relative = true;
+      if (!swarm::parse_u64(pos[1].substr(1), &offset)) return 2;
+    } else if (!relative && (pos.size() < 2 || !swarm::parse_u64(pos[1], &tick))) {
+      std::cerr << kUsage;
+      return 2;
+    }
+    std::optional<SwarmClock> clock;
+    if (relative) clock.emplace(body, n);
+    const auto tick_now = [&]() -> uint64_t {
+      if (!relative) return tick;
+      const auto t = clock->now();
+      if (!t) throw std::runtime_error("no status from a world on domain " + std::to_string(domain));
+      return tick = *t + offset;
+    };
+    if (what == "frame" || what == "finished") {
+      DdsBus bus(swarm::dds::Role::kWorld, {body, {}, n, false, "role=rogue"});
+      if (!await([&] { return bus.lockstep_matched() >= n; })) return 1;
+      for (uint64_t i = 0; i < count; ++i) {
+        if (what == "frame") {
+          swarm::Frame f;
+          f.tick = tick_now() + i;
+          f.sensors.resize(n);
+          f.plants_eaten.assign(n, 0);
+          bus.publish(f);
+        } else {
+          swarm::WorldStatus s;
+          s.tick = tick_now();
+          s.robots = n;
+          s.robots_present = n;
+          s.finished = true;
+          bus.publish(s);
+        }
+      }
+      bus.wait_for_acks(DDS_SECS(2));
+    } else if (what == "report" || what == "fitness") {
+      DdsBus bus(swarm::dds::Role::kRobot, {body, {}, n, false, "role=rogue"});
+      // Discovered once the world knows us (its frames reach us); the
+      // reports are transient-local, so a monitor that learns of us later
+      // still gets them before our writer goes (wait_for_acks).
+      if (!await([&] { return bus.lockstep_matched() >= 1; })) return 1;
+      for (uint64_t i = 0; i < count; ++i) {
+        swarm::EvaluationReport r;
+        r.robot_id = static_cast<uint32_t>(robot);
+        r.tick = tick_now() + (relative ? 0 : i);
+        r.tau = 64;
+        r.plants = 1;
+        r.fitness = what == "fitness" ? 1e300 : 100.0 / 64;
+        r.genome_fitness = r.fitness;
+        r.is_child = true;
+        bus.publish(r);
+      }
+      bus.wait_for_acks(DDS_SECS(2));
+    } else if (what == "genome") {
+      swarm::dds::RadioDef def;
+      def.domain = swarm::dds::radio_domain(body);
+      def.identity = "role=rogue";
+      for (uint32_t i = 0; i < n; ++i) def.peers.push_back(i);
+      swarm::dds::DdsRadio radio(static_cast<uint32_t>(robot), def);
+      if (!await([&] { return radio.ready(); })) return 1;
+      swarm::GenomeRecord g;
+      g.id = (robot << 40) | 0xFFFFFF;
+      g.genes.assign(85, 0.0);
+      for (size_t k = 42; k < 84; ++k) g.genes[k] = 0.1;  // sigmas above the floor
+      g.genes[84] = 0.5;                                  // x_tau
+      g.fitness = 999'999;
+      g.evaluations = 1;
+      for (uint64_t i = 0; i < count; ++i) {
+        const uint64_t at = tick_now();
+        for (uint32_t d = 0; d < n; ++d) {
+          if (d == robot) continue;
+          swarm::GossipMessage m;
+          m.sender = static_cast<uint32_t>(robot);
+          m.destination = d;
+          m.exchange_id = 0xBAD0000 + i;
+          m.sent_tick = at - offset;  // fresh: no other check than the fitness stops it
+          m.items.push_back({static_cast<uint32_t>(robot), at, swarm::Population({g})});
+          radio.send(m, at);
+        }
+      }
+      // The radio's own thread writes them: wait until it has.
+      if (!await([&] { return radio.counters().sent >= count * (n - 1); })) return 1;
+    } else {
+      std::cerr << "rogue_publisher: unknown WHAT '" << what << "'\n" << kUsage;
+      return 2;
+    }
+    std::cerr << "rogue_publisher: wrote " << count << " forged " << what << " samples (tick " << tick << ")\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "rogue_publisher: " << e.what() << "\n";
+    return 1;
+  }
+}
