@@ -56,7 +56,8 @@ TEST(LinkWatchTest, ARestartedRobotCountsFromZeroAgain) {
   LinkWatch w;
   w.on_stats(stats(2, {link(3, 0, 100, 10)}));
   w.on_stats(stats(2, {link(3, 0, 5, 1)}));  // counters went back: a new process
-  const LinkRow* r = row(w.rows(), 3, 2);
+  const auto rows = w.rows();  // held: row() points into it
+  const LinkRow* r = row(rows, 3, 2);
   ASSERT_NE(r, nullptr);
   EXPECT_EQ(r->received, 5u);
   EXPECT_EQ(r->lost, 1u);
