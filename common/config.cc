@@ -111,6 +111,12 @@ std::vector<ConfigError> ExperimentFile::load(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) {
     return {{path, 0, 0, "", "is a folder, not an experiment file"}};
   }
+  if (!std::filesystem::exists(path, ec)) return {{path, 0, 0, "", "no such file"}};
+  // A device or a pipe would be read forever (/dev/zero) or block (a FIFO
+  // with no writer): only regular files are experiment files.
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    return {{path, 0, 0, "", "is not a regular file (a device, pipe or socket?)"}};
+  }
   // An experiment file is a few hundred lines; a huge one is a mistake
   // (and a million obstacles would run until killed).
   const auto size = std::filesystem::file_size(path, ec);

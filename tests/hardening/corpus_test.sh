@@ -1,0 +1,126 @@
+# Issue 17's corpus of bad inputs, as a careless or hostile user gives them:
+# experiment files, flags, run folders and checkpoints, to every program that
+# takes them. Each must be refused with its exit status and a message
+# naming what is wrong, within a bound: no crash, no hang, no silent
+# acceptance, no vague error. Rogue DDS samples and kills of each process
+# have their multi-process tests (tests/multiprocess/rogue_test.sh,
+# world_killed_test.sh, monitor_restart_test.sh, kill_restart_test.sh,
+# crash_restart_test.sh); this corpus counts them too, by name.
+# Usage: corpus_test.sh BIN SRC
+set -u
+BIN="$1/bin"; SRC="$2"
+BAD="$SRC/tests/launch/bad_configs"
+W="$(mktemp -d /tmp/swarm-corpus.XXXXXX)"
+trap 'rm -rf "$W"' EXIT
+n=0; crashes=0; hangs=0; silent=0; vague=0; wrong=0
+# want STATUS "SUBSTRING" PROGRAM ARGS...: PROGRAM must exit STATUS within
+# 20 s with SUBSTRING on stderr.
+want() {
+  local status="$1" text="$2"; shift 2
+  n=$((n + 1))
+  timeout -s KILL 20 "$@" >"$W/out" 2>"$W/err" </dev/null
+  local rc=$?
+  local what="$*"
+  if [ $rc -eq 137 ] || [ $rc -eq 124 ]; then
+    hangs=$((hangs + 1)); echo "HANG: $what" >&2
+  elif [ $rc -ge 128 ] && [ $rc -ne 130 ]; then
+    crashes=$((crashes + 1)); echo "CRASH ($rc): $what: $(tail -2 "$W/err")" >&2
+  elif [ $rc -eq 0 ] && [ "$status" -ne 0 ]; then
+    silent=$((silent + 1)); echo "ACCEPTED: $what" >&2
+  elif [ $rc -ne "$status" ]; then
+    wrong=$((wrong + 1)); echo "EXIT $rc, not $status: $what: $(tail -2 "$W/err")" >&2
+  elif ! grep -qF -- "$text" "$W/err"; then
+    vague=$((vague + 1)); echo "VAGUE (no '$text'): $what: $(tail -2 "$W/err")" >&2
+  fi
+}
+
+# --- experiment files: every file of the corpus, to each program that reads one.
+# Its first line says the line, field and reason; the message must name the
+# file and the reason.
+for f in "$BAD"/*.txtpb; do
+  reason=$(head -1 "$f" | awk -F'|' '{print $3}' | sed 's/^ *//; s/ *$//')
+  for p in swarm_run world_server robot_node monitor; do
+    want 2 "$reason" "$BIN/$p" --config "$f" --out "$W/never"
+  done
+done
+# Files that are no experiment at all.
+mkdir -p "$W/dir"
+head -c 2000000 /dev/zero | tr '\0' 'x' >"$W/huge.txtpb"
+printf 'robots: 5\nname: "\xff\xfe"\n' >"$W/utf8.txtpb"
+printf 'name: "%s"\n' "$(head -c 5000 /dev/zero | tr '\0' a)" >"$W/longname.txtpb"
+for p in swarm_run world_server monitor; do
+  want 2 "a folder" "$BIN/$p" --config "$W/dir"
+  want 2 "no such file" "$BIN/$p" --config "$W/missing.txtpb"
+  want 2 "may hold at most 1048576" "$BIN/$p" --config "$W/huge.txtpb"
+  want 2 "name" "$BIN/$p" --config "$W/utf8.txtpb"
+  want 2 "name" "$BIN/$p" --config "$W/longname.txtpb"
+  want 2 "not a regular file" "$BIN/$p" --config /dev/zero
+done
+
+# --- flags.
+for p in swarm_run world_server robot_node monitor swarm_sweep swarm_report swarm_inspect; do
+  want 2 "--no-such-flag" "$BIN/$p" --no-such-flag
+done
+for p in swarm_run world_server robot_node monitor; do
+  want 2 "--ticks" "$BIN/$p" --ticks -5
+  want 2 "--ticks" "$BIN/$p" --ticks 1e3
+  want 2 "--robots" "$BIN/$p" --robots 0
+  want 2 "--tau" "$BIN/$p" --tau 0
+  want 2 "--seed" "$BIN/$p" --seed seven
+  want 2 "--seasons" "$BIN/$p" --seasons 1,4
+done
+for p in world_server robot_node monitor; do
+  want 2 "--domain" "$BIN/$p" --domain 300
+done
+want 2 "--domain" "$BIN/swarm_inspect" ls --domain 300
+want 1 "File name too long" "$BIN/swarm_run" --ticks 100 --out "$(head -c 300 /dev/zero | tr '\0' d)/x/$(head -c 300 /dev/zero | tr '\0' e)"
+want 2 "--deadline-ms" "$BIN/world_server" --deadline-ms 0
+want 2 "--idle-timeout" "$BIN/monitor" --idle-timeout 0
+want 2 "--id" "$BIN/robot_node" --id 5000 --robots 5
+want 2 "--gossip-groups" "$BIN/robot_node" --gossip-groups 0 --robots 5
+want 2 "--gossip-writers" "$BIN/robot_node" --gossip-writers some --robots 5
+want 2 "unknown command" "$BIN/swarm_inspect" peek
+want 2 "unknown topic" "$BIN/swarm_inspect" echo swarm_motors
+want 2 "--seconds" "$BIN/swarm_inspect" hz --seconds 0
+want 2 "--seeds" "$BIN/swarm_sweep" --out "$W/sweep" --seeds 5-1
+want 2 "--taus" "$BIN/swarm_sweep" --out "$W/sweep" --taus 0
+want 1 "$W/none" "$BIN/swarm_report" --runs "$W/none" --out "$W/report"
+
+# --- run folders and checkpoints: a small finished run, then its folder
+# and checkpoint spoiled in every way we know.
+"$BIN/swarm_run" --ticks 20000 --robots 5 --quiet --out "$W/ok" 2>"$W/ok.err" </dev/null ||
+  { echo "FAIL: the reference run failed: $(tail -2 "$W/ok.err")" >&2; exit 1; }
+# spoil NAME: a copy of the run folder, W/NAME, as a run stopped at its
+# last checkpoint (no summary yet): --resume reads the checkpoint.
+spoil() {
+  rm -rf "$W/$1"; cp -r "$W/ok" "$W/$1"; rm -f "$W/$1/summary.json"
+}
+spoil again; want 2 "--force" "$BIN/swarm_run" --ticks 20000 --robots 5 --out "$W/again"
+spoil csvs; rm -f "$W/csvs/checkpoint.pb" "$W/csvs/summary.json"
+want 2 "--force" "$BIN/swarm_run" --ticks 20000 --robots 5 --out "$W/csvs"
+for bits in 1 3 40; do
+  spoil flip$bits
+  python3 - "$W/flip$bits/checkpoint.pb" "$bits" <<'PY'
+import sys, random
+p, k = sys.argv[1], int(sys.argv[2]); b = bytearray(open(p, 'rb').read()); r = random.Random(k)
+for _ in range(k):
+    i = r.randrange(len(b)); b[i] ^= 1 << r.randrange(8)
+open(p, 'wb').write(b)
+PY
+  want 1 "checkpoint" "$BIN/swarm_run" --ticks 20000 --robots 5 --resume --out "$W/flip$bits"
+done
+spoil cut; truncate -s 100 "$W/cut/checkpoint.pb"
+want 1 "checkpoint" "$BIN/swarm_run" --ticks 20000 --robots 5 --resume --out "$W/cut"
+spoil empty; : >"$W/empty/checkpoint.pb"
+want 1 "checkpoint" "$BIN/swarm_run" --ticks 20000 --robots 5 --resume --out "$W/empty"
+spoil other; want 2 "" "$BIN/swarm_run" --ticks 20000 --robots 6 --resume --out "$W/other"
+spoil notdir; rm -rf "$W/notdir"; echo x >"$W/notdir"
+want 1 "Not a directory" "$BIN/swarm_run" --ticks 100 --out "$W/notdir"
+
+# --- hostile traffic and kills: counted by their own tests (see above).
+multiprocess=(rogue:frame-ahead rogue:frame-near-2^64 rogue:finished-ahead rogue:report-past-run
+  rogue:report-ahead rogue:report-fitness rogue:genome-fitness kill:world kill:monitor kill:robot
+  kill:2-of-8-robots stop:robot stop:world)
+
+echo "corpus: $n inputs here and ${#multiprocess[@]} in the multi-process tests; $crashes crashes, $hangs hangs, $silent accepted, $wrong with another exit status, $vague vague"
+[ $((crashes + hangs + silent + wrong + vague)) -eq 0 ]
