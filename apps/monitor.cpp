@@ -129,7 +129,10 @@ int main(int argc, char** argv) {
     return 0;
   }
   swarm::apps::ProcessSetup ps;
-  if (!swarm::apps::load_process_setup(flags, "monitor", &ps)) return 2;
+  if (!swarm::apps::load_process_setup(flags, "monitor", &ps) ||
+      !swarm::apps::set_security_identity("monitor", "monitor", &ps.net)) {
+    return 2;
+  }
   Bounds bounds;
   if (!swarm::parse_u64(flags.get("wait-reports-ms", "2000"), &bounds.wait_reports_ms) ||
       !swarm::parse_u64(flags.get("idle-timeout", "30"), &bounds.idle_s) || bounds.idle_s == 0 ||

@@ -29,7 +29,7 @@ namespace swarm::apps {
 
 inline std::vector<std::string> process_flag_names(std::vector<std::string> extra) {
   auto names = launch::experiment_flag_names();
-  names.insert(names.end(), {"domain", "dds-config", "log"});
+  names.insert(names.end(), {"domain", "dds-config", "log", "secure"});
   names.insert(names.end(), extra.begin(), extra.end());
   return names;
 }
@@ -49,6 +49,10 @@ inline constexpr const char* kProcessFlagsHelp = R"(  --config FILE     experime
                     (launch/cyclonedds-lan.xml for a normal LAN)
   --multicast       the built-in configuration with multicast on lo (inside a
                     network namespace made for it: launch/swarm_launch.sh --netns)
+  --secure DIR      DDS Security with the CA, certificates and signed
+                    permissions in DIR (launch/make_security.sh; or
+                    $SWARM_SECURE): only participants with a certificate of
+                    that CA join
   --log FILE        log file (default: <run folder>/<process>.log)
 )";
 
@@ -118,8 +122,24 @@ inline bool load_network_flags(const Flags& flags, const char* program, uint32_t
       return false;
     }
   }
+  // The identity is the program's to set (set_security_identity): a
+  // robot's certificate is named for its id.
+  const char* secure = std::getenv("SWARM_SECURE");
+  out->net.security.dir = flags.get("secure", secure ? secure : "");
   *domain_out = parsed.domain;
   *net_out = std::move(parsed.net);
+  return true;
+}
+
+// --secure DIR: this participant presents `identity`'s certificate
+// (launch/make_security.sh). On error prints it and returns false (exit 2).
+inline bool set_security_identity(const char* program, const std::string& identity, dds::NetworkDef* net) {
+  if (net->security.dir.empty()) return true;
+  net->security.identity = identity;
+  if (auto why = dds::check_security(net->security); !why.empty()) {
+    std::cerr << program << ": --secure: " << why << "\n";
+    return false;
+  }
   return true;
 }
 

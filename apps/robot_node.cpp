@@ -214,6 +214,11 @@ int main(int argc, char** argv) {
   const auto robots = static_cast<uint32_t>(setup.world.robot_count);
   Options o;
   if (!parse_options(flags, robots, setup.robot.newscast.cache_size, &o)) return 2;
+  // A secure robot presents robot-<id>'s certificate, or without --id the
+  // robots' shared one (launch/make_security.sh).
+  const std::string identity =
+      o.id == swarm::robot::Joiner::kAnyId ? std::string("robot") : "robot-" + std::to_string(o.id);
+  if (!swarm::apps::set_security_identity("robot_node", identity, &ps.net)) return 2;
   swarm::install_stop_handlers();
 
   try {

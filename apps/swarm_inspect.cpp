@@ -65,6 +65,8 @@ Options:
                     $SWARM_DOMAIN)
   --dds-config FILE Cyclone XML instead of the built-in loopback one
   --multicast       the built-in configuration with multicast on lo
+  --secure DIR      a DDS Security swarm's folder (launch/make_security.sh):
+                    the inspector presents its `inspect` certificate
   --seconds S       watch S seconds, print, exit (default: refresh every
                     second until Ctrl-C)
   --json            JSON Lines: one object per line
@@ -183,7 +185,7 @@ int replay(const InspectOptions& o, const swarm::dds::InspectDef& def) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags({"domain", "dds-config", "seconds", "robot", "field", "count", "dot", "png", "topic", "rate",
+  swarm::Flags flags({"domain", "dds-config", "secure", "seconds", "robot", "field", "count", "dot", "png", "topic", "rate",
                       "wait-readers", "duty", "receivers", "gossip-groups"},
                      {"multicast", "json", "csv", "genes", "reliable"});
   if (auto err = flags.parse(argc, argv); !err.empty()) {
@@ -200,7 +202,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   swarm::dds::InspectDef def;
-  if (!swarm::apps::load_network_flags(flags, "swarm_inspect", &def.domain, &def.net)) return 2;
+  if (!swarm::apps::load_network_flags(flags, "swarm_inspect", &def.domain, &def.net) ||
+      !swarm::apps::set_security_identity("swarm_inspect", "inspect", &def.net)) {
+    return 2;
+  }
   def.topics = swarm::inspect::topics_for(o, swarm::dds::swarm_topics());
   def.keep_cdr = o.command == "record";
   def.reliable = flags.has("reliable");

@@ -160,7 +160,8 @@ int main(int argc, char** argv) {
   }
   swarm::apps::ProcessSetup ps;
   Options o;
-  if (!swarm::apps::load_process_setup(flags, "world_server", &ps) || !parse_options(flags, &o)) {
+  if (!swarm::apps::load_process_setup(flags, "world_server", &ps) || !parse_options(flags, &o) ||
+      !swarm::apps::set_security_identity("world_server", "world", &ps.net)) {
     return 2;
   }
   const auto& setup = ps.setup;

@@ -46,6 +46,7 @@ DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
   domain_ = acquire_domain(def.domain, domain_config(def.domain, def.net));
   Qos pq;
   if (!def.identity.empty()) pq.user_data(def.identity);
+  for (const auto& [name, value] : security_properties(def.net.security)) pq.property(name, value);
   participant_ = create_participant(def.domain, &pq);
   waitset_ = std::make_unique<WaitSet>(participant_);
 

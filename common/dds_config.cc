@@ -1,5 +1,7 @@
 #include "common/dds_config.h"
 
+#include <filesystem>
+
 namespace swarm::dds {
 namespace {
 
@@ -79,6 +81,58 @@ NetworkDef radio_network(NetworkDef body) {
   body.role_receive_buffer = "16MiB";
   body.no_shared_memory = true;
   return body;
+}
+
+namespace {
+
+// Where this machine's Cyclone keeps its security plugins (CMake finds
+// them; Debian puts them in a folder of their own).
+std::string plugin(const char* name) {
+  return std::string(SWARM_DDS_SECURITY_DIR) + "/libdds_security_" + name + ".so";
+}
+
+std::string file_uri(const std::string& path) {
+  std::error_code ec;
+  const auto abs = std::filesystem::absolute(path, ec);
+  return "file:" + (ec ? path : abs.string());
+}
+
+}  // namespace
+
+std::string check_security(const NetworkDef::Security& s) {
+  if (s.dir.empty()) return "";
+  if (std::string(SWARM_DDS_SECURITY_DIR).empty() || !std::filesystem::exists(plugin("auth"))) {
+    return "this Cyclone DDS has no security plugins (libdds_security_auth.so not found at build time)";
+  }
+  for (const std::string& f : std::vector<std::string>{"ca.pem", "governance.p7s", "permissions.p7s", s.identity + ".cert.pem",
+                              s.identity + ".key.pem"}) {
+    if (!std::filesystem::is_regular_file(s.dir + "/" + f)) {
+      return s.dir + "/" + f + ": missing (make the folder with launch/make_security.sh)";
+    }
+  }
+  return "";
+}
+
+std::vector<std::pair<std::string, std::string>> security_properties(const NetworkDef::Security& s) {
+  if (s.dir.empty()) return {};
+  const std::string d = s.dir + "/";
+  return {
+      {"dds.sec.auth.library.path", plugin("auth")},
+      {"dds.sec.auth.library.init", "init_authentication"},
+      {"dds.sec.auth.library.finalize", "finalize_authentication"},
+      {"dds.sec.crypto.library.path", plugin("crypto")},
+      {"dds.sec.crypto.library.init", "init_crypto"},
+      {"dds.sec.crypto.library.finalize", "finalize_crypto"},
+      {"dds.sec.access.library.path", plugin("ac")},
+      {"dds.sec.access.library.init", "init_access_control"},
+      {"dds.sec.access.library.finalize", "finalize_access_control"},
+      {"dds.sec.auth.identity_ca", file_uri(d + "ca.pem")},
+      {"dds.sec.auth.identity_certificate", file_uri(d + s.identity + ".cert.pem")},
+      {"dds.sec.auth.private_key", file_uri(d + s.identity + ".key.pem")},
+      {"dds.sec.access.permissions_ca", file_uri(d + "ca.pem")},
+      {"dds.sec.access.governance", file_uri(d + "governance.p7s")},
+      {"dds.sec.access.permissions", file_uri(d + "permissions.p7s")},
+  };
 }
 
 }  // namespace swarm::dds

@@ -11,6 +11,8 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace swarm::dds {
 
@@ -51,7 +53,20 @@ struct NetworkDef {
   // General/AllowMulticast for this role; "" = the base's. The radio's
   // groups take "spdp" (DdsRadio).
   std::string role_allow_multicast;
+  // DDS Security (docs/distributed.md, "Secure mode"): a folder made by
+  // launch/make_security.sh, and the certificate this participant presents
+  // (world, monitor, inspect, robot-<id>). Empty dir: no security.
+  struct Security {
+    std::string dir, identity;
+  } security;
 };
+
+// "" if `s` names a usable security folder and identity; else what is
+// missing (a file, or the plugins of this Cyclone).
+std::string check_security(const NetworkDef::Security& s);
+// Cyclone's security properties for a participant of `s` (name, value),
+// to set on its QoS; none when s.dir is empty.
+std::vector<std::pair<std::string, std::string>> security_properties(const NetworkDef::Security& s);
 
 // The radio's role: a full newscast message is ~43 kB; in 4000 B fragments
 // it is 11 packets, and gossip cuts the 50-robot swarm from 426 to 124

@@ -107,6 +107,10 @@ class Qos {
     dds_qset_userdata(q_, bytes.data(), bytes.size());
     return *this;
   }
+  Qos& property(const std::string& name, const std::string& value) {
+    dds_qset_prop(q_, name.c_str(), value.c_str());
+    return *this;
+  }
   const dds_qos_t* get() const { return q_; }
 
  private:

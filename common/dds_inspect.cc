@@ -214,11 +214,12 @@ struct DdsInspector::Impl {
     r.subscriber.reset();
   }
 
-  void open(Side& s, uint32_t domain, const std::string& xml) {
+  void open(Side& s, uint32_t domain, const std::string& xml, const NetworkDef::Security& security) {
     s.domain = domain;
     s.dom = acquire_domain(domain, xml);
     Qos pq;
     pq.user_data(format_identity(this_process("inspect")));
+    for (const auto& [name, value] : security_properties(security)) pq.property(name, value);
     s.participant = create_participant(domain, &pq);
     check(dds_get_guid(s.participant.get(), &s.guid), "dds_get_guid");
     const auto builtin = [&](dds_entity_t topic, const char* what) {
@@ -234,9 +235,9 @@ struct DdsInspector::Impl {
 DdsInspector::DdsInspector(const InspectDef& def) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.keep_cdr = def.keep_cdr;
-  m.open(m.body, body_domain(def.domain), domain_config(body_domain(def.domain), def.net));
+  m.open(m.body, body_domain(def.domain), domain_config(body_domain(def.domain), def.net), def.net.security);
   m.open(m.radio, radio_domain(def.domain),
-         domain_config(radio_domain(def.domain), radio_network(def.net)));
+         domain_config(radio_domain(def.domain), radio_network(def.net)), def.net.security);
   m.reliable = def.reliable;
   m.gossip_receivers = def.gossip_receivers;
   m.gossip_groups = def.gossip_groups;

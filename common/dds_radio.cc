@@ -117,6 +117,7 @@ DdsRadio::DdsRadio(uint32_t self, const RadioDef& def)
   domain_ = acquire_domain(def.domain, domain_config(def.domain, net, def.xmit_loss_permille));
   Qos pq;
   if (!def.identity.empty()) pq.user_data(def.identity);
+  for (const auto& [name, value] : security_properties(def.net.security)) pq.property(name, value);
   participant_ = create_participant(def.domain, &pq);
   Qos tq;
   tq.best_effort();

@@ -30,6 +30,10 @@ usage: launch/swarm_launch.sh [options] [-- experiment flags for every process]
   --start-timeout S  the world waits at most S seconds for every robot to be
                      ready (default 120); the robots as long to join and 3/4
                      of it for the radio's discovery, the monitor 180 s more
+  --secure           DDS Security: a CA and a certificate per process, the
+                     governance and permissions signed (launch/make_security.sh)
+                     into <run folder>/security; only these processes join,
+                     and only the world may write frames and statuses
   --force            the run folder may hold an earlier run: its files are
                      deleted first (without --force such a folder is refused,
                      since its robots would resume from their checkpoints)
@@ -55,6 +59,7 @@ start_timeout=120
 multicast=0
 netns=""
 force=0
+secure=0
 extra=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -71,6 +76,7 @@ while [ $# -gt 0 ]; do
     --multicast) multicast=1; shift ;;
     --netns) netns="swarm-$$"; multicast=1; shift ;;
     --force) force=1; shift ;;
+    --secure) secure=1; shift ;;
     --help|-h) usage; exit 0 ;;
     --) shift; extra=("$@"); break ;;
     *) echo "swarm_launch: unknown option $1 (see --help)" >&2; exit 2 ;;
@@ -90,12 +96,17 @@ if [ -d "$out" ] && [ -n "$(ls -A "$out" 2>/dev/null)" ]; then
     exit 2
   fi
   # Only what a run writes there.
-  rm -rf "$out/robots" "$out/logs" "$out"/timeseries.csv "$out"/evaluations.csv* "$out"/summary.json \
+  rm -rf "$out/robots" "$out/logs" "$out/security" "$out"/timeseries.csv "$out"/evaluations.csv* "$out"/summary.json \
          "$out"/monitor_checkpoint.pb "$out"/*.log
 fi
 mkdir -p "$out/logs"
 
 common=(--robots "$robots" --domain "$domain" --out "$out" "${extra[@]}")
+if [ $secure -eq 1 ]; then
+  bash "$here/make_security.sh" "$out/security" "$robots" "$domain" ||
+    { echo "swarm_launch: cannot make the security folder" >&2; exit 2; }
+  common+=(--secure "$out/security")
+fi
 if [ -n "$dds_config" ]; then common+=(--dds-config "$dds_config"); fi
 if [ $multicast -eq 1 ]; then
   if [ -n "$dds_config" ]; then echo "swarm_launch: --multicast/--netns and --dds-config/--lan exclude each other" >&2; exit 2; fi

@@ -5,7 +5,9 @@
 # tick 0, as the world says), ticks/s from tick 0, gossip messages sent and
 # received, gossip writers made and evicted (summed over the robots' final
 # lines), and the discovery they took. Then the medians per mode, and each
-# mode's ticks/s and start-up over the first mode's, pair by pair.
+# mode's ticks/s and start-up over the first mode's, pair by pair. The mode
+# `secure` is the default addressing with DDS Security (swarm_launch.sh
+# --secure): its cost, side by side.
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -18,13 +20,13 @@ while [ $# -gt 0 ]; do
     --bin) bin="$2"; shift 2 ;;
     --modes) modes="$2"; shift 2 ;;
     --netns) launch+=(--netns); shift ;;
-    --help|-h) echo "usage: $0 [--robots N] [--ticks N] [--repeat K] [--bin BUILD] [--modes 'all cache groups:G ...'] [--netns] [-- experiment flags]"; exit 0 ;;
+    --help|-h) echo "usage: $0 [--robots N] [--ticks N] [--repeat K] [--bin BUILD] [--modes 'all cache groups:G secure ...'] [--netns] [-- experiment flags]"; exit 0 ;;
     --) shift; extra=("$@"); break ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
 done
 for m in $modes; do
-  case "$m" in all|cache|groups:[1-9]*) ;; *) echo "unknown mode $m (all, cache, groups:G)" >&2; exit 2 ;; esac
+  case "$m" in all|cache|groups:[1-9]*|secure) ;; *) echo "unknown mode $m (all, cache, groups:G, secure)" >&2; exit 2 ;; esac
 done
 work="$(mktemp -d /tmp/swarm-writers.XXXXXX)"
 trap 'rm -rf "$work"' EXIT
@@ -39,8 +41,12 @@ for k in $(seq "$repeat"); do
   for m in $modes; do
     base=$(( (RANDOM % 100) * 2 + 20 ))
     out="$work/$m.$k"
-    how=(--gossip-writers "${m%%:*}")
-    [ "${m#groups:}" != "$m" ] && how+=(--gossip-groups "${m#groups:}")
+    if [ "$m" = secure ]; then
+      how=(--secure)
+    else
+      how=(--gossip-writers "${m%%:*}")
+      [ "${m#groups:}" != "$m" ] && how+=(--gossip-groups "${m#groups:}")
+    fi
     "$root/launch/swarm_launch.sh" --bin "$bin" --robots "$robots" --domain "$base" --out "$out" \
         "${how[@]}" "${launch[@]}" -- --ticks "$ticks" --seasons 2 "${extra[@]}" >/dev/null 2>&1
     rc=$?

@@ -79,6 +79,13 @@ want 2 "--idle-timeout" "$BIN/monitor" --idle-timeout 0
 want 2 "--id" "$BIN/robot_node" --id 5000 --robots 5
 want 2 "--gossip-groups" "$BIN/robot_node" --gossip-groups 0 --robots 5
 want 2 "--gossip-writers" "$BIN/robot_node" --gossip-writers some --robots 5
+mkdir -p "$W/nosec"
+for p in world_server robot_node monitor swarm_inspect; do
+  args=(--secure "$W/nosec"); [ $p = swarm_inspect ] && args=(ls "${args[@]}")
+  want 2 "launch/make_security.sh" "$BIN/$p" "${args[@]}"
+done
+want 2 "usage: make_security.sh" bash "$SRC/launch/make_security.sh" "$W/sec"
+want 2 "whole numbers" bash "$SRC/launch/make_security.sh" "$W/sec" five 10
 want 2 "unknown command" "$BIN/swarm_inspect" peek
 want 2 "unknown topic" "$BIN/swarm_inspect" echo swarm_motors
 want 2 "--seconds" "$BIN/swarm_inspect" hz --seconds 0

@@ -34,6 +34,10 @@ constexpr const char* kUsage = R"(usage: rogue_publisher --domain D --robots N W
 WHAT: frame TICK | finished TICK | report TICK | fitness | genome
 TICK: a tick, or +K: K ticks after the swarm's current one
 Options: --robot R (default 0) --count C (default 3)
+  --secure DIR --identity NAME  join with NAME's certificate from DIR
+                    (launch/make_security.sh; another CA's, to be refused)
+  --wait S          how long to wait for the swarm's readers (default 20)
+Exit 1 also when no reader of the swarm matched within --wait.
 )";
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
@@ -42,7 +46,8 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 // read again right before each forged sample that must be "now".
 class SwarmClock {
  public:
-  SwarmClock(uint32_t domain, uint32_t robots) : bus_(swarm::dds::Role::kMonitor, {domain, {}, robots, false, "role=rogue"}) {
+  SwarmClock(uint32_t domain, uint32_t robots, const swarm::dds::NetworkDef& net)
+      : bus_(swarm::dds::Role::kMonitor, {domain, net, robots, false, "role=rogue"}) {
     bus_.add(static_cast<swarm::StatusHandler*>(&last_));
   }
   std::optional<uint64_t> now() {
@@ -62,11 +67,16 @@ class SwarmClock {
 
 // Waits (bounded) until `matched` readers know us: forged samples written
 // before discovery would be lost, and the test would prove nothing.
+double g_wait_s = 20;
+
 template <typename F>
 bool await(F matched) {
   const auto t0 = Clock::now();
   while (!matched()) {
-    if (since(t0) > 20) return false;
+    if (since(t0) > g_wait_s) {
+      std::cerr << "rogue_publisher: no reader of the swarm matched us within " << g_wait_s << " s\n";
+      return false;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling discovery, bounded
   }
   return true;
@@ -75,7 +85,7 @@ bool await(F matched) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags({"domain", "robots", "robot", "count"}, {});
+  swarm::Flags flags({"domain", "robots", "robot", "count", "secure", "identity", "wait"}, {});
   if (auto err = flags.parse(argc, argv); !err.empty() || flags.help()) {
     std::cerr << (err.empty() ? "" : "rogue_publisher: " + err + "\n") << kUsage;
     return err.empty() ? 0 : 2;
@@ -89,6 +99,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string what = pos[0];
+  swarm::dds::NetworkDef net;
+  net.security = {flags.get("secure"), flags.get("identity")};
+  if (auto why = swarm::dds::check_security(net.security); !why.empty()) {
+    std::cerr << "rogue_publisher: " << why << "\n";
+    return 2;
+  }
+  uint64_t wait_s = 20;
+  if (flags.has("wait") && !swarm::parse_u64(flags.get("wait"), &wait_s)) return 2;
+  g_wait_s = static_cast<double>(wait_s);
   const auto n = static_cast<uint32_t>(robots);
   const auto body = static_cast<uint32_t>(domain);
   try {
@@ -108,7 +127,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     std::optional<SwarmClock> clock;
-    if (relative) clock.emplace(body, n);
+    if (relative) clock.emplace(body, n, net);
     const auto tick_now = [&]() -> uint64_t {
       if (!relative) return tick;
       const auto t = clock->now();
@@ -116,7 +135,7 @@ int main(int argc, char** argv) {
       return tick = *t + offset;
     };
     if (what == "frame" || what == "finished") {
-      DdsBus bus(swarm::dds::Role::kWorld, {body, {}, n, false, "role=rogue"});
+      DdsBus bus(swarm::dds::Role::kWorld, {body, net, n, false, "role=rogue"});
       if (!await([&] { return bus.lockstep_matched() >= n; })) return 1;
       for (uint64_t i = 0; i < count; ++i) {
         if (what == "frame") {
@@ -136,7 +155,7 @@ int main(int argc, char** argv) {
       }
       bus.wait_for_acks(DDS_SECS(2));
     } else if (what == "report" || what == "fitness") {
-      DdsBus bus(swarm::dds::Role::kRobot, {body, {}, n, false, "role=rogue"});
+      DdsBus bus(swarm::dds::Role::kRobot, {body, net, n, false, "role=rogue"});
       // Discovered once the world knows us (its frames reach us); the
       // reports are transient-local, so a monitor that learns of us later
       // still gets them before our writer goes (wait_for_acks).
@@ -157,6 +176,7 @@ int main(int argc, char** argv) {
       swarm::dds::RadioDef def;
       def.domain = swarm::dds::radio_domain(body);
       def.identity = "role=rogue";
+      def.net = net;
       for (uint32_t i = 0; i < n; ++i) def.peers.push_back(i);
       swarm::dds::DdsRadio radio(static_cast<uint32_t>(robot), def);
       if (!await([&] { return radio.ready(); })) return 1;

@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# DDS Security for a swarm (docs/distributed.md, "Secure mode"): a CA, one
+# certificate per process, and the governance and permissions documents
+# signed by the CA, into DIR. Only the world may write frames, statuses and
+# the end of the run; robots only motors, reports, joins, their stats and
+# gossip; the monitor and the inspector write nothing. Every authenticated
+# participant may read every topic (each process creates all the swarm's
+# topics, and Cyclone allows creating only topics granted). DDS permissions
+# grant topics, not key values: that a robot writes only its own motor and
+# report is left to the receivers' checks. Needs openssl (Debian's).
+# Usage: make_security.sh DIR ROBOTS DOMAIN   (the body domain; the radio is DOMAIN+1)
+set -euo pipefail
+if [ $# -ne 3 ] || [ "${1:-}" = --help ]; then
+  echo "usage: make_security.sh DIR ROBOTS DOMAIN" >&2
+  [ "${1:-}" = --help ] && exit 0 || exit 2
+fi
+dir="$1"; robots="$2"; domain="$3"
+case "$robots$domain" in *[!0-9]*) echo "make_security.sh: ROBOTS and DOMAIN are whole numbers" >&2; exit 2 ;; esac
+command -v openssl >/dev/null || { echo "make_security.sh: openssl is missing (apt-get install openssl)" >&2; exit 1; }
+mkdir -p "$dir"
+cd "$dir"
+set -f  # topic names such as '*' are not file patterns here
+ec=(-newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes)
+openssl req -x509 "${ec[@]}" -keyout ca.key.pem -out ca.pem -days 3650 -subj "/CN=swarm CA" 2>/dev/null
+# robot: one certificate for robots started without --id (compose replicas
+# that take free ids); robot-<i>: robot i's own.
+names=(world monitor inspect robot)
+for i in $(seq 0 $((robots - 1))); do names+=("robot-$i"); done
+for n in "${names[@]}"; do
+  openssl req "${ec[@]}" -keyout "$n.key.pem" -out "$n.csr" -subj "/CN=$n" 2>/dev/null
+  openssl x509 -req -in "$n.csr" -CA ca.pem -CAkey ca.key.pem -CAcreateserial -out "$n.cert.pem" -days 3650 2>/dev/null
+  rm -f "$n.csr"
+done
+radio=$((domain + 1))
+# Authenticated participants only, and topics read and written as granted.
+# Payloads are not encrypted (data_protection NONE): the swarm's threat is
+# forged samples, not eavesdropping, and encryption would cost every tick.
+cat >governance.xml <<XML
+<?xml version="1.0" encoding="UTF-8"?>
+<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
+  <domain_access_rules>
+    <domain_rule>
+      <domains><id_range><min>$domain</min><max>$radio</max></id_range></domains>
+      <allow_unauthenticated_participants>false</allow_unauthenticated_participants>
+      <enable_join_access_control>true</enable_join_access_control>
+      <discovery_protection_kind>NONE</discovery_protection_kind>
+      <liveliness_protection_kind>NONE</liveliness_protection_kind>
+      <rtps_protection_kind>NONE</rtps_protection_kind>
+      <topic_access_rules>
+        <topic_rule>
+          <topic_expression>*</topic_expression>
+          <enable_discovery_protection>false</enable_discovery_protection>
+          <enable_liveliness_protection>false</enable_liveliness_protection>
+          <enable_read_access_control>true</enable_read_access_control>
+          <enable_write_access_control>true</enable_write_access_control>
+          <metadata_protection_kind>NONE</metadata_protection_kind>
+          <data_protection_kind>NONE</data_protection_kind>
+        </topic_rule>
+      </topic_access_rules>
+    </domain_rule>
+  </domain_access_rules>
+</dds>
+XML
+topics() { for t in "$@"; do printf '<topic>%s</topic>' "$t"; done; }
+# grant NAME "PUBLISHED" "SUBSCRIBED" DOMAIN...
+grant() {
+  local name="$1" pub="$2" sub="$3"; shift 3
+  local ids=""; for d in "$@"; do ids+="<id>$d</id>"; done
+  cat <<XML
+    <grant name="$name">
+      <subject_name>CN=$name</subject_name>
+      <validity><not_before>2020-01-01T00:00:00</not_before><not_after>2099-01-01T00:00:00</not_after></validity>
+      <allow_rule>
+        <domains>$ids</domains>
+        $( [ -n "$pub" ] && echo "<publish><topics>$(topics $pub)</topics><partitions><partition>*</partition></partitions></publish>" )
+        $( [ -n "$sub" ] && echo "<subscribe><topics>$(topics $sub)</topics><partitions><partition>*</partition></partitions></subscribe>" )
+      </allow_rule>
+      <default>DENY</default>
+    </grant>
+XML
+}
+{
+  echo '<?xml version="1.0" encoding="UTF-8"?>'
+  echo '<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">'
+  echo '  <permissions>'
+  grant world "swarm_frame swarm_status swarm_control swarm_join_reply swarm_lockstep" "*" "$domain"
+  grant monitor "" "*" "$domain"
+  grant inspect "" "*" "$domain" "$radio"
+  for r in robot $(seq -f 'robot-%g' 0 $((robots - 1))); do
+    grant "$r" "swarm_motor swarm_report swarm_join swarm_robot_stats swarm_gossip" "*" "$domain" "$radio"
+  done
+  echo '  </permissions>'
+  echo '</dds>'
+} >permissions.xml
+for doc in governance permissions; do
+  openssl smime -sign -in "$doc.xml" -text -out "$doc.p7s" -signer ca.pem -inkey ca.key.pem
+done
+echo "make_security.sh: CA, ${#names[@]} certificates, governance and permissions for domains $domain-$radio in $dir" >&2
