@@ -140,6 +140,7 @@ inline bool set_security_identity(const char* program, const std::string& identi
     std::cerr << program << ": --secure: " << why << "\n";
     return false;
   }
+  std::cerr << program << ": DDS Security on, presenting " << identity << " (" << net->security.dir << ")\n";
   return true;
 }
 

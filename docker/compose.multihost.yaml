@@ -30,6 +30,9 @@ x-swarm: &swarm
   user: "${SWARM_USER:-1000:1000}"
   environment:
     SWARM_DOMAIN: "${SWARM_DOMAIN:-0}"
+    # DDS Security: docker/compose.sh sets it to the mounted folder when
+    # SWARM_SECURITY names one on the host; empty, no security.
+    SWARM_SECURE: "${SWARM_SECURE:-}"
     # Read by Cyclone when it expands the peers file.
     SWARM_DDS_INTERFACE: "${SWARM_DDS_INTERFACE:-lo}"
     SWARM_PEER_1: "${SWARM_PEER_1:-localhost}"
@@ -44,6 +47,8 @@ x-swarm: &swarm
     - ${SWARM_EXPERIMENT:-./experiment.txtpb}:/etc/swarm/experiment.txtpb:ro
     - ${SWARM_DDS_CONFIG:-./cyclonedds-peers.xml}:/etc/swarm/dds.xml:ro
     - ${SWARM_OUT:-../runs/compose}:/out
+    # Without SWARM_SECURITY this mounts docker/ itself, unused.
+    - ${SWARM_SECURITY:-.}:/etc/swarm/security:ro
 
 services:
   world:

@@ -29,9 +29,14 @@ command -v docker-compose >/dev/null || { echo "compose: docker-compose missing 
 args=("$@")
 # Paths the user names are relative to where they run this, not to the
 # compose file's folder (compose's rule for relative paths).
-for v in SWARM_OUT SWARM_EXPERIMENT SWARM_DDS_CONFIG; do
+for v in SWARM_OUT SWARM_EXPERIMENT SWARM_DDS_CONFIG SWARM_SECURITY; do
   if [ -n "${!v:-}" ] && [ "${!v#/}" = "${!v}" ]; then export "$v=$PWD/${!v}"; fi
 done
+# DDS Security: the host's folder is mounted at /etc/swarm/security.
+if [ -n "${SWARM_SECURITY:-}" ]; then
+  [ -f "$SWARM_SECURITY/ca.pem" ] || { echo "compose: SWARM_SECURITY=$SWARM_SECURITY holds no ca.pem (launch/make_security.sh)" >&2; exit 2; }
+  export SWARM_SECURE=/etc/swarm/security
+fi
 # The run folder must exist before a bind mount names it (else the engine
 # makes it, owned by root) and be writable by the programs' user.
 out="${SWARM_OUT:-$here/../runs/compose}"

@@ -20,6 +20,9 @@
 #                       writable by it (1000:1000, the image's user)
 #   SWARM_IDLE_TIMEOUT  seconds a robot waits for a world before it gives up (120)
 #   SWARM_START_TIMEOUT seconds the world waits for all robots (300)
+#   SWARM_SECURITY      a folder made by launch/make_security.sh (readable by
+#                       SWARM_USER): DDS Security on, every process presents
+#                       its certificate (the robots their shared one)
 #
 # Bounded failure: every process parses the same experiment file, so a bad
 # one stops all of them at once with exit 2 and the error on the world's log
@@ -33,10 +36,15 @@ x-swarm: &swarm
   user: "${SWARM_USER:-1000:1000}"
   environment:
     SWARM_DOMAIN: "${SWARM_DOMAIN:-0}"
+    # DDS Security: docker/compose.sh sets it to the mounted folder when
+    # SWARM_SECURITY names one on the host; empty, no security.
+    SWARM_SECURE: "${SWARM_SECURE:-}"
   volumes:
     - ${SWARM_EXPERIMENT:-./experiment.txtpb}:/etc/swarm/experiment.txtpb:ro
     - ${SWARM_DDS_CONFIG:-../launch/cyclonedds-loopback.xml}:/etc/swarm/dds.xml:ro
     - ${SWARM_OUT:-../runs/compose}:/out
+    # Without SWARM_SECURITY this mounts docker/ itself, unused.
+    - ${SWARM_SECURITY:-.}:/etc/swarm/security:ro
 
 services:
   world:

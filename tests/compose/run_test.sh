@@ -3,11 +3,19 @@
 # on a DDS domain of their own. The monitor's summary.json and
 # timeseries.csv in the bind-mounted run folder show 5 robots present and
 # gossip delivered; `down` leaves nothing of the project behind (the trap
-# in lib.sh checks, also when the test fails).
+# in lib.sh checks, also when the test fails). With a third argument
+# `secure`, the same run under DDS Security (SWARM_SECURITY): every
+# container presents its certificate.
 source "$(dirname "$0")/lib.sh" "$@"
+secure="${3:-}"
 build_image
 mkdir -p "$WORK/out"
 chown "$SWARM_USER" "$WORK/out" 2>/dev/null
+if [ "$secure" = secure ]; then
+  bash "$SRC/launch/make_security.sh" "$WORK/sec" 5 "$DOMAIN" 2>/dev/null || fail "make_security.sh failed"
+  chown -R "$SWARM_USER" "$WORK/sec" 2>/dev/null
+  export SWARM_SECURITY="$WORK/sec"
+fi
 export SWARM_OUT="$WORK/out" SWARM_ROBOTS=5 SWARM_TICKS=20000
 start=$(date +%s)
 # Bounded: a run that hangs is stopped and fails.
@@ -33,4 +41,7 @@ fill=$(tail -1 "$ts" | cut -d, -f"$(col "$ts" mean_cache_fill)")
 [ "$fill" = 4 ] || fail "mean cache fill at the end is $fill, not 4 (each robot knows the 4 others)"
 # Five robots, five distinct ids, each from the world's free ones.
 [ "$(ls "$WORK/out/robots" | grep -c '^robot-[0-4]\.log$')" = 5 ] || fail "robot logs: $(ls "$WORK/out/robots")"
-echo "ok: 5 robots present, $received gossip messages received, caches full"
+if [ "$secure" = secure ]; then
+  [ "$(grep -c "DDS Security on, presenting" "$WORK/up.log")" -ge 7 ] || fail "not every container said it runs secure"
+fi
+echo "ok: 5 robots present, $received gossip messages received, caches full${secure:+ (DDS Security)}"
