@@ -249,6 +249,17 @@ void DdsBus::wait_for_acks(int64_t timeout_ns) {
   }
 }
 
+namespace {
+uint32_t readers_matched(const Entity& writer) {
+  dds_publication_matched_status_t st{};
+  if (!writer || dds_get_publication_matched_status(writer.get(), &st) < 0) return 0;
+  return st.current_count;
+}
+}  // namespace
+
+uint32_t DdsBus::report_readers() const { return readers_matched(w_report_); }
+uint32_t DdsBus::status_readers() const { return readers_matched(w_status_); }
+
 uint32_t DdsBus::lockstep_matched() const {
   const bool world = role_ == Role::kWorld;
   const Entity& w = world ? w_frame_ : w_motor_;

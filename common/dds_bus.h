@@ -132,6 +132,10 @@ class DdsBus : public Bus {
   // out, frames in). One way is not enough: a Frame written before the
   // world's writer knows a robot's reader never reaches that robot.
   uint32_t lockstep_matched() const;
+  // Readers our report writer, or our status writer, matched (the
+  // monitor's, an inspector's).
+  uint32_t report_readers() const;
+  uint32_t status_readers() const;
 
   uint64_t dropped(Drop d) const { return dropped_[static_cast<int>(d)]; }
   uint64_t dropped_total() const;

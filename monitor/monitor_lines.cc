@@ -38,10 +38,11 @@ std::string final_line(uint64_t ticks_done, const MonitorCounters& c, const std:
   char line[512];
   std::snprintf(line, sizeof line,
                 "monitor: %llu ticks, %llu reports (%llu late); dropped: %llu duplicates, %llu beyond the run's end, "
-                "%llu ahead of time, %llu implausible, %llu unknown robot, ",
+                "%llu reports and %llu statuses ahead of time, %llu implausible, %llu unknown robot, ",
                 static_cast<unsigned long long>(ticks_done), static_cast<unsigned long long>(c.reports),
                 static_cast<unsigned long long>(c.late), static_cast<unsigned long long>(c.duplicates),
-                static_cast<unsigned long long>(c.beyond_run), static_cast<unsigned long long>(c.ahead),
+                static_cast<unsigned long long>(c.beyond_run), static_cast<unsigned long long>(c.reports_ahead),
+                static_cast<unsigned long long>(c.statuses_ahead),
                 static_cast<unsigned long long>(c.implausible), static_cast<unsigned long long>(c.unknown_robot));
   char fw[64];
   std::snprintf(fw, sizeof fw, "; plateau F_W=%.4f -> ", plateau);

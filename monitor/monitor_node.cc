@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <tuple>
 
 #include <spdlog/spdlog.h>
@@ -22,22 +23,30 @@ void MonitorNode::on_report(const EvaluationReport& r) {
     return;
   }
   if (bound_ && !bound_->accept(r.tick, now_s_())) {
-    if (counters_.ahead++ == 0) {
+    if (counters_.reports_ahead++ == 0) {
       spdlog::warn("a report of robot {} at tick {}, further than the swarm can be: dropped (and any more)",
                    r.robot_id, r.tick);
     }
     return;
   }
+  const auto refused = [&](const std::string& why) {
+    if (why.empty()) return false;
+    if (counters_.implausible++ == 0) {
+      spdlog::warn("a report of robot {} at tick {}: {}: dropped (and any more such)", r.robot_id, r.tick, why);
+    }
+    return true;
+  };
+  // What no honest evaluation gives is forged, whatever its tick (else a
+  // forged report of an old tick would pass for a copy).
+  if (limits_ && refused(implausible_report(r, *limits_, UINT64_MAX))) return;
   // A robot's report ticks strictly increase; anything else is a copy.
   if (r.tick < next_tick_[r.robot_id]) {
     ++counters_.duplicates;
     return;
   }
-  const uint64_t previous = next_tick_[r.robot_id] == 0 ? UINT64_MAX : next_tick_[r.robot_id] - 1;
-  if (auto why = limits_ ? implausible_report(r, *limits_, previous) : ""; !why.empty()) {
-    if (counters_.implausible++ == 0) {
-      spdlog::warn("a report of robot {} at tick {}: {}: dropped (and any more such)", r.robot_id, r.tick, why);
-    }
+  // And an evaluation lasts tau ticks after the robot's previous one.
+  if (limits_ && next_tick_[r.robot_id] != 0 &&
+      refused(implausible_report(r, *limits_, next_tick_[r.robot_id] - 1))) {
     return;
   }
   next_tick_[r.robot_id] = r.tick + 1;
@@ -60,7 +69,7 @@ void MonitorNode::on_status(const WorldStatus& s) {
     return;
   }
   if (bound_ && !bound_->accept(s.tick, now_s_())) {
-    if (counters_.ahead++ == 0) {
+    if (counters_.statuses_ahead++ == 0) {
       spdlog::warn("a status of tick {}, further than the world can be: dropped (and any more)", s.tick);
     }
     return;
@@ -151,6 +160,14 @@ MonitorNode::ResumeState MonitorNode::resume_state() const {
   return {metrics_.state(), released_next_, released_, taken_tick_, any_taken_};
 }
 
+namespace {
+std::string g(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+}  // namespace
+
 std::string implausible_report(const EvaluationReport& r, const ReportLimits& limits, uint64_t previous_end) {
   if (r.tau < limits.tau_min || r.tau > limits.tau_max) {
     return "tau " + std::to_string(r.tau) + " outside [" + std::to_string(limits.tau_min) + ", " +
@@ -159,13 +176,12 @@ std::string implausible_report(const EvaluationReport& r, const ReportLimits& li
   // The robot's own formula (robot_node/robot.cc), so the same bits.
   const double f = 100.0 * static_cast<double>(r.plants) / static_cast<double>(r.tau);
   if (!(std::fabs(r.fitness - f) <= 1e-9 * std::max(1.0, f))) {
-    return "fitness " + std::to_string(r.fitness) + " is not 100 x " + std::to_string(r.plants) + " plants / tau " +
+    return "fitness " + g(r.fitness) + " is not 100 x " + std::to_string(r.plants) + " plants / tau " +
            std::to_string(r.tau);
   }
-  if (!(r.fitness <= limits.max_fitness)) return "fitness " + std::to_string(r.fitness) + " above what plants allow";
+  if (!(r.fitness <= limits.max_fitness)) return "fitness " + g(r.fitness) + " above what plants allow";
   if (!(r.genome_fitness >= 0 && r.genome_fitness <= limits.max_fitness)) {
-    return "genome fitness " + std::to_string(r.genome_fitness) + " outside [0, " +
-           std::to_string(limits.max_fitness) + "]";
+    return "genome fitness " + g(r.genome_fitness) + " outside [0, " + g(limits.max_fitness) + "]";
   }
   // Evaluations follow each other, tau frames each: one ends at least tau
   // ticks after the previous one (the first, at tick tau - 1 or later).

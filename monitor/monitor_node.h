@@ -31,7 +31,8 @@ struct MonitorCounters {
   uint64_t late = 0;              // arrived after their tick was sampled (applied late)
   uint64_t statuses_forced = 0;   // taken without all their reports (see force_pending)
   uint64_t beyond_run = 0;        // dropped: a report or status of a tick at or past the run's end
-  uint64_t ahead = 0;             // dropped: a tick further than the swarm can have reached (bound_ticks)
+  uint64_t reports_ahead = 0;     // dropped: a tick further than the swarm can have reached (bound_ticks)
+  uint64_t statuses_ahead = 0;    // the same, statuses
   uint64_t implausible = 0;       // dropped: a report no honest evaluation can give (ReportLimits)
 };
 

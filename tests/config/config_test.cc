@@ -102,7 +102,14 @@ TEST(ConfigTest, MissingFileIsAnError) {
   ExperimentFile f;
   const auto errors = f.load("/nonexistent/exp.txtpb");
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_NE(errors[0].to_string().find("cannot open"), std::string::npos);
+  EXPECT_NE(errors[0].to_string().find("no such file"), std::string::npos);
+}
+
+TEST(ConfigTest, ADeviceIsNoExperimentFile) {
+  ExperimentFile f;
+  const auto errors = f.load("/dev/zero");  // would be read forever
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].to_string().find("not a regular file"), std::string::npos);
 }
 
 TEST(ConfigTest, AFolderIsNoExperimentFile) {

@@ -50,11 +50,13 @@ TEST(MonitorLinesTest, TheFinalLineNamesWhatWasDroppedAndTheWholeFolder) {
   c.late = 1;
   c.beyond_run = 3;
   const std::string folder = "runs/" + std::string(600, 'x');
-  c.ahead = 4;
+  c.reports_ahead = 4;
+  c.statuses_ahead = 1;
   c.implausible = 6;
   const std::string line = final_line(30000, c, "malformed samples 5 (5 evaluation report)", 0.25, folder, 130);
   const std::string head =
-      "monitor: 30000 ticks, 40 reports (1 late); dropped: 2 duplicates, 3 beyond the run's end, 4 ahead of time, "
+      "monitor: 30000 ticks, 40 reports (1 late); dropped: 2 duplicates, 3 beyond the run's end, 4 reports and 1 "
+      "statuses ahead of time, "
       "6 implausible, 0 unknown robot, malformed samples 5 (5 evaluation report); plateau F_W=0.2500 -> ";
   EXPECT_EQ(line.substr(0, head.size()), head);
   EXPECT_EQ(line.substr(line.size() - folder.size() - 20), folder + "; exit 130 (stopped)");

@@ -222,7 +222,8 @@ TEST(MonitorNodeTest, TicksFurtherAheadThanTheSwarmCanStepAreDroppedAndCounted) 
   forged.finished = true;
   m.on_status(forged);
   m.on_report(report(1, 5'000, 1.0));  // a report from the future, else the robot's next would be "duplicates"
-  EXPECT_EQ(m.counters().ahead, 2u);
+  EXPECT_EQ(m.counters().statuses_ahead, 1u);
+  EXPECT_EQ(m.counters().reports_ahead, 1u);
   EXPECT_FALSE(m.plausible_tick(29'999));
   EXPECT_TRUE(m.plausible_tick(1));
   m.on_report(report(1, 1, 1.0));

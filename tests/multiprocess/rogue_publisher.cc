@@ -37,6 +37,8 @@ Options: --robot R (default 0) --count C (default 3)
   --secure DIR --identity NAME  join with NAME's certificate from DIR
                     (launch/make_security.sh; another CA's, to be refused)
   --wait S          how long to wait for the swarm's readers (default 20)
+  --every-ms M      M ms between samples (default 0: at once): a rogue that
+                    keeps at it is not foiled by one sample lost in discovery
 Exit 1 also when no reader of the swarm matched within --wait.
 )";
 
@@ -60,7 +62,10 @@ class SwarmClock {
  private:
   struct Last : swarm::StatusHandler {
     std::optional<uint64_t> tick;
-    void on_status(const swarm::WorldStatus& s) override { tick = s.tick; }
+    // Not our own forged final statuses, which this reader hears too.
+    void on_status(const swarm::WorldStatus& s) override {
+      if (!s.finished) tick = s.tick;
+    }
   } last_;
   DdsBus bus_;
 };
@@ -85,7 +90,7 @@ bool await(F matched) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags({"domain", "robots", "robot", "count", "secure", "identity", "wait"}, {});
+  swarm::Flags flags({"domain", "robots", "robot", "count", "secure", "identity", "wait", "every-ms"}, {});
   if (auto err = flags.parse(argc, argv); !err.empty() || flags.help()) {
     std::cerr << (err.empty() ? "" : "rogue_publisher: " + err + "\n") << kUsage;
     return err.empty() ? 0 : 2;
@@ -108,6 +113,11 @@ int main(int argc, char** argv) {
   uint64_t wait_s = 20;
   if (flags.has("wait") && !swarm::parse_u64(flags.get("wait"), &wait_s)) return 2;
   g_wait_s = static_cast<double>(wait_s);
+  uint64_t every_ms = 0;
+  if (flags.has("every-ms") && !swarm::parse_u64(flags.get("every-ms"), &every_ms)) return 2;
+  const auto pace = [every_ms] {
+    if (every_ms) std::this_thread::sleep_for(std::chrono::milliseconds(every_ms));  // the rogue's pace
+  };
   const auto n = static_cast<uint32_t>(robots);
   const auto body = static_cast<uint32_t>(domain);
   try {
@@ -136,7 +146,10 @@ int main(int argc, char** argv) {
     };
     if (what == "frame" || what == "finished") {
       DdsBus bus(swarm::dds::Role::kWorld, {body, net, n, false, "role=rogue"});
-      if (!await([&] { return bus.lockstep_matched() >= n; })) return 1;
+      // Every robot's frame reader, and for a status the monitor's reader.
+      if (!await([&] { return bus.lockstep_matched() >= n && (what == "frame" || bus.status_readers() >= 1); })) {
+        return 1;
+      }
       for (uint64_t i = 0; i < count; ++i) {
         if (what == "frame") {
           swarm::Frame f;
@@ -152,14 +165,14 @@ int main(int argc, char** argv) {
           s.finished = true;
           bus.publish(s);
         }
+        pace();
       }
-      bus.wait_for_acks(DDS_SECS(2));
+      bus.wait_for_acks(DDS_SECS(10));  // bounded; every matched reader has it then
     } else if (what == "report" || what == "fitness") {
       DdsBus bus(swarm::dds::Role::kRobot, {body, net, n, false, "role=rogue"});
-      // Discovered once the world knows us (its frames reach us); the
-      // reports are transient-local, so a monitor that learns of us later
-      // still gets them before our writer goes (wait_for_acks).
-      if (!await([&] { return bus.lockstep_matched() >= 1; })) return 1;
+      // The monitor's report reader must know our writer: what we write
+      // before, and then leave, it never sees.
+      if (!await([&] { return bus.report_readers() >= 1; })) return 1;
       for (uint64_t i = 0; i < count; ++i) {
         swarm::EvaluationReport r;
         r.robot_id = static_cast<uint32_t>(robot);
@@ -170,8 +183,9 @@ int main(int argc, char** argv) {
         r.genome_fitness = r.fitness;
         r.is_child = true;
         bus.publish(r);
+        pace();
       }
-      bus.wait_for_acks(DDS_SECS(2));
+      bus.wait_for_acks(DDS_SECS(10));  // bounded; every matched reader has it then
     } else if (what == "genome") {
       swarm::dds::RadioDef def;
       def.domain = swarm::dds::radio_domain(body);
@@ -199,6 +213,7 @@ int main(int argc, char** argv) {
           m.items.push_back({static_cast<uint32_t>(robot), at, swarm::Population({g})});
           radio.send(m, at);
         }
+        pace();
       }
       // The radio's own thread writes them: wait until it has.
       if (!await([&] { return radio.counters().sent >= count * (n - 1); })) return 1;

@@ -25,11 +25,15 @@ rogue() {
 }
 rogue frame +1000000                  # far ahead, within the run
 rogue frame 18446744073709551000      # near 2^64
-rogue finished +5000000               # "the run is over", from the future
+# The monitor's status reader keeps the last 64: a monitor that lags may
+# never see one forged status among the world's, so the rogue keeps at it.
+rogue finished +5000000 --every-ms 300  # "the run is over", from the future
 rogue report 1000000000000000 --robot 1
-rogue report +1000000 --robot 1
-rogue fitness --robot 2
-rogue genome --robot 0
+# Reports and gossip as a rogue that keeps at it: one of them may be lost
+# while the swarm discovers the rogue's writer.
+rogue report +1000000 --robot 1 --every-ms 300
+rogue fitness --robot 2 --every-ms 300
+rogue genome --robot 0 --every-ms 300
 before=$(rows)
 for _ in $(seq 600); do [ "$(rows)" -ge $((before + 9)) ] && break; sleep 0.1; done
 [ "$(rows)" -ge $((before + 9)) ] || fail "the swarm stopped reporting after the forged samples"
@@ -43,7 +47,8 @@ for i in 0 1 2; do wait_pid "${PIDS[$((i + 2))]}" 30 || fail "robot $i exited $?
 mline=$(tail -1 "$WORK/monitor.err")
 count() { echo "$1" | grep -o "[0-9]* $2" | head -1 | grep -o "^[0-9]*"; }
 [ "$(count "$mline" "beyond the run's end")" -ge 1 ] || fail "monitor: no report beyond the run counted: $mline"
-[ "$(count "$mline" "ahead of time")" -ge 4 ] || fail "monitor: the status and reports from the future not counted: $mline"
+[ "$(count "$mline" "reports and")" -ge 1 ] || fail "monitor: the reports from the future not counted: $mline"
+[ "$(count "$mline" "statuses ahead of time")" -ge 1 ] || fail "monitor: the final status from the future not counted: $mline"
 [ "$(count "$mline" "implausible")" -ge 1 ] || fail "monitor: the forged fitness not counted: $mline"
 echo "$mline" | grep -q "exit 0 (done)" || fail "monitor's last line: $mline"
 for i in 0 1 2; do
