@@ -19,7 +19,10 @@ start monitor "$BIN/bin/monitor" "${ARGS[@]}" --quiet; MON=$LAST_PID
 start world "$BIN/bin/world_server" "${ARGS[@]}" --quiet; WORLD=$LAST_PID
 # Robots 0 and 1 with their own certificates; the third without --id takes
 # a free id and presents the robots' shared one.
+# (It starts once the others hold theirs: else it may take id 0 first.)
 for i in 0 1; do start "robot$i" "$BIN/bin/robot_node" "${ARGS[@]}" --id $i; done
+for _ in $(seq 600); do [ -f "$WORK/run/robots/robot-0.log" ] && [ -f "$WORK/run/robots/robot-1.log" ] && break; sleep 0.1; done
+[ -f "$WORK/run/robots/robot-1.log" ] || fail "robots 0 and 1 were never granted their ids"
 start robot2 "$BIN/bin/robot_node" "${ARGS[@]}"
 EV="$WORK/run/evaluations.csv"
 rows() { [ -f "$EV" ] && awk 'NR > 1' "$EV" | wc -l || echo 0; }
