@@ -25,8 +25,10 @@ void InMemoryRadio::send(const GossipMessage& msg, uint64_t now) {
 
 void InMemoryRadio::receive(uint32_t node, uint64_t now, std::vector<GossipMessage>& out) {
   std::vector<Entry>* found = find_queue(node);
-  if (found == nullptr || found->empty()) return;
-  std::vector<Entry>& q = *found;
+  if (found != nullptr && !found->empty()) drain(*found, now, out);
+}
+
+void InMemoryRadio::drain(std::vector<Entry>& q, uint64_t now, std::vector<GossipMessage>& out) {
   // Ready = sent strictly before `now`. Keep the others in their order.
   ready_.clear();
   size_t keep = 0;

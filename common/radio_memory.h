@@ -45,6 +45,10 @@ class InMemoryRadio : public Radio {
  private:
   std::vector<Entry>& queue(uint32_t node);
   std::vector<Entry>* find_queue(uint32_t node);
+  // receive()'s work for a non-empty queue. Out of line so that the common
+  // call, for an empty queue, saves no registers (that prologue was most of
+  // receive()'s 2% of the one-process swarm).
+  [[gnu::noinline]] void drain(std::vector<Entry>& q, uint64_t now, std::vector<GossipMessage>& out);
 
   // By destination: ids below kDense (every swarm's robots) index a vector,
   // since every robot looks up its queue every tick and a map walk cost 2%

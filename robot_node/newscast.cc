@@ -169,6 +169,14 @@ void Newscast::merge(std::vector<CacheItem>& items, uint64_t now) {
   bool changed = false;
   const size_t old_n = cache_.size();
   replaced_scratch_.assign(old_n, 0);
+  // Where each robot's item sits in the cache, for the lookups below (a
+  // linear search per item was half of merge's time). Filled here and
+  // emptied again at the end, so it holds no state between calls.
+  auto slot = [this](uint32_t robot) -> int32_t& {
+    if (robot >= slot_scratch_.size()) slot_scratch_.resize(robot + 1, -1);
+    return slot_scratch_[robot];
+  };
+  for (size_t x = 0; x < old_n; ++x) slot(cache_[x].robot_id) = static_cast<int32_t>(x);
   for (CacheItem& it : items) {
     Reject r = kOk;
     if (it.robot_id == self_) {
@@ -183,23 +191,24 @@ void Newscast::merge(std::vector<CacheItem>& items, uint64_t now) {
       continue;
     }
     if (def_.max_item_age != 0 && it.timestamp + def_.max_item_age < now) continue;  // too old
-    auto same = std::find_if(cache_.begin(), cache_.end(),
-                             [&](const CacheItem& c) { return c.robot_id == it.robot_id; });
+    int32_t& same = slot(it.robot_id);
     // Not fresher than what we hold: ignored, and not inspected further.
-    if (same != cache_.end() && same->timestamp >= it.timestamp) continue;
+    if (same >= 0 && cache_[same].timestamp >= it.timestamp) continue;
     if (r = check_population(it); r != kOk) {
       count_reject(r, it.robot_id);
       continue;
     }
-    if (same != cache_.end()) {
-      *same = std::move(it);
-      replaced_scratch_[same - cache_.begin()] = 1;
+    if (same >= 0) {
+      cache_[same] = std::move(it);
+      replaced_scratch_[same] = 1;
     } else {
+      same = static_cast<int32_t>(cache_.size());
       cache_.push_back(std::move(it));
     }
     ++stats_.items_merged;
     changed = true;
   }
+  for (const CacheItem& c : cache_) slot_scratch_[c.robot_id] = -1;
   if (!changed) return;
   // The cache was sorted before this merge; its items not replaced still
   // are. Sort only the new and replaced ones and merge the two runs: the

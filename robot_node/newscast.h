@@ -137,6 +137,7 @@ class Newscast {
   std::vector<uint32_t> ids_scratch_;
   // merge(): which cache items were replaced, and the runs it merges.
   std::vector<uint8_t> replaced_scratch_;
+  std::vector<int32_t> slot_scratch_;  // by robot id: its index in cache_, or -1
   std::vector<CacheItem> fresh_scratch_, merged_scratch_;
 };
 

@@ -162,7 +162,8 @@ uint64_t def_hash(const WorldDef& def) {
     h.add(s.start_tick);
     h.add(s.season);
   }
-  h.add(def.grid_cell);
+  // Not grid_cell: it changes only the work done, and a checkpoint resumes
+  // the same under any cell size.
   return h.value();
 }
 

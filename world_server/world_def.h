@@ -92,8 +92,10 @@ struct WorldDef {
   // succession is three phases (DESIGN.md §3).
   std::vector<SeasonPhase> schedule = {{0, 1}};
   // Side of the uniform grid that spatial queries use. Performance only:
-  // results do not depend on it.
-  double grid_cell = 32.0;
+  // results do not depend on it (WorldPropertyTest), so def_hash leaves it
+  // out. 20 against 32: the default run 1.9% faster, seasons 2 and 3 2%;
+  // 16 was slower than 32, 24 and 28 between (2026-12-22, docs/world.md).
+  double grid_cell = 20.0;
 };
 
 // "" if the def can be built, else a reason a person can act on.

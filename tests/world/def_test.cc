@@ -104,5 +104,13 @@ TEST(WorldDefTest, DefHashTellsDefsApart) {
   EXPECT_NE(def_hash(a), def_hash(b));
 }
 
+TEST(WorldDefTest, DefHashIgnoresTheGridCell) {
+  // The grid changes only the work done (WorldPropertyTest.
+  // ResultsDoNotDependOnTheGridCell): a checkpoint resumes under any cell.
+  WorldDef a, b;
+  b.grid_cell = 13.7;
+  EXPECT_EQ(def_hash(a), def_hash(b));
+}
+
 }  // namespace
 }  // namespace swarm::world

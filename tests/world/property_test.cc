@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -84,6 +85,35 @@ TEST(WorldPropertyTest, NoOverlapNoEscapeConstantPlantsUnderRandomMotors) {
   }
   EXPECT_GT(w.total_collisions(), 0u);
   EXPECT_GT(w.total_plants_eaten(), 0u);
+}
+
+TEST(WorldPropertyTest, ResultsDoNotDependOnTheGridCell) {
+  // The same worlds under grid cells that divide the arena and that do not,
+  // finer and coarser than the default, through all three seasons: every
+  // tick the same state and the same sensors, bit for bit.
+  WorldDef def;
+  def.seed = 23;
+  def.schedule = {{0, 1}, {1000, 2}, {2000, 3}};
+  std::vector<World> worlds;
+  for (double cell : {def.grid_cell, 7.3, 13.7, 32.0, 64.0, 150.0}) {
+    WorldDef d = def;
+    d.grid_cell = cell;
+    worlds.emplace_back(d);
+  }
+  Rng rng(9, 41);
+  for (int t = 0; t < 3000; ++t) {
+    const std::vector<Motor> m = wild_motors(rng, def.robot_count);
+    for (World& w : worlds) w.step(m);
+    for (size_t k = 1; k < worlds.size(); ++k) {
+      ASSERT_EQ(worlds[k].state_hash(), worlds[0].state_hash())
+          << "grid cell " << worlds[k].def().grid_cell << ", tick " << worlds[0].tick();
+      ASSERT_EQ(0, std::memcmp(worlds[k].sensors().data(), worlds[0].sensors().data(),
+                               worlds[0].sensors().size() * sizeof(Sensors)))
+          << "grid cell " << worlds[k].def().grid_cell << ", tick " << worlds[0].tick();
+    }
+  }
+  EXPECT_GT(worlds[0].total_plants_eaten(), 0u);
+  EXPECT_GT(worlds[0].total_collisions(), 0u);
 }
 
 TEST(WorldPropertyTest, CrowdDrivingStraightNeverOverlaps) {
