@@ -164,14 +164,14 @@ DdsRadio::~DdsRadio() {
   if (thread_.joinable()) thread_.join();
 }
 
-void DdsRadio::send(const GossipMessage& msg, uint64_t) {
+void DdsRadio::send(GossipMessage msg, uint64_t) {
   {
     std::lock_guard<std::mutex> lock(mu_);
     if (outbox_.size() >= def_.max_queue) {
       ++counters_.dropped_queue;
       return;
     }
-    outbox_.push_back(msg);
+    outbox_.push_back(std::move(msg));
   }
   waitset_->wake();
 }

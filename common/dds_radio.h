@@ -108,7 +108,7 @@ class DdsRadio : public Radio {
   DdsRadio(uint32_t self, const RadioDef& def);
   ~DdsRadio() override;
 
-  void send(const GossipMessage& msg, uint64_t now) override;
+  void send(GossipMessage msg, uint64_t now) override;
   void receive(uint32_t node, uint64_t now, std::vector<GossipMessage>& out) override;
 
   RadioCounters counters() const;

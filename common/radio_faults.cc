@@ -56,7 +56,7 @@ bool FaultyRadio::lose_one(uint32_t sender) {
   return lost;
 }
 
-void FaultyRadio::send(const GossipMessage& msg, uint64_t now) {
+void FaultyRadio::send(GossipMessage msg, uint64_t now) {
   ++counters_.sent;
   if (is_down(msg.sender) || is_down(msg.destination)) {
     ++counters_.dropped_down;
@@ -70,10 +70,13 @@ void FaultyRadio::send(const GossipMessage& msg, uint64_t now) {
     ++counters_.dropped_loss;
     return;
   }
-  inner_.send(msg, now);
+  // The duplicate draw comes after the forward, as the counters do: the
+  // copy is made only for a message that is duplicated.
+  const bool duplicate = def_.duplicate > 0.0 && rng_.bernoulli(def_.duplicate);
+  if (duplicate) inner_.send(msg, now);
+  inner_.send(std::move(msg), now);
   ++counters_.forwarded;
-  if (def_.duplicate > 0.0 && rng_.bernoulli(def_.duplicate)) {
-    inner_.send(msg, now);
+  if (duplicate) {
     ++counters_.forwarded;
     ++counters_.duplicated;
   }

@@ -72,7 +72,7 @@ class FaultyRadio : public Radio {
   // `inner` must outlive this wrapper.
   FaultyRadio(Radio& inner, FaultDef def, uint64_t seed);
 
-  void send(const GossipMessage& msg, uint64_t now) override;
+  void send(GossipMessage msg, uint64_t now) override;
   void receive(uint32_t node, uint64_t now, std::vector<GossipMessage>& out) override;
 
   // A down node sends and receives nothing until brought back up.

@@ -18,8 +18,9 @@ std::vector<InMemoryRadio::Entry>* InMemoryRadio::find_queue(uint32_t node) {
   return it == sparse_.end() ? nullptr : &it->second;
 }
 
-void InMemoryRadio::send(const GossipMessage& msg, uint64_t now) {
-  queue(msg.destination).push_back(Entry{now, seq_++, msg});
+void InMemoryRadio::send(GossipMessage msg, uint64_t now) {
+  const uint32_t to = msg.destination;
+  queue(to).push_back(Entry{now, seq_++, std::move(msg)});
   ++sent_;
 }
 

@@ -21,7 +21,7 @@ namespace swarm {
 
 class InMemoryRadio : public Radio {
  public:
-  void send(const GossipMessage& msg, uint64_t now) override;
+  void send(GossipMessage msg, uint64_t now) override;
   void receive(uint32_t node, uint64_t now, std::vector<GossipMessage>& out) override;
 
   // Messages sent and not yet received, over all destinations.

@@ -79,7 +79,7 @@ void Robot::think(uint64_t now, int plants_eaten, std::optional<EvaluationReport
       newscast_.on_message(std::move(m), now, shared_population_, outbox_);
     }
     newscast_.tick(now, shared_population_, outbox_);
-    for (const GossipMessage& m : outbox_) radio_->send(m, now);
+    for (GossipMessage& m : outbox_) radio_->send(std::move(m), now);
     outbox_.clear();
   }
   if (started_) {

@@ -73,12 +73,13 @@ void BM_ControllerBatch(benchmark::State& state) {
 BENCHMARK(BM_ControllerBatch);
 
 // Delivers one prepared message, then nothing; swallows (and counts) what the
-// robot sends, so its requests cost their copy but its peers stay silent.
+// robot sends, so its requests cost what a real radio keeps but its peers
+// stay silent.
 class PrimedRadio : public Radio {
  public:
   explicit PrimedRadio(GossipMessage first) : first_(std::move(first)) {}
-  void send(const GossipMessage& m, uint64_t) override {
-    last_ = m;  // the copy a real radio would make
+  void send(GossipMessage m, uint64_t) override {
+    last_ = std::move(m);  // kept, as a real radio keeps it
     ++sent_;
   }
   void receive(uint32_t, uint64_t, std::vector<GossipMessage>& out) override {

@@ -163,7 +163,7 @@ TEST(FaultyRadioTest, DuplicationDeliversSomeMessagesTwice) {
 // radio that delivers at once and in reverse order.
 class ReversingRadio : public Radio {
  public:
-  void send(const GossipMessage& m, uint64_t) override { q_.push_back(m); }
+  void send(GossipMessage m, uint64_t) override { q_.push_back(std::move(m)); }
   void receive(uint32_t node, uint64_t, std::vector<GossipMessage>& out) override {
     for (auto it = q_.rbegin(); it != q_.rend(); ++it) {
       if (it->destination == node) out.push_back(*it);

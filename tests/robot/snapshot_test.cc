@@ -22,9 +22,9 @@ constexpr uint32_t kRobots = 6;
 class RecordingRadio : public Radio {
  public:
   explicit RecordingRadio(Radio& inner) : inner_(inner) {}
-  void send(const GossipMessage& m, uint64_t now) override {
+  void send(GossipMessage m, uint64_t now) override {
     log.push_back(m);
-    inner_.send(m, now);
+    inner_.send(std::move(m), now);
   }
   void receive(uint32_t node, uint64_t now, std::vector<GossipMessage>& out) override {
     inner_.receive(node, now, out);
