@@ -70,8 +70,8 @@ void FaultyRadio::send(GossipMessage msg, uint64_t now) {
     ++counters_.dropped_loss;
     return;
   }
-  // The duplicate draw comes after the forward, as the counters do: the
-  // copy is made only for a message that is duplicated.
+  // Decided before the forward, so that only a duplicated message is copied
+  // (the draw uses this wrapper's own stream: its place changes nothing).
   const bool duplicate = def_.duplicate > 0.0 && rng_.bernoulli(def_.duplicate);
   if (duplicate) inner_.send(msg, now);
   inner_.send(std::move(msg), now);
