@@ -35,6 +35,11 @@ usage: launch/swarm_launch.sh [options] [-- experiment flags for every process]
                      governance and permissions signed (launch/make_security.sh)
                      into <run folder>/security; only these processes join,
                      and only the world may write frames and statuses
+  --aslr             keep the kernel's address-space randomisation for every
+                     process (the default with --secure). Otherwise they run
+                     with one shared layout (setarch -R), which made the
+                     swarm 1.3x faster on a 2-core VM (docs/distributed.md,
+                     "What limits the speed")
   --no-restart       a robot killed by SIGKILL stays dead (by default it is
                      started again with the same command and resumes from its
                      checkpoint, as a process supervisor would; the
@@ -66,6 +71,7 @@ netns=""
 force=0
 secure=0
 restart=1
+aslr=0
 extra=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -83,7 +89,8 @@ while [ $# -gt 0 ]; do
     --netns) netns="swarm-$$"; multicast=1; shift ;;
     --force) force=1; shift ;;
     --no-restart) restart=0; shift ;;
-    --secure) secure=1; shift ;;
+    --secure) secure=1; aslr=1; shift ;;
+    --aslr) aslr=1; shift ;;
     --help|-h) usage; exit 0 ;;
     --) shift; extra=("$@"); break ;;
     *) echo "swarm_launch: unknown option $1 (see --help)" >&2; exit 2 ;;
@@ -128,6 +135,19 @@ if [ -n "$netns" ]; then
   netns_create "$netns" || { echo "swarm_launch: cannot make network namespace $netns" >&2; exit 2; }
   trap 'netns_delete "$netns"' EXIT
   inside=(ip netns exec "$netns")
+fi
+# One address-space layout for every process (setarch -R: no randomisation),
+# as the children of one fork would have. Why: one process per robot puts 50
+# copies of the same code on two cores, switching every few microseconds,
+# and with 50 layouts the swarm ran markedly slower (docs/distributed.md,
+# "What limits the speed"). Not where the kernel refuses it (a container's
+# seccomp profile does): then as they are.
+if [ $aslr -eq 0 ]; then
+  if setarch "$(uname -m)" -R true 2>/dev/null; then
+    inside+=(setarch "$(uname -m)" -R)
+  else
+    echo "swarm_launch: setarch -R refused here; the programs keep address-space randomisation" >&2
+  fi
 fi
 
 pids=()

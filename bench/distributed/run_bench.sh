@@ -12,11 +12,14 @@
 # and ours. Prints one line per repetition and the medians.
 # --netns (root) runs ddsperf and the swarm in a fresh network namespace whose
 # lo carries multicast (launch/netns.sh), the swarm with --multicast;
-# --dds-config FILE gives the swarm another Cyclone configuration.
+# --dds-config FILE gives the swarm another Cyclone configuration; --aslr
+# runs its processes with the kernel's address-space randomisation
+# (swarm_launch.sh --aslr), as they ran before the launch script shared one
+# layout among them.
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
-robots=50; ticks=8000; repeat=3; bin="$root/build"; extra=(); netns=(); dds=()
+robots=50; ticks=8000; repeat=3; bin="$root/build"; extra=(); netns=(); dds=(); aslr=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --robots) robots="$2"; shift 2 ;;
@@ -25,7 +28,8 @@ while [ $# -gt 0 ]; do
     --bin) bin="$2"; shift 2 ;;
     --netns) netns=(ip netns exec "swarm-bench-$$"); shift ;;
     --dds-config) dds=(--dds-config "$2"); shift 2 ;;
-    --help|-h) echo "usage: $0 [--robots N] [--ticks N] [--repeat K] [--bin BUILD] [--netns] [--dds-config FILE] [-- swarm flags]"; exit 0 ;;
+    --aslr) aslr=(--aslr); shift ;;
+    --help|-h) echo "usage: $0 [--robots N] [--ticks N] [--repeat K] [--bin BUILD] [--netns] [--dds-config FILE] [--aslr] [-- swarm flags]"; exit 0 ;;
     --) shift; extra=("$@"); break ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
@@ -82,7 +86,7 @@ for k in $(seq "$repeat"); do
   bare_w=$(bare_windows "$work/bare.progress")
   out="$work/run$k"
   "${netns[@]}" "$root/launch/swarm_launch.sh" --bin "$bin" --robots "$robots" --domain "$base" \
-      --out "$out" "${dds[@]}" "${multicast[@]}" -- --ticks "$ticks" --seasons 2 "${extra[@]}" >/dev/null 2>&1
+      --out "$out" "${dds[@]}" "${multicast[@]}" "${aslr[@]}" -- --ticks "$ticks" --seasons 2 "${extra[@]}" >/dev/null 2>&1
   line=$(grep "ticks in" "$out/logs/world_server.stderr" | tail -1)
   tps=$(echo "$line" | grep -o '([0-9]* ticks/s)' | grep -o '[0-9]*')
   missed=$(echo "$line" | grep -o 'deadlines missed [0-9]*' | grep -o '[0-9]*$')

@@ -1,6 +1,7 @@
 # launch/swarm_launch.sh: a run that ends by itself exits 0 and leaves no
 # process behind; a run stopped by Ctrl-C (SIGINT to the script) exits 130
-# and leaves no process behind either.
+# and leaves no process behind either. Its programs share one address-space
+# layout.
 source "$(dirname "$0")/lib.sh" "$@"
 leftovers() { pgrep -f -- "--out $1" | wc -l; }
 
@@ -42,9 +43,21 @@ for _ in $(seq 300); do
   sleep 0.1
 done
 grep -q "starting with" "$out/world_server.log" || fail "the swarm never started"
+# Every program runs with one address-space layout (setarch -R; --aslr
+# keeps the kernel's randomisation): the personality flag ADDR_NO_RANDOMIZE.
+# Where the kernel refuses it (a container's seccomp), the script says so.
+programs=$(pgrep -f -- "bin/(world_server|robot_node|monitor) .*--out $out")
+[ "$(echo "$programs" | wc -w)" -eq 5 ] || fail "expected 5 programs running, found: $programs"
+if setarch "$(uname -m)" -R true 2>/dev/null; then
+  for pid in $programs; do
+    (( 0x$(cat "/proc/$pid/personality") & 0x0040000 )) || fail "process $pid runs with a randomised layout"
+  done
+else
+  grep -q "setarch -R refused here" "$WORK/stopped.log" || fail "setarch -R refused, and the launch script did not say so"
+fi
 kill -INT "$LAUNCH"
 wait_pid "$LAUNCH" 30
 rc=$?
 [ $rc -eq 130 ] || fail "stopped launch exited $rc, not 130"
 [ "$(leftovers "$out")" -eq 0 ] || fail "processes left after Ctrl-C: $(pgrep -af -- "--out $out")"
-echo "ok: clean exit 0 and 130, no process left; a second launch on one --out refused, --force starts afresh"
+echo "ok: clean exit 0 and 130, no process left, one layout; a second launch on one --out refused, --force starts afresh"

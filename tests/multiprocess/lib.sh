@@ -5,6 +5,9 @@ WORK="$(mktemp -d /tmp/swarm-mp.XXXXXX)"
 PIDS=()
 cleanup() {
   for p in "${PIDS[@]}"; do kill -KILL "$p" 2>/dev/null; done
+  # And what a launch script killed above had started: every run folder of
+  # a test is in $WORK.
+  pkill -KILL -f -- "--out $WORK" 2>/dev/null
   wait 2>/dev/null
   rm -rf "$WORK"
 }
