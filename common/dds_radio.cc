@@ -138,9 +138,15 @@ DdsRadio::DdsRadio(uint32_t self, const RadioDef& def)
     filter.arg = reinterpret_cast<void*>(static_cast<uintptr_t>(self));
     check(dds_set_topic_filter_extended(reader_topic_.get(), &filter), "dds_set_topic_filter_extended");
   }
-  reader_ = create_reader(subscriber_, grouped ? reader_topic_ : topic_, rq);
-  waitset_ = std::make_unique<WaitSet>(participant_);
-  waitset_->attach_reader(reader_);
+  // Samples are taken in Cyclone's listener, on the radio domain's receive
+  // thread that is awake for them anyway: a thread of ours would be one more
+  // wake-up per message.
+  dds_listener_t* l = dds_create_listener(this);
+  dds_lset_data_available(l, &DdsRadio::on_data_available);
+  reader_ = Entity(check(dds_create_reader(subscriber_.get(), (grouped ? reader_topic_ : topic_).get(),
+                                           rq.get(), l),
+                         "dds_create_reader(gossip)"));
+  dds_delete_listener(l);
   publications_ = Entity(check(
       dds_create_reader(participant_.get(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr),
       "dds_create_reader(DCPSPublication)"));
@@ -155,25 +161,28 @@ DdsRadio::DdsRadio(uint32_t self, const RadioDef& def)
   } else {
     for (uint32_t r : def_.peers) endpoints_expected_ += groups_written_by(r).size();
   }
-  thread_ = std::thread([this] { run(); });
 }
 
 DdsRadio::~DdsRadio() {
-  stop_.store(true);
-  waitset_->wake();
-  if (thread_.joinable()) thread_.join();
+  // The listener must not fire into a half-destroyed radio: the reader goes
+  // first (Cyclone waits for a callback under way).
+  reader_.reset();
 }
 
 void DdsRadio::send(GossipMessage msg, uint64_t) {
+  // On the caller's thread: a best-effort write never blocks, and handing
+  // the message to a thread of ours cost a wake-up per message.
+  std::lock_guard<std::mutex> wl(writers_mu_);
+  to_wire(msg, &send_wire_);
+  send_wire_.msg.incarnation = incarnation_;
   {
     std::lock_guard<std::mutex> lock(mu_);
-    if (outbox_.size() >= def_.max_queue) {
-      ++counters_.dropped_queue;
-      return;
-    }
-    outbox_.push_back(std::move(msg));
+    send_wire_.msg.seq = links_.next_seq(msg.destination);
   }
-  waitset_->wake();
+  send_wire_.msg.sent_ns = wall_ns();
+  const dds_return_t rc = dds_write(writer_for(group_of(msg.destination)).get(), &send_wire_.msg);
+  std::lock_guard<std::mutex> lock(mu_);
+  if (rc >= 0) ++counters_.sent;
 }
 
 void DdsRadio::receive(uint32_t node, uint64_t, std::vector<GossipMessage>& out) {
@@ -297,59 +306,38 @@ Entity& DdsRadio::writer_for(uint32_t group) {
   return slot.second;
 }
 
-void DdsRadio::run() {
-  std::vector<GossipMessage> out;
-  WireGossip wire;
-  while (!stop_.load()) {
-    try {
-      waitset_->wait(DDS_INFINITY);  // woken by data, send() or the destructor
-      {
-        std::lock_guard<std::mutex> lock(mu_);
-        out.swap(outbox_);
-      }
-      for (const GossipMessage& m : out) {
-        to_wire(m, &wire);
-        wire.msg.incarnation = incarnation_;
-        dds_return_t rc;
-        {
-          std::lock_guard<std::mutex> wl(writers_mu_);
-          {
-            std::lock_guard<std::mutex> lock(mu_);
-            wire.msg.seq = links_.next_seq(m.destination);
-          }
-          wire.msg.sent_ns = wall_ns();
-          rc = dds_write(writer_for(group_of(m.destination)).get(), &wire.msg);
-        }
-        std::lock_guard<std::mutex> lock(mu_);
-        if (rc >= 0) ++counters_.sent;
-      }
-      out.clear();
-      take_all<swarm_dds_Gossip>(reader_, [&](const swarm_dds_Gossip& w, const dds_sample_info_t&) {
-        GossipMessage m;
-        const std::string why = from_wire(w, def_.limits, &m);
-        const int64_t now = wall_ns();
-        std::lock_guard<std::mutex> lock(mu_);
-        if (!why.empty()) {
-          if (++counters_.dropped_decode == 1) spdlog::warn("gossip sample dropped: {}", why);
-          return;
-        }
-        if (m.destination != self_) {
-          ++counters_.dropped_foreign;
-          return;
-        }
-        // Counted as the transport delivered it, before our queue may drop it.
-        links_.on_received(m.sender, w.incarnation, w.seq, w.sent_ns, now);
-        if (inbox_.size() >= def_.max_queue) {
-          ++counters_.dropped_queue;
-          return;
-        }
-        inbox_.push_back(std::move(m));
-        ++counters_.received;
-      });
-    } catch (const DdsError& e) {
-      spdlog::error("radio thread: {}", e.what());
-    }
+void DdsRadio::on_data_available(dds_entity_t reader, void* arg) {
+  auto* self = static_cast<DdsRadio*>(arg);
+  try {
+    self->take(reader);
+  } catch (const std::exception& e) {
+    spdlog::error("radio listener: {}", e.what());
   }
+}
+
+void DdsRadio::take(dds_entity_t reader) {
+  take_all<swarm_dds_Gossip>(reader, [&](const swarm_dds_Gossip& w, const dds_sample_info_t&) {
+    GossipMessage m;
+    const std::string why = from_wire(w, def_.limits, &m);
+    const int64_t now = wall_ns();
+    std::lock_guard<std::mutex> lock(mu_);
+    if (!why.empty()) {
+      if (++counters_.dropped_decode == 1) spdlog::warn("gossip sample dropped: {}", why);
+      return;
+    }
+    if (m.destination != self_) {
+      ++counters_.dropped_foreign;
+      return;
+    }
+    // Counted as the transport delivered it, before our queue may drop it.
+    links_.on_received(m.sender, w.incarnation, w.seq, w.sent_ns, now);
+    if (inbox_.size() >= def_.max_queue) {
+      ++counters_.dropped_queue;
+      return;
+    }
+    inbox_.push_back(std::move(m));
+    ++counters_.received;
+  });
 }
 
 }  // namespace swarm::dds

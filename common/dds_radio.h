@@ -4,15 +4,15 @@
 // partition "robot.<k>" of the gossip topic, and a message to robot d is
 // written into partition "robot.<d>", so it travels to d's process only.
 //
-// Gossip never runs on the tick's thread: send() and receive() only move
-// messages through two locked queues; a thread of its own writes, takes,
-// decodes and checks sample shapes (the newscast then validates content).
+// send() converts and writes on the caller's thread (a best-effort write
+// never blocks); Cyclone's receive thread of the radio domain takes,
+// decodes and checks sample shapes in a listener and queues what is ours,
+// which receive() hands over (the newscast then validates content). No
+// thread of our own: it cost a wake-up per message either way.
 // How messages find their destination is RadioDef::writers (GossipWriters);
 // whatever the choice, a message to a peer not yet matched may be lost,
 // which newscast's fire-and-forget exchanges absorb.
 
-#include <atomic>
-#include <condition_variable>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -20,7 +20,6 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <thread>
 #include <vector>
 
 #include "common/dds_config.h"
@@ -69,7 +68,7 @@ struct RadioDef {
   NetworkDef net;
   int xmit_loss_permille = 0; // Cyclone drops this share of outgoing packets
   GossipLimits limits;
-  size_t max_queue = 256;     // per direction; beyond, messages are dropped (counted)
+  size_t max_queue = 256;     // received, not yet handed over; beyond, dropped (counted)
   GossipWriters writers = GossipWriters::kGroups;
   uint32_t groups = kDefaultCacheSize;  // kGroups: G >= 1 (robot_node: the newscast cache size c)
   size_t max_writers = 64;
@@ -145,7 +144,8 @@ class DdsRadio : public Radio {
   void stop_counting();
 
  private:
-  void run();
+  static void on_data_available(dds_entity_t reader, void* arg);
+  void take(dds_entity_t reader);  // every gossip sample, into inbox_
   // Where a message to robot `dest` is written: its own partition, or its
   // group's (kGroups).
   uint32_t group_of(uint32_t dest) const;
@@ -170,15 +170,13 @@ class DdsRadio : public Radio {
   mutable std::mutex writers_mu_;  // writers_ and lru_ (the thread may evict)
   std::map<uint32_t, std::pair<Entity, Entity>> writers_;  // group -> (publisher, writer)
   std::list<uint32_t> lru_;                                // most recent first
-  std::unique_ptr<WaitSet> waitset_;
 
   mutable std::mutex mu_;
-  std::vector<GossipMessage> outbox_, inbox_;
+  std::vector<GossipMessage> inbox_;
+  WireGossip send_wire_;  // send()'s buffers, kept between messages (writers_mu_)
   RadioCounters counters_;
   LinkStats links_;
   uint32_t incarnation_;
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
 };
 
 }  // namespace swarm::dds

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <random>
+#include <thread>
 
 #include "bench/gossip_fixture.h"
 #include "common/dds_convert.h"

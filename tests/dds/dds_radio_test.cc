@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include "dds_test_util.h"
 
 namespace swarm::dds {
