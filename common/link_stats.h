@@ -5,7 +5,7 @@
 // so a restarted robot numbers afresh) and stamps its wall clock; the
 // receiver counts per sender what arrived, which numbers never did, which
 // came twice or after a higher one, and the one-way latency. Pure: the
-// caller gives the times. Not thread-safe (the radio's thread owns it).
+// caller gives the times. Not thread-safe (DdsRadio holds its lock around it).
 
 #include <bitset>
 #include <cstdint>
