@@ -167,7 +167,7 @@ class DdsRadio : public Radio {
   Entity subscriptions_;  // DCPSSubscription, likewise
   uint64_t writers_known_ = 0, readers_known_ = 0;
   uint64_t endpoints_expected_ = 0;  // fixed by def_ at construction
-  mutable std::mutex writers_mu_;  // writers_ and lru_ (the thread may evict)
+  mutable std::mutex writers_mu_;  // writers_, lru_ (send() may evict) and send_wire_
   std::map<uint32_t, std::pair<Entity, Entity>> writers_;  // group -> (publisher, writer)
   std::list<uint32_t> lru_;                                // most recent first
 

@@ -14,8 +14,7 @@
 # lo carries multicast (launch/netns.sh), the swarm with --multicast;
 # --dds-config FILE gives the swarm another Cyclone configuration; --aslr
 # runs its processes with the kernel's address-space randomisation
-# (swarm_launch.sh --aslr), as they ran before the launch script shared one
-# layout among them.
+# (swarm_launch.sh --aslr) instead of one layout for all.
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
