@@ -48,9 +48,13 @@ std::string domain_config(uint32_t id, const NetworkDef& net, int xmit_loss_perm
     }
     role += "</General>";
   }
-  if (net.single_receive_thread || !net.role_receive_buffer.empty() || xmit_loss_permille > 0) {
+  if (net.single_receive_thread || !net.role_receive_buffer.empty() ||
+      !net.role_heartbeat_interval.empty() || xmit_loss_permille > 0) {
     role += "<Internal>";
     if (net.single_receive_thread) role += element("MultipleReceiveThreads", "false");
+    if (!net.role_heartbeat_interval.empty()) {
+      role += element("HeartbeatInterval", net.role_heartbeat_interval);
+    }
     if (!net.role_receive_buffer.empty()) {
       // "max" is what is asked for; any smaller size the kernel grants will do.
       role += "<SocketReceiveBufferSize max=\"" + net.role_receive_buffer + "\"/>";
@@ -79,6 +83,15 @@ NetworkDef radio_network(NetworkDef body) {
   body.role_max_message_size = "64000B";
   body.single_receive_thread = true;
   body.role_receive_buffer = "16MiB";
+  // A reliable writer with data not yet acknowledged by every reader sends
+  // a heartbeat each interval, and each reader answers; the radio's only
+  // reliable writers are discovery's (gossip is best-effort). At start the
+  // discovery writers of 50 participants hold the 1,000 gossip writers'
+  // announcements for 49 peers each: at Cyclone's 100 ms, that chatter is a
+  // quarter of the start-up (docs/distributed.md, "Network
+  // configuration"). New data still goes out at once; a lost announcement
+  // waits up to 1 s for its repair.
+  body.role_heartbeat_interval = "1 s";
   body.no_shared_memory = true;
   return body;
 }

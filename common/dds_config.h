@@ -49,6 +49,7 @@ struct NetworkDef {
   std::string role_max_message_size;   // "" = the base's
   bool single_receive_thread = false;  // Internal/MultipleReceiveThreads false
   std::string role_receive_buffer;     // socket receive buffer to ask for; "" = 1 MiB
+  std::string role_heartbeat_interval;  // Internal/HeartbeatInterval; "" = Cyclone's 100 ms
   bool no_shared_memory = false;       // SharedMemory/Enable false
   // General/AllowMulticast for this role; "" = the base's. The radio's
   // groups take "spdp" (DdsRadio).

@@ -208,6 +208,7 @@ TEST(DdsConfigTest, RadioHasOneReceiveThreadItsLossAndItsDatagramSize) {
   EXPECT_NE(radio.find(",<CycloneDDS><Domain id=\"7\"><General><FragmentSize>62000B</FragmentSize>"
                        "<MaxMessageSize>64000B</MaxMessageSize></General>"
                        "<Internal><MultipleReceiveThreads>false</MultipleReceiveThreads>"
+                       "<HeartbeatInterval>1 s</HeartbeatInterval>"
                        "<SocketReceiveBufferSize max=\"16MiB\"/>"
                        "<Test><XmitLossiness>300</XmitLossiness></Test></Internal>"),
             std::string::npos);
