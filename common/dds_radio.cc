@@ -1,5 +1,6 @@
 #include "common/dds_radio.h"
 
+#include <dds/ddsi/ddsi_serdata.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -20,10 +21,21 @@ std::string partition_name(bool grouped, uint32_t group) {
   return (grouped ? "group." : "robot.") + std::to_string(group);
 }
 
-// kGroups: the reader keeps only what is addressed to us (arg: our id).
-bool addressed_to(const void* sample, void* arg) {
-  return static_cast<const swarm_dds_Gossip*>(sample)->destination ==
-         static_cast<uint32_t>(reinterpret_cast<uintptr_t>(arg));
+// The destination of a serialized Gossip sample: its first member, right
+// after the 4-byte encapsulation header in the plain encodings of a final
+// type (XCDR1 and XCDR2, big or little endian: the header's second byte is
+// 0, 1, 6 or 7, odd for little). False if the sample is too short or
+// encoded otherwise.
+bool peek_destination(const ddsi_serdata* sd, uint32_t* out) {
+  unsigned char head[8];
+  if (ddsi_serdata_size(sd) < sizeof head) return false;
+  ddsi_serdata_to_ser(sd, 0, sizeof head, head);
+  if (head[0] != 0 || (head[1] != 0 && head[1] != 1 && head[1] != 6 && head[1] != 7)) return false;
+  const bool little = (head[1] & 1) != 0;
+  uint32_t v = 0;
+  for (int k = 0; k < 4; ++k) v |= static_cast<uint32_t>(head[4 + (little ? k : 3 - k)]) << (8 * k);
+  *out = v;
+  return true;
 }
 
 uint64_t count_gossip_endpoints(Entity& builtin, uint64_t* known, const char* what) {
@@ -122,29 +134,17 @@ DdsRadio::DdsRadio(uint32_t self, const RadioDef& def)
   Qos tq;
   tq.best_effort();
   topic_ = create_topic(participant_, &swarm_dds_Gossip_desc, kTopic, &tq);
-  const bool grouped = def_.writers == GossipWriters::kGroups;
   Qos sq;
   sq.partition(partition_of_group(group_of(self)));
   subscriber_ = create_subscriber(participant_, &sq);
   Qos rq;
   rq.best_effort().keep_last(32);
-  if (grouped) {
-    // A topic entity of the reader's own: the filter would otherwise apply
-    // to our writes as well.
-    reader_topic_ = create_topic(participant_, &swarm_dds_Gossip_desc, kTopic, &tq);
-    dds_topic_filter filter{};
-    filter.mode = DDS_TOPIC_FILTER_SAMPLE_ARG;
-    filter.f.sample_arg = addressed_to;
-    filter.arg = reinterpret_cast<void*>(static_cast<uintptr_t>(self));
-    check(dds_set_topic_filter_extended(reader_topic_.get(), &filter), "dds_set_topic_filter_extended");
-  }
   // Samples are taken in Cyclone's listener, on the radio domain's receive
   // thread that is awake for them anyway: a thread of ours would be one more
   // wake-up per message.
   dds_listener_t* l = dds_create_listener(this);
   dds_lset_data_available(l, &DdsRadio::on_data_available);
-  reader_ = Entity(check(dds_create_reader(subscriber_.get(), (grouped ? reader_topic_ : topic_).get(),
-                                           rq.get(), l),
+  reader_ = Entity(check(dds_create_reader(subscriber_.get(), topic_.get(), rq.get(), l),
                          "dds_create_reader(gossip)"));
   dds_delete_listener(l);
   publications_ = Entity(check(
@@ -167,6 +167,7 @@ DdsRadio::~DdsRadio() {
   // The listener must not fire into a half-destroyed radio: the reader goes
   // first (Cyclone waits for a callback under way).
   reader_.reset();
+  dds_sample_free(&recv_wire_, &swarm_dds_Gossip_desc, DDS_FREE_CONTENTS);
 }
 
 void DdsRadio::send(GossipMessage msg, uint64_t) {
@@ -316,28 +317,50 @@ void DdsRadio::on_data_available(dds_entity_t reader, void* arg) {
 }
 
 void DdsRadio::take(dds_entity_t reader) {
-  take_all<swarm_dds_Gossip>(reader, [&](const swarm_dds_Gossip& w, const dds_sample_info_t&) {
-    GossipMessage m;
-    const std::string why = from_wire(w, def_.limits, &m);
-    const int64_t now = wall_ns();
-    std::lock_guard<std::mutex> lock(mu_);
-    if (!why.empty()) {
-      if (++counters_.dropped_decode == 1) spdlog::warn("gossip sample dropped: {}", why);
+  // Serialized samples, so that a copy for another robot of our group
+  // (kGroups: about N/G - 1 of them per message) is dropped by its header
+  // alone, and ours is decoded once, into buffers kept between messages.
+  constexpr uint32_t kBatch = 16;
+  for (;;) {
+    ddsi_serdata* sd[kBatch];
+    dds_sample_info_t info[kBatch];
+    const dds_return_t n = dds_takecdr(reader, sd, kBatch, info, DDS_ANY_STATE);
+    if (n < 0) {
+      spdlog::error("dds_takecdr(gossip): {}", dds_strretcode(n));
       return;
     }
-    if (m.destination != self_) {
-      ++counters_.dropped_foreign;
-      return;
+    for (dds_return_t i = 0; i < n; ++i) {
+      uint32_t dest = 0;
+      if (info[i].valid_data && peek_destination(sd[i], &dest) && dest == self_) decode(sd[i]);
+      ddsi_serdata_unref(sd[i]);
     }
-    // Counted as the transport delivered it, before our queue may drop it.
-    links_.on_received(m.sender, w.incarnation, w.seq, w.sent_ns, now);
-    if (inbox_.size() >= def_.max_queue) {
-      ++counters_.dropped_queue;
-      return;
-    }
-    inbox_.push_back(std::move(m));
-    ++counters_.received;
-  });
+    if (static_cast<uint32_t>(n) < kBatch) return;
+  }
+}
+
+void DdsRadio::decode(const ddsi_serdata* sd) {
+  GossipMessage m;
+  std::string why = "it does not deserialize";
+  std::lock_guard<std::mutex> rl(recv_mu_);
+  if (ddsi_serdata_to_sample(sd, &recv_wire_, nullptr, nullptr)) why = from_wire(recv_wire_, def_.limits, &m);
+  const int64_t now = wall_ns();
+  std::lock_guard<std::mutex> lock(mu_);
+  if (!why.empty()) {
+    if (++counters_.dropped_decode == 1) spdlog::warn("gossip sample dropped: {}", why);
+    return;
+  }
+  if (m.destination != self_) {
+    ++counters_.dropped_foreign;
+    return;
+  }
+  // Counted as the transport delivered it, before our queue may drop it.
+  links_.on_received(m.sender, recv_wire_.incarnation, recv_wire_.seq, recv_wire_.sent_ns, now);
+  if (inbox_.size() >= def_.max_queue) {
+    ++counters_.dropped_queue;
+    return;
+  }
+  inbox_.push_back(std::move(m));
+  ++counters_.received;
 }
 
 }  // namespace swarm::dds

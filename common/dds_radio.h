@@ -30,6 +30,8 @@
 #include "common/link_stats.h"
 #include "common/radio.h"
 
+struct ddsi_serdata;
+
 namespace swarm::dds {
 
 // How a robot addresses its gossip (docs/distributed.md, "What the start-up
@@ -48,7 +50,8 @@ enum class GossipWriters {
   // writer per group, made at start like kAll's: min(G, N-1) writers per
   // robot, N x G in the swarm. A message goes to every robot of its
   // destination's group, and each reader keeps only what is addressed to
-  // it (a topic filter): on unicast about N/G copies travel. G = 1 is one
+  // it (read from the serialized sample's first field; nothing else of a
+  // foreign copy is decoded): on unicast about N/G copies travel. G = 1 is one
   // writer per robot and every message to all.
   kGroups,
 };
@@ -145,7 +148,8 @@ class DdsRadio : public Radio {
 
  private:
   static void on_data_available(dds_entity_t reader, void* arg);
-  void take(dds_entity_t reader);  // every gossip sample, into inbox_
+  void take(dds_entity_t reader);  // every gossip sample, ours into inbox_
+  void decode(const ddsi_serdata* sd);  // one of ours
   // Where a message to robot `dest` is written: its own partition, or its
   // group's (kGroups).
   uint32_t group_of(uint32_t dest) const;
@@ -162,7 +166,6 @@ class DdsRadio : public Radio {
   Entity topic_;
   Entity subscriber_;
   Entity reader_;
-  Entity reader_topic_;  // kGroups: the reader's own topic entity, with the filter
   Entity publications_;   // DCPSPublication, until stop_counting()
   Entity subscriptions_;  // DCPSSubscription, likewise
   uint64_t writers_known_ = 0, readers_known_ = 0;
@@ -173,6 +176,10 @@ class DdsRadio : public Radio {
 
   mutable std::mutex mu_;
   std::vector<GossipMessage> inbox_;
+  // decode()'s buffers, kept between messages. The listener runs on the
+  // receive thread and, for a write of our own process, on the writer's.
+  std::mutex recv_mu_;
+  swarm_dds_Gossip recv_wire_{};
   WireGossip send_wire_;  // send()'s buffers, kept between messages (writers_mu_)
   RadioCounters counters_;
   LinkStats links_;

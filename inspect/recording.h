@@ -20,7 +20,11 @@ class FileInputStream;
 
 namespace swarm::inspect {
 
-inline constexpr const char* kRecordingFormat = "swarm_inspect recording 1";
+// The samples' CDR is as the wire types of idl/swarm_dds.idl were when
+// recorded, so a change of their layout is a new format: 2 since
+// swarm_gossip's destination became its first field (a recording of 1
+// would replay its gossip garbled, so it is refused).
+inline constexpr const char* kRecordingFormat = "swarm_inspect recording 2";
 
 class RecordWriter {
  public:
