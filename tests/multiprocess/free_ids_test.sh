@@ -5,15 +5,20 @@
 source "$(dirname "$0")/lib.sh" "$@"
 cat >"$WORK/exp.txtpb" <<CFG
 robots: 3
-ticks: 1500
+ticks: 6000
 seasons: [2]
 seed: 7
 tau { fixed: 64 }
 output { sample_step: 500 window: 1000 evaluations: "all" }  # re-evaluations too
 CFG
-start_swarm "$WORK/exp.txtpb" "$WORK/run" --quiet
+# The robots first, the world after them: the world then learns of all four
+# claims at once and refuses the fourth before its run (of a fraction of a
+# second) can end. A fourth robot slow to start (a sanitized build) whose
+# claim came after the run's end was answered by nobody.
+ARGS=(--config "$WORK/exp.txtpb" --out "$WORK/run" --domain "$DOMAIN")
 ROBOTS=()
 for i in 0 1 2 3; do start "robot$i" "$BIN/bin/robot_node" "${ARGS[@]}"; ROBOTS+=("$LAST_PID"); done
+start_swarm "$WORK/exp.txtpb" "$WORK/run" --quiet
 wait_pid "$WORLD" 120 || fail "world_server exited $? ($(cat "$WORK/world.err"))"
 wait_pid "$MON" 30 || fail "monitor exited $?"
 ok=0; refused=0
