@@ -92,7 +92,9 @@ Options:
                     domain each reader of them costs every writer one more
                     send a sample (docs/inspect.md, "Cost")
   replay: --rate X  pace (default 1); --wait-readers S  wait up to S seconds
-                    (default 5) for a reader before the first sample
+                    (default 5) for a reader before the first sample; a
+                    reliable reader that lags is waited for, up to 30 s a
+                    sample, and a sample not written makes the exit status 1
   --help            this text
 Exit status: 0 done, 1 no swarm seen (after --seconds, or 10 s) or a DDS
 failure, 2 bad arguments.
@@ -159,23 +161,27 @@ int replay(const InspectOptions& o, const swarm::dds::InspectDef& def) {
     }
     const auto t0 = Clock::now();
     int64_t first = -1;
-    uint64_t n = 0;
+    uint64_t n = 0, failed = 0;  // samples written, and not
     swarm::proto::RecordedSample s;
     std::string why;
     while (!swarm::stop_requested() && reader.next(&s, &why)) {
       if (first < 0) first = s.received_ns();
       const double wait = swarm::inspect::replay_wait(first, s.received_ns(), o.rate, since(t0));
       if (wait > 0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));  // the pace asked for
-      if (auto err = out.write(s.topic(), s.cdr()); !err.empty()) {
-        std::cerr << "swarm_inspect: " << o.file << ": sample " << n + 1 << ": " << err << "\n";
+      if (auto err = out.write(s.topic(), s.cdr(), DDS_SECS(30)); !err.empty()) {
+        std::cerr << "swarm_inspect: " << o.file << ": sample " << n + failed + 1 << ": " << err << "\n";
+        ++failed;
+      } else {
+        ++n;
       }
-      ++n;
     }
     out.wait_for_acks(DDS_SECS(2));
     if (!why.empty()) std::cerr << "swarm_inspect: " << why << " (replayed the " << n << " before it)\n";
     std::cerr << "swarm_inspect: replayed " << n << " samples from " << o.file << " onto domain "
-              << def.domain << " in " << num("%.1f", since(t0)) << " s\n";
-    return why.empty() ? 0 : 1;
+              << def.domain << " in " << num("%.1f", since(t0)) << " s";
+    if (failed > 0) std::cerr << "; " << failed << " not written";
+    std::cerr << "\n";
+    return why.empty() && failed == 0 ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "swarm_inspect: " << e.what() << "\n";
     return 1;

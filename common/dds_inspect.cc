@@ -13,6 +13,7 @@
 #include "common/dds_bus.h"
 #include "common/wall_clock.h"
 #include "common/dds_convert.h"
+#include "common/stop.h"
 #include "swarm_dds.h"
 
 namespace swarm::dds {
@@ -479,17 +480,22 @@ uint32_t DdsReplayer::matched(const std::string& topic) const {
   return st.current_count;
 }
 
-std::string DdsReplayer::write(const std::string& topic, const std::string& cdr) {
+std::string DdsReplayer::write(const std::string& topic, const std::string& cdr, int64_t patience_ns) {
   const auto it = impl_->out.find(topic);
   if (it == impl_->out.end()) return "topic " + topic + " is not being replayed";
   ddsrt_iovec_t iov;
   iov.iov_base = const_cast<char*>(cdr.data());
   iov.iov_len = static_cast<ddsrt_iov_len_t>(cdr.size());
-  ddsi_serdata* sd = ddsi_serdata_from_ser_iov(it->second.type, SDK_DATA, 1, &iov, cdr.size());
-  if (!sd) return "a " + topic + " sample that does not deserialize";
-  const dds_return_t rc = dds_writecdr(it->second.writer.get(), sd);  // takes our reference
-  if (rc < 0) return std::string("dds_writecdr(") + topic + "): " + dds_strretcode(rc);
-  return "";
+  const int64_t t0 = wall_ns();
+  for (;;) {
+    ddsi_serdata* sd = ddsi_serdata_from_ser_iov(it->second.type, SDK_DATA, 1, &iov, cdr.size());
+    if (!sd) return "a " + topic + " sample that does not deserialize";
+    const dds_return_t rc = dds_writecdr(it->second.writer.get(), sd);  // takes our reference
+    if (rc == DDS_RETCODE_OK) return "";
+    if (rc != DDS_RETCODE_TIMEOUT || stop_requested() || wall_ns() - t0 >= patience_ns) {
+      return std::string("dds_writecdr(") + topic + "): " + dds_strretcode(rc);
+    }
+  }
 }
 
 void DdsReplayer::wait_for_acks(int64_t timeout_ns) {

@@ -82,8 +82,13 @@ class DdsReplayer {
 
   // Readers our writer of `topic` has matched.
   uint32_t matched(const std::string& topic) const;
-  // "" or the reason (unknown topic, bytes that do not make a sample).
-  std::string write(const std::string& topic, const std::string& cdr);
+  // "" or the reason (unknown topic, bytes that do not make a sample, a
+  // reliable reader that took nothing for `patience_ns`). A reliable
+  // writer whose readers lag blocks for its max_blocking_time (100 ms) and
+  // then fails; write() tries again, so a slow reader (a sanitized echo)
+  // is waited for instead of its sample being lost. Gives up early when a
+  // stop is requested.
+  std::string write(const std::string& topic, const std::string& cdr, int64_t patience_ns);
   // Waits (bounded) until every sample written is acknowledged by reliable
   // readers (best-effort ones, like an inspector's, need no wait).
   void wait_for_acks(int64_t timeout_ns);

@@ -9,7 +9,9 @@
 
 #include "common/dds_bus.h"
 #include "common/dds_radio.h"
+#include "common/wall_clock.h"
 #include "dds_test_util.h"
+#include "swarm_dds.h"
 
 namespace swarm::dds {
 namespace {
@@ -120,11 +122,11 @@ TEST(DdsInspectTest, AReplayedSampleDecodesToWhatWasRecorded) {
       [&] { return !cdr.empty(); }));
   DdsInspector viewer(inspect_def(172, {"swarm_status"}));
   DdsReplayer replay(172, NetworkDef{}, {"swarm_status"});
-  EXPECT_NE(replay.write("swarm_report", cdr), "");  // not a replayed topic
+  EXPECT_NE(replay.write("swarm_report", cdr, DDS_SECS(5)), "");  // not a replayed topic
   std::optional<WorldStatus> back;
   ASSERT_TRUE(eventually(
       [&] {
-        ASSERT_EQ(replay.write("swarm_status", cdr), "");
+        ASSERT_EQ(replay.write("swarm_status", cdr, DDS_SECS(5)), "");
         viewer.poll(DDS_MSECS(50), [&](const InspectedSample& s) {
           if (auto* st = std::get_if<WorldStatus>(&s.message)) back = *st;
         });
@@ -132,7 +134,55 @@ TEST(DdsInspectTest, AReplayedSampleDecodesToWhatWasRecorded) {
       [&] { return back.has_value(); }));
   EXPECT_EQ(back->tick, 42u);
   EXPECT_EQ(back->tick_latency_us, 120u);
-  EXPECT_EQ(replay.write("swarm_status", "nonsense"), "a swarm_status sample that does not deserialize");
+  EXPECT_EQ(replay.write("swarm_status", "nonsense", DDS_SECS(5)), "a swarm_status sample that does not deserialize");
+}
+
+// A reliable reader whose history is full blocks the replay's writer: the
+// replay waits for it (past the writer's 100 ms of blocking) and, when it
+// takes nothing for the whole patience, says so instead of going on as if
+// the sample were written.
+TEST(DdsInspectTest, AReplayWaitsForALaggingReliableReaderAndThenSaysSo) {
+  DdsInspector recorder(inspect_def(140, {"swarm_status"}, /*keep_cdr=*/true));
+  DdsBus world(Role::kWorld, world_def(140));
+  std::string cdr;
+  ASSERT_TRUE(eventually(
+      [&] {
+        world.publish(good_status(7));
+        recorder.poll(DDS_MSECS(50), [&](const InspectedSample& s) { cdr = s.cdr; });
+      },
+      [&] { return !cdr.empty(); }));
+  DdsReplayer replay(142, NetworkDef{}, {"swarm_status"});
+  // A reader in the replayer's own domain (local delivery): keep-all, room
+  // for two samples, and nobody takes them.
+  const dds_entity_t p = dds_create_participant(142, nullptr, nullptr);
+  ASSERT_GT(p, 0);
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+  dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+  const dds_entity_t t = dds_create_topic(p, &swarm_dds_WorldStatus_desc, "swarm_status", q, nullptr);
+  dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
+  dds_qset_resource_limits(q, 2, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  const dds_entity_t r = dds_create_reader(p, t, q, nullptr);
+  dds_delete_qos(q);
+  ASSERT_GT(r, 0);
+  ASSERT_TRUE(eventually([] {}, [&] { return replay.matched("swarm_status") > 0; }));
+  ASSERT_EQ(replay.write("swarm_status", cdr, DDS_SECS(5)), "");
+  ASSERT_EQ(replay.write("swarm_status", cdr, DDS_SECS(5)), "");
+  // The third waits for room; a thread makes it once the write is under way.
+  std::thread taker([&] {
+    void* buf[1] = {nullptr};
+    dds_sample_info_t info;
+    while (dds_take(r, buf, &info, 1, 1) == 0) std::this_thread::yield();
+    dds_return_loan(r, buf, 1);
+  });
+  EXPECT_EQ(replay.write("swarm_status", cdr, DDS_SECS(30)), "");
+  taker.join();
+  // Full again and nobody takes: it gives up after its patience, which is
+  // longer than one blocked write.
+  const int64_t t0 = wall_ns();
+  EXPECT_EQ(replay.write("swarm_status", cdr, DDS_MSECS(500)), "dds_writecdr(swarm_status): Timeout");
+  EXPECT_GE(wall_ns() - t0, DDS_MSECS(500));
+  dds_delete(p);
 }
 
 // More endpoints than one batch of the built-in readers (64): every one is
