@@ -21,23 +21,6 @@ std::string partition_name(bool grouped, uint32_t group) {
   return (grouped ? "group." : "robot.") + std::to_string(group);
 }
 
-// The destination of a serialized Gossip sample: its first member, right
-// after the 4-byte encapsulation header in the plain encodings of a final
-// type (XCDR1 and XCDR2, big or little endian: the header's second byte is
-// 0, 1, 6 or 7, odd for little). False if the sample is too short or
-// encoded otherwise.
-bool peek_destination(const ddsi_serdata* sd, uint32_t* out) {
-  unsigned char head[8];
-  if (ddsi_serdata_size(sd) < sizeof head) return false;
-  ddsi_serdata_to_ser(sd, 0, sizeof head, head);
-  if (head[0] != 0 || (head[1] != 0 && head[1] != 1 && head[1] != 6 && head[1] != 7)) return false;
-  const bool little = (head[1] & 1) != 0;
-  uint32_t v = 0;
-  for (int k = 0; k < 4; ++k) v |= static_cast<uint32_t>(head[4 + (little ? k : 3 - k)]) << (8 * k);
-  *out = v;
-  return true;
-}
-
 uint64_t count_gossip_endpoints(Entity& builtin, uint64_t* known, const char* what) {
   if (!builtin) return *known;
   // Each endpoint once: samples already read stay, marked read.
@@ -115,6 +98,21 @@ const char* to_string(GossipWriters w) {
     case GossipWriters::kGroups: return "groups";
   }
   return "?";
+}
+
+// The destination is right after the 4-byte encapsulation header in the
+// plain encodings of a final type (XCDR1 and XCDR2, big or little endian:
+// the header's second byte is 0, 1, 6 or 7, odd for little).
+bool gossip_destination(const ddsi_serdata* sd, uint32_t* out) {
+  unsigned char head[8];
+  if (ddsi_serdata_size(sd) < sizeof head) return false;
+  ddsi_serdata_to_ser(sd, 0, sizeof head, head);
+  if (head[0] != 0 || (head[1] != 0 && head[1] != 1 && head[1] != 6 && head[1] != 7)) return false;
+  const bool little = (head[1] & 1) != 0;
+  uint32_t v = 0;
+  for (int k = 0; k < 4; ++k) v |= static_cast<uint32_t>(head[4 + (little ? k : 3 - k)]) << (8 * k);
+  *out = v;
+  return true;
 }
 
 DdsRadio::DdsRadio(uint32_t self, const RadioDef& def)
@@ -331,7 +329,7 @@ void DdsRadio::take(dds_entity_t reader) {
     }
     for (dds_return_t i = 0; i < n; ++i) {
       uint32_t dest = 0;
-      if (info[i].valid_data && peek_destination(sd[i], &dest) && dest == self_) decode(sd[i]);
+      if (info[i].valid_data && gossip_destination(sd[i], &dest) && dest == self_) decode(sd[i]);
       ddsi_serdata_unref(sd[i]);
     }
     if (static_cast<uint32_t>(n) < kBatch) return;

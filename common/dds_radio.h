@@ -34,6 +34,11 @@ struct ddsi_serdata;
 
 namespace swarm::dds {
 
+// The destination of a serialized swarm_gossip sample (its first field),
+// without decoding the rest; false if the sample is too short or encoded
+// otherwise. For readers that drop copies meant for others.
+bool gossip_destination(const ddsi_serdata* sd, uint32_t* out);
+
 // How a robot addresses its gossip (docs/distributed.md, "What the start-up
 // costs"). Discovery announces every writer to every participant, so the
 // swarm's writers, not its messages, decide the start-up on unicast.

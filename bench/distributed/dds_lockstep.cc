@@ -26,6 +26,7 @@
 #include "common/dds_bus.h"
 #include "common/dds_config.h"
 #include "common/dds_entities.h"
+#include "common/dds_radio.h"
 #include "common/flags.h"
 #include "common/text.h"
 #include "robot_node/robot.h"
@@ -37,7 +38,7 @@ namespace {
 using namespace swarm::dds;
 
 constexpr const char* kUsage = R"(usage: dds_lockstep [--robots N] [--ticks T] [--domain D] [--multicast]
-                    [--robot bare|bus|mind] [--progress] [--exec]
+                    [--robot bare|bus|mind] [--gossip] [--progress] [--exec]
 
 Lockstep over Cyclone DDS, one process per robot, as the swarm's body domain:
 one Frame sample (N x 11 sensors) per tick, N keyed Motors back, reliable,
@@ -52,6 +53,12 @@ RobotDef, no radio), as robot_node runs them. --progress: ticks/s of every
 second on stderr. --exec: robots exec this program anew after the fork (a
 process image of their own, as robot_node processes have; --as-robot N is
 how such a robot is started).
+--gossip (bare robots): the swarm's gossip traffic beside the lockstep, each
+robot with our DdsRadio on domain D+1 as robot_node opens it (groups of 20):
+every robot starts an exchange every 100 ticks (phases spread by id) with a
+random other robot, which answers at its next frame; both messages 43 kB (21
+items of 3 genomes of 85 genes, as a full newscast cache). No newscast, mind
+or world: what carrying the swarm's gossip costs the bare lockstep.
 )";
 constexpr uint64_t kStop = UINT64_MAX;
 
@@ -84,10 +91,65 @@ struct Endpoint {
   }
 };
 
+// --gossip: one robot's share of the swarm's newscast traffic.
+struct Gossip {
+  static constexpr uint64_t kPeriod = 100;  // ticks between exchanges a robot starts (RobotDef)
+  std::unique_ptr<DdsRadio> radio;
+  swarm::GossipMessage msg;  // a full cache; its populations shared by every send
+  std::vector<swarm::GossipMessage> in;
+  std::mt19937 rng;
+  uint32_t robots = 0;
+
+  Gossip(uint32_t id, uint32_t n, uint32_t domain, const NetworkDef& net) : rng(id), robots(n) {
+    RadioDef rdef;
+    rdef.domain = radio_domain(domain);
+    rdef.net = net;
+    for (uint32_t i = 0; i < n; ++i) rdef.peers.push_back(i);
+    radio = std::make_unique<DdsRadio>(id, rdef);
+    // As robot_node: the swarm's gossip writers discovered before the lockstep.
+    radio->await_ready(60.0, [] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling discovery, bounded
+      return true;
+    });
+    msg.sender = id;
+    std::vector<swarm::GenomeRecord> pop(3);
+    for (size_t g = 0; g < pop.size(); ++g) {
+      pop[g].id = (uint64_t{id} << 40) | g;
+      pop[g].genes.assign(85, 0.25);
+      pop[g].fitness = 1.0;
+      pop[g].evaluations = 1;
+    }
+    const swarm::Population population(std::move(pop));
+    for (uint32_t k = 0; k < 21; ++k) msg.items.push_back({k % n, 1, population});
+  }
+  void send(swarm::GossipKind kind, uint32_t dest, uint64_t exchange, uint64_t tick) {
+    swarm::GossipMessage m = msg;  // copies pointers, not genomes
+    m.kind = kind;
+    m.destination = dest;
+    m.exchange_id = exchange;
+    m.sent_tick = tick;
+    radio->send(std::move(m), tick);
+  }
+  // On robot `id`'s frame of `tick`: answer what came, start our exchange.
+  void on_tick(uint32_t id, uint64_t tick) {
+    in.clear();
+    radio->receive(id, tick, in);
+    for (const auto& m : in) {
+      if (m.kind == swarm::GossipKind::kRequest) send(swarm::GossipKind::kReply, m.sender, m.exchange_id, tick);
+    }
+    if (robots > 1 && tick % kPeriod == (id * 2) % kPeriod) {
+      uint32_t peer = static_cast<uint32_t>(rng() % (robots - 1));
+      if (peer >= id) ++peer;
+      send(swarm::GossipKind::kRequest, peer, tick, tick);
+    }
+  }
+};
+
 struct RobotCtx {
   uint32_t id;
   Endpoint* ep;
   Shared* sh;
+  Gossip* gossip;  // nullptr without --gossip
 };
 
 // Listeners are C callbacks: nothing may be thrown through Cyclone.
@@ -100,6 +162,7 @@ void on_frame(dds_entity_t reader, void* arg) noexcept try {
       c->sh->cv.notify_all();
       return;
     }
+    if (c->gossip) c->gossip->on_tick(c->id, f.tick);
     const float* s = f.sensors._buffer + c->id * swarm::kSensorCount;
     swarm_dds_Motor m{c->id, f.tick, s[0] * 0.5f, s[1] * 0.5f, false};
     dds_write(c->ep->writer.get(), &m);
@@ -157,12 +220,19 @@ int robot_on_bus(uint32_t id, uint32_t robots, uint32_t domain, bool multicast, 
   return 1;
 }
 
-[[noreturn]] void robot(uint32_t id, uint32_t robots, uint32_t domain, bool multicast, RobotSide side) {
+[[noreturn]] void robot(uint32_t id, uint32_t robots, uint32_t domain, bool multicast, RobotSide side,
+                        bool gossip) {
   try {
     if (side != RobotSide::kBare) _exit(robot_on_bus(id, robots, domain, multicast, side == RobotSide::kMind));
     Endpoint ep(domain, multicast);
     Shared sh;
-    RobotCtx ctx{id, &ep, &sh};
+    std::unique_ptr<Gossip> g;
+    if (gossip) {
+      NetworkDef net;
+      net.multicast = multicast;
+      g = std::make_unique<Gossip>(id, robots, domain, net);
+    }
+    RobotCtx ctx{id, &ep, &sh, g.get()};
     const BodyQos qos;
     ep.writer = create_writer(ep.participant, ep.t_motor, qos.motor);
     ep.listen(ep.t_frame, qos.frame, on_frame, &ctx);
@@ -171,6 +241,7 @@ int robot_on_bus(uint32_t id, uint32_t robots, uint32_t domain, bool multicast, 
     const bool stopped = sh.cv.wait_for(lock, std::chrono::minutes(10), [&] { return sh.done; });
     lock.unlock();
     ep.reader.reset();  // no listener may fire into a dying context
+    if (g) std::fprintf(stderr, "dds_lockstep robot %u: %s\n", id, to_string(g->radio->counters()).c_str());
     _exit(stopped ? 0 : 1);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dds_lockstep robot %u: %s\n", id, e.what());
@@ -221,7 +292,7 @@ uint32_t matched(const Endpoint& ep) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags({"robots", "ticks", "domain", "robot", "as-robot"}, {"multicast", "progress", "exec"});
+  swarm::Flags flags({"robots", "ticks", "domain", "robot", "as-robot"}, {"multicast", "progress", "exec", "gossip"});
   if (auto why = flags.parse(argc, argv); !why.empty()) {
     std::fprintf(stderr, "dds_lockstep: %s\n%s", why.c_str(), kUsage);
     return 2;
@@ -234,13 +305,14 @@ int main(int argc, char** argv) {
   const std::string random_domain = std::to_string(200 + std::random_device{}() % 30);
   if (!swarm::parse_u64(flags.get("robots", "50"), &robots) || robots < 1 || robots > 100 ||
       !swarm::parse_u64(flags.get("ticks", "20000"), &ticks) || ticks < 2 ||
-      !swarm::parse_u64(flags.get("domain", random_domain), &domain) || domain > 230) {
-    std::fprintf(stderr, "dds_lockstep: --robots in [1, 100], --ticks >= 2, --domain in [0, 230]\n");
+      !swarm::parse_u64(flags.get("domain", random_domain), &domain) || domain > 229) {
+    std::fprintf(stderr, "dds_lockstep: --robots in [1, 100], --ticks >= 2, --domain in [0, 229]\n");
     return 2;
   }
   const bool multicast = flags.has("multicast");
   const bool progress = flags.has("progress");
   const bool exec = flags.has("exec");
+  const bool gossip = flags.has("gossip");
   const std::string side_name = flags.get("robot", "bare");
   RobotSide side = RobotSide::kBare;
   if (side_name == "bus") {
@@ -251,12 +323,16 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "dds_lockstep: --robot is bare, bus or mind, got '%s'\n", side_name.c_str());
     return 2;
   }
+  if (gossip && side != RobotSide::kBare) {
+    std::fprintf(stderr, "dds_lockstep: --gossip goes with --robot bare\n");
+    return 2;
+  }
 
   if (flags.has("as-robot")) {
     uint64_t id = 0;
     if (!swarm::parse_u64(flags.get("as-robot"), &id) || id >= robots) return 2;
     robot(static_cast<uint32_t>(id), static_cast<uint32_t>(robots), static_cast<uint32_t>(domain),
-          multicast, side);
+          multicast, side, gossip);
   }
   // Robots first: Cyclone's threads must not exist when we fork.
   std::vector<pid_t> pids;
@@ -275,11 +351,12 @@ int main(int argc, char** argv) {
         std::vector<const char*> args = {argv[0], "--as-robot", id.c_str(), "--robots", n.c_str(),
                                          "--domain", d.c_str(), "--robot", side_name.c_str()};
         if (multicast) args.push_back("--multicast");
+        if (gossip) args.push_back("--gossip");
         args.push_back(nullptr);
         execv("/proc/self/exe", const_cast<char* const*>(args.data()));
         _exit(127);
       }
-      robot(i, static_cast<uint32_t>(robots), static_cast<uint32_t>(domain), multicast, side);
+      robot(i, static_cast<uint32_t>(robots), static_cast<uint32_t>(domain), multicast, side, gossip);
     }
     if (pid < 0) {
       std::perror("dds_lockstep: fork");

@@ -9,7 +9,11 @@
 # without the swarm: over plain UDP (udp_lockstep, the platform's floor for
 # one process per robot) and over bare Cyclone (dds_lockstep, the body
 # domain alone), so the swarm's cost splits into the platform's, Cyclone's
-# and ours. Prints one line per repetition and the medians.
+# and ours; and over bare Cyclone with the swarm's gossip traffic beside it
+# (dds_lockstep --gossip: the same messages, sizes and addressing through
+# our radio, without newscast, minds, world or monitor), the middleware's
+# cost of the swarm's whole workload. Prints one line per repetition and
+# the medians.
 # --netns (root) runs ddsperf and the swarm in a fresh network namespace whose
 # lo carries multicast (launch/netns.sh), the swarm with --multicast;
 # --dds-config FILE gives the swarm another Cyclone configuration; --aslr
@@ -74,7 +78,7 @@ bare_windows() {  # dds_lockstep --progress: ticks/s of every second
 }
 
 echo "robots=$robots ticks=$ticks repetitions=$repeat"
-tps_all=(); rtt_all=(); rtt2k_all=(); udp_all=(); bare_all=(); start_all=(); ratio_all=()
+tps_all=(); rtt_all=(); rtt2k_all=(); udp_all=(); bare_all=(); start_all=(); ratio_all=(); gossip_all=(); gratio_all=()
 for k in $(seq "$repeat"); do
   base=$(( (RANDOM % 100) * 2 + 20 ))
   r12=$(rtt $((base + 1)) 12)
@@ -83,6 +87,8 @@ for k in $(seq "$repeat"); do
   bare=$("${netns[@]}" "$bin/bench/distributed/dds_lockstep" --robots "$robots" --ticks "$ticks" \
       --domain $((base + 1)) --progress "${multicast[@]}" 2>"$work/bare.progress" | rate)
   bare_w=$(bare_windows "$work/bare.progress")
+  gossip=$("${netns[@]}" "$bin/bench/distributed/dds_lockstep" --robots "$robots" --ticks "$ticks" \
+      --domain $((base + 2)) --gossip "${multicast[@]}" 2>"$work/gossip.err" | rate)
   out="$work/run$k"
   "${netns[@]}" "$root/launch/swarm_launch.sh" --bin "$bin" --robots "$robots" --domain "$base" \
       --out "$out" "${dds[@]}" "${multicast[@]}" "${aslr[@]}" -- --ticks "$ticks" --seasons 2 "${extra[@]}" >/dev/null 2>&1
@@ -92,12 +98,13 @@ for k in $(seq "$repeat"); do
   start=$(grep -o "robots after [0-9.]*s" "$out/world_server.log" | grep -o "[0-9.]*s$")
   swarm_w=$(swarm_windows "$out/world_server.log")
   ratio=$(awk -v a="${tps:-0}" -v b="${bare:-0}" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "?" }')
-  echo "run $k: ${tps:-?} ticks/s (10 s windows ${swarm_w}, deadlines missed ${missed:-?}, start ${start:-?}); bare Cyclone lockstep ${bare:-?} (${bare_w}), UDP lockstep ${udp:-?} ticks/s; swarm / bare Cyclone ${ratio}; ddsperf round trip 50%: ${r12} us (12 B), ${r2k} us (2.2 kB)"
+  gratio=$(awk -v a="${tps:-0}" -v b="${gossip:-0}" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "?" }')
+  echo "run $k: ${tps:-?} ticks/s (10 s windows ${swarm_w}, deadlines missed ${missed:-?}, start ${start:-?}); bare Cyclone lockstep ${bare:-?} (${bare_w}), with the swarm's gossip ${gossip:-?}, UDP lockstep ${udp:-?} ticks/s; swarm / bare Cyclone ${ratio}, / bare with gossip ${gratio}; ddsperf round trip 50%: ${r12} us (12 B), ${r2k} us (2.2 kB)"
   tps_all+=("${tps:-0}"); rtt_all+=("$r12"); rtt2k_all+=("$r2k"); udp_all+=("${udp:-0}"); bare_all+=("${bare:-0}")
-  start_all+=("${start%s}"); ratio_all+=("$ratio")
+  start_all+=("${start%s}"); ratio_all+=("$ratio"); gossip_all+=("${gossip:-0}"); gratio_all+=("$gratio")
 done
 echo "median: $(printf '%s\n' "${tps_all[@]}" | median) ticks/s with $robots robot processes" \
-     "(swarm / bare Cyclone $(printf '%s\n' "${ratio_all[@]}" | median) run by run, start-up $(printf '%s\n' "${start_all[@]}" | median) s);" \
-     "bare Cyclone lockstep $(printf '%s\n' "${bare_all[@]}" | median), UDP lockstep $(printf '%s\n' "${udp_all[@]}" | median) ticks/s;" \
+     "(swarm / bare Cyclone $(printf '%s\n' "${ratio_all[@]}" | median), / bare with gossip $(printf '%s\n' "${gratio_all[@]}" | median) run by run, start-up $(printf '%s\n' "${start_all[@]}" | median) s);" \
+     "bare Cyclone lockstep $(printf '%s\n' "${bare_all[@]}" | median), with the swarm's gossip $(printf '%s\n' "${gossip_all[@]}" | median), UDP lockstep $(printf '%s\n' "${udp_all[@]}" | median) ticks/s;" \
      "ddsperf round trip $(printf '%s\n' "${rtt_all[@]}" | median) us (12 B)," \
      "$(printf '%s\n' "${rtt2k_all[@]}" | median) us (2.2 kB)"
