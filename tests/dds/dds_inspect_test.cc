@@ -110,16 +110,24 @@ TEST(DdsInspectTest, GossipCarriesTheRadiosNumbersAndTheReceiverCountsThem) {
   EXPECT_EQ(links[0].duplicated, 0u);
 }
 
-TEST(DdsInspectTest, AReplayedSampleDecodesToWhatWasRecorded) {
-  DdsInspector recorder(inspect_def(170, {"swarm_status"}, /*keep_cdr=*/true));
-  DdsBus world(Role::kWorld, world_def(170));
+// The CDR of a world status of `tick` as a recorder on `domain` took it
+// ("" if none came).
+std::string recorded_status(uint32_t domain, uint64_t tick) {
+  DdsInspector recorder(inspect_def(domain, {"swarm_status"}, /*keep_cdr=*/true));
+  DdsBus world(Role::kWorld, world_def(domain));
   std::string cdr;
-  ASSERT_TRUE(eventually(
+  eventually(
       [&] {
-        world.publish(good_status(42));
+        world.publish(good_status(tick));
         recorder.poll(DDS_MSECS(50), [&](const InspectedSample& s) { cdr = s.cdr; });
       },
-      [&] { return !cdr.empty(); }));
+      [&] { return !cdr.empty(); });
+  return cdr;
+}
+
+TEST(DdsInspectTest, AReplayedSampleDecodesToWhatWasRecorded) {
+  const std::string cdr = recorded_status(170, 42);
+  ASSERT_FALSE(cdr.empty());
   DdsInspector viewer(inspect_def(172, {"swarm_status"}));
   DdsReplayer replay(172, NetworkDef{}, {"swarm_status"});
   EXPECT_NE(replay.write("swarm_report", cdr, DDS_SECS(5)), "");  // not a replayed topic
@@ -142,15 +150,8 @@ TEST(DdsInspectTest, AReplayedSampleDecodesToWhatWasRecorded) {
 // takes nothing for the whole patience, says so instead of going on as if
 // the sample were written.
 TEST(DdsInspectTest, AReplayWaitsForALaggingReliableReaderAndThenSaysSo) {
-  DdsInspector recorder(inspect_def(140, {"swarm_status"}, /*keep_cdr=*/true));
-  DdsBus world(Role::kWorld, world_def(140));
-  std::string cdr;
-  ASSERT_TRUE(eventually(
-      [&] {
-        world.publish(good_status(7));
-        recorder.poll(DDS_MSECS(50), [&](const InspectedSample& s) { cdr = s.cdr; });
-      },
-      [&] { return !cdr.empty(); }));
+  const std::string cdr = recorded_status(140, 7);
+  ASSERT_FALSE(cdr.empty());
   DdsReplayer replay(142, NetworkDef{}, {"swarm_status"});
   // A reader in the replayer's own domain (local delivery): keep-all, room
   // for two samples, and nobody takes them.
