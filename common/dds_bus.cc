@@ -43,8 +43,7 @@ BodyQos::BodyQos() {
 }
 
 DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
-  domain_ = acquire_domain(def.domain, domain_config(def.domain, role == Role::kRobot ? robot_body_network(def.net)
-                                                                                    : def.net));
+  domain_ = acquire_domain(def.domain, domain_config(def.domain, def.net));
   Qos pq;
   if (!def.identity.empty()) pq.user_data(def.identity);
   for (const auto& [name, value] : security_properties(def.net.security)) pq.property(name, value);

@@ -96,11 +96,6 @@ NetworkDef radio_network(NetworkDef body) {
   return body;
 }
 
-NetworkDef robot_body_network(NetworkDef body) {
-  body.role_heartbeat_interval = "1 s";
-  return body;
-}
-
 namespace {
 
 // Where this machine's Cyclone keeps its security plugins (CMake finds

@@ -81,17 +81,6 @@ std::vector<std::pair<std::string, std::string>> security_properties(const Netwo
 // default; 50 robots make 2,450).
 NetworkDef radio_network(NetworkDef body);
 
-// A robot's body role: its reliable writers (motor, reports, joins) and its
-// discovery writers heartbeat every 1 s instead of Cyclone's 100 ms. Every
-// participant of the body domain discovers every other, so each robot's
-// discovery writers also court the N - 1 other robots, whom it never talks
-// to, ten times a second until they acknowledge: at 100 robots starting at
-// once that chatter made start-up 94-106 s instead of 51-52 s, and 50 start
-// in 7 s instead of 8-11 (docs/distributed.md, "Network configuration"). New
-// data still goes out at once; only a repair waits. The world keeps 100 ms,
-// so that a lost Frame is repaired within its tick's deadline.
-NetworkDef robot_body_network(NetworkDef body);
-
 // The configuration of domain `id`. `xmit_loss_permille` > 0 makes Cyclone
 // drop that share of outgoing RTPS packets of this domain.
 std::string domain_config(uint32_t id, const NetworkDef& net, int xmit_loss_permille = 0);

@@ -72,12 +72,10 @@ struct Shared {
 
 struct Endpoint {
   Entity domain, participant, t_frame, t_motor, writer, reader;
-  // A robot's takes the swarm's robot_body_network(), so that the bare
-  // lockstep is configured as the swarm is.
-  Endpoint(uint32_t d, bool multicast, bool robot) {
+  Endpoint(uint32_t d, bool multicast) {
     NetworkDef net;
     net.multicast = multicast;
-    domain = create_domain(d, domain_config(d, robot ? robot_body_network(net) : net));
+    domain = create_domain(d, domain_config(d, net));
     participant = create_participant(d);
     Qos topic_qos;
     topic_qos.reliable().volatile_durability();
@@ -226,7 +224,7 @@ int robot_on_bus(uint32_t id, uint32_t robots, uint32_t domain, bool multicast, 
                         bool gossip) {
   try {
     if (side != RobotSide::kBare) _exit(robot_on_bus(id, robots, domain, multicast, side == RobotSide::kMind));
-    Endpoint ep(domain, multicast, true);
+    Endpoint ep(domain, multicast);
     Shared sh;
     std::unique_ptr<Gossip> g;
     if (gossip) {
@@ -370,7 +368,7 @@ int main(int argc, char** argv) {
 
   int rc = 0;
   try {
-    Endpoint ep(static_cast<uint32_t>(domain), multicast, false);
+    Endpoint ep(static_cast<uint32_t>(domain), multicast);
     Shared sh;
     WorldCtx w{&ep, &sh, {}, ticks, std::vector<uint64_t>(robots, kStop)};
     std::vector<float> sensors(robots * swarm::kSensorCount, 0.25f);

@@ -217,20 +217,6 @@ TEST(DdsConfigTest, RadioHasOneReceiveThreadItsLossAndItsDatagramSize) {
   EXPECT_EQ(domain_config(7, NetworkDef{}).find(','), std::string::npos);
 }
 
-// A robot's body heartbeats once a second, over the built-in base and over a
-// user's file alike; the world's (the plain body) keeps Cyclone's 100 ms.
-TEST(DdsConfigTest, ARobotsBodyHeartbeatsOnceASecondAndTheWorldsAsCycloneDoes) {
-  NetworkDef given;
-  given.config_xml = "<CycloneDDS><Domain id=\"any\"/></CycloneDDS>";
-  for (const NetworkDef& net : {NetworkDef{}, given}) {
-    const std::string robot = domain_config(7, robot_body_network(net));
-    const size_t role = robot.find(",<CycloneDDS><Domain id=\"7\"><Internal><HeartbeatInterval>1 s</HeartbeatInterval>");
-    EXPECT_NE(role, std::string::npos) << robot;
-    EXPECT_EQ(robot.substr(0, role), domain_config(7, net));
-    EXPECT_EQ(domain_config(7, net).find("HeartbeatInterval"), std::string::npos);
-  }
-}
-
 // The radio's groups over multicast: discovery by multicast, data unicast.
 TEST(DdsConfigTest, ARoleMayAllowMulticastForDiscoveryOnly) {
   NetworkDef net = radio_network(NetworkDef{});
