@@ -12,10 +12,10 @@ target_link_libraries(swarm_report PRIVATE swarm::report)
 
 # The distributed swarm's processes: the DDS edge around the same libraries.
 add_executable(world_server world_server.cpp)
-target_link_libraries(world_server PRIVATE swarm::launch swarm::dds)
+target_link_libraries(world_server PRIVATE swarm::experiment swarm::dds)
 add_executable(robot_node robot_node.cpp)
-target_link_libraries(robot_node PRIVATE swarm::launch swarm::dds)
+target_link_libraries(robot_node PRIVATE swarm::experiment swarm::dds)
 add_executable(monitor monitor.cpp)
-target_link_libraries(monitor PRIVATE swarm::launch swarm::dds)
+target_link_libraries(monitor PRIVATE swarm::experiment swarm::dds)
 add_executable(swarm_inspect swarm_inspect.cpp)
 target_link_libraries(swarm_inspect PRIVATE swarm::inspect swarm::dds)

@@ -8,12 +8,12 @@
 #include <functional>
 
 #include "apps/process.h"
-#include "apps/progress_line.h"
-#include "common/dds_bus.h"
-#include "common/file_io.h"
-#include "common/identity.h"
-#include "common/liveness.h"
-#include "launch/run_loop.h"
+#include "util/progress_line.h"
+#include "dds/dds_bus.h"
+#include "util/file_io.h"
+#include "core/identity.h"
+#include "core/liveness.h"
+#include "experiment/run_summary.h"
 #include "monitor/monitor_checkpoint.h"
 #include "monitor/monitor_lines.h"
 #include "monitor/monitor_node.h"
@@ -66,7 +66,7 @@ enum class End { kFinished, kStopped, kWorldGone };
 // silent: metrics and files come from the handlers; this loop takes ticks
 // whose reports do not all come, late, and keeps the live line.
 End watch_run(DdsBus& bus, swarm::monitor::MonitorNode& node, Watch& watch,
-              uint32_t robots, const Bounds& b, swarm::apps::ProgressLine& progress,
+              uint32_t robots, const Bounds& b, swarm::util::ProgressLine& progress,
               const std::function<void()>& each_second) {
   const auto t0 = Clock::now();
   swarm::Liveness world(static_cast<double>(b.start_s), static_cast<double>(b.idle_s), 0.0);
@@ -75,7 +75,7 @@ End watch_run(DdsBus& bus, swarm::monitor::MonitorNode& node, Watch& watch,
   auto last_line = Clock::now();
   auto last_checkpoint = Clock::now();
   End end = End::kFinished;
-  while (!swarm::stop_requested() && !watch.finished) {
+  while (!swarm::util::stop_requested() && !watch.finished) {
     bus.poll(DDS_MSECS(100));
     world.observe(watch.count, since(t0));
     if (world.silent(since(t0))) {
@@ -118,7 +118,7 @@ End watch_run(DdsBus& bus, swarm::monitor::MonitorNode& node, Watch& watch,
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags(swarm::apps::process_flag_names({"wait-reports-ms", "idle-timeout", "start-timeout"}),
+  swarm::util::Flags flags(swarm::apps::process_flag_names({"wait-reports-ms", "idle-timeout", "start-timeout"}),
                      swarm::apps::process_bool_flag_names({"quiet"}));
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "monitor: " << err << "\n";
@@ -134,21 +134,21 @@ int main(int argc, char** argv) {
     return 2;
   }
   Bounds bounds;
-  if (!swarm::parse_u64(flags.get("wait-reports-ms", "2000"), &bounds.wait_reports_ms) ||
-      !swarm::parse_u64(flags.get("idle-timeout", "30"), &bounds.idle_s) || bounds.idle_s == 0 ||
-      !swarm::parse_u64(flags.get("start-timeout", "300"), &bounds.start_s)) {
+  if (!swarm::util::parse_u64(flags.get("wait-reports-ms", "2000"), &bounds.wait_reports_ms) ||
+      !swarm::util::parse_u64(flags.get("idle-timeout", "30"), &bounds.idle_s) || bounds.idle_s == 0 ||
+      !swarm::util::parse_u64(flags.get("start-timeout", "300"), &bounds.start_s)) {
     std::cerr << "monitor: --wait-reports-ms, --idle-timeout (>= 1) and --start-timeout take "
                  "whole numbers\n";
     return 2;
   }
   const auto& setup = ps.setup;
   swarm::apps::setup_logging(flags, setup.out_dir, "monitor");
-  swarm::install_stop_handlers();
+  swarm::util::install_stop_handlers();
   const auto robots = static_cast<uint32_t>(setup.world.robot_count);
 
   try {
     // A checkpoint in the run folder: a monitor of this run died; go on.
-    const auto experiment = swarm::launch::effective_experiment(setup);
+    const auto experiment = swarm::experiment::effective_experiment(setup);
     swarm::monitor::FoundCheckpoint resume;
     int exit_code = 1;
     if (auto why = swarm::monitor::find_monitor_checkpoint(setup.out_dir, experiment, robots, &resume,
@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
     }
     // Samples are untrusted here: implausible reports, and ticks from the
     // far future, are dropped and counted (issue 17).
-    node.set_report_limits(swarm::launch::report_limits(setup));
+    node.set_report_limits(swarm::experiment::report_limits(setup));
     const auto started = Clock::now();
     node.bound_ticks([started] { return since(started); });
     // Files flushed first, then the state that matches them.
@@ -194,7 +194,7 @@ int main(int argc, char** argv) {
     bus.add(static_cast<swarm::StatusHandler*>(&watch));
     bus.on_robot_stats = [&watch](const swarm::RobotStats& s) { watch.links.on_stats(s); };
 
-    swarm::apps::ProgressLine progress(flags.has("quiet"));
+    swarm::util::ProgressLine progress(flags.has("quiet"));
     const auto t0 = Clock::now();
     const End end = watch_run(bus, node, watch, robots, bounds, progress, checkpoint);
     if (end == End::kWorldGone) {
@@ -211,13 +211,13 @@ int main(int argc, char** argv) {
     node.finish(ticks_done);
     checkpoint();  // the run's end: a monitor started again finds it done
     const double wall = since(t0);
-    auto summary = swarm::launch::make_summary(
+    auto summary = swarm::experiment::make_summary(
         setup, node.metrics(), ticks_done, wall, wall > 0 ? ticks_done / wall : 0,
         watch.last.plants_eaten_total, watch.last.collisions_total);
     // Each robot's FaultyRadio counts, as its latest stats said.
-    if (setup.faults.any()) swarm::launch::set_radio_faults(watch.links.fault_totals(), &summary);
+    if (setup.faults.any()) swarm::experiment::set_radio_faults(watch.links.fault_totals(), &summary);
     out.close();
-    if (auto why = swarm::write_file_atomically(setup.out_dir, swarm::monitor::kSummaryFile,
+    if (auto why = swarm::util::write_file_atomically(setup.out_dir, swarm::monitor::kSummaryFile,
                                                          swarm::monitor::to_json(summary));
         !why.empty()) {
       std::cerr << "monitor: " << why << "\n";

@@ -18,17 +18,17 @@
 #include <string>
 #include <vector>
 
-#include "common/dds_config.h"
-#include "common/file_io.h"
-#include "common/flags.h"
-#include "common/stop.h"
-#include "common/text.h"
-#include "launch/experiment.h"
+#include "dds/dds_config.h"
+#include "util/file_io.h"
+#include "util/flags.h"
+#include "util/stop.h"
+#include "util/text.h"
+#include "experiment/experiment.h"
 
 namespace swarm::apps {
 
 inline std::vector<std::string> process_flag_names(std::vector<std::string> extra) {
-  auto names = launch::experiment_flag_names();
+  auto names = experiment::experiment_flag_names();
   names.insert(names.end(), {"domain", "dds-config", "log", "secure"});
   names.insert(names.end(), extra.begin(), extra.end());
   return names;
@@ -62,21 +62,21 @@ inline double since(std::chrono::steady_clock::time_point t) {
 }
 
 struct ProcessSetup {
-  launch::Setup setup;
+  experiment::Setup setup;
   uint32_t domain = 0;
   dds::NetworkDef net;
 };
 
 // --domain (or $SWARM_DOMAIN), --multicast and --dds-config; on error
 // prints it and returns false (exit 2).
-inline bool load_network_flags(const Flags& flags, const char* program, uint32_t* domain_out,
+inline bool load_network_flags(const util::Flags& flags, const char* program, uint32_t* domain_out,
                                dds::NetworkDef* net_out);
 
 // Parses the shared flags; on error prints it and returns false (exit 2).
-inline bool load_process_setup(const Flags& flags, const char* program, ProcessSetup* out) {
-  const auto errors = launch::load_setup(flags.get("config"), launch::overrides_from(flags), &out->setup);
+inline bool load_process_setup(const util::Flags& flags, const char* program, ProcessSetup* out) {
+  const auto errors = experiment::load_setup(flags.get("config"), experiment::overrides_from(flags), &out->setup);
   if (!errors.empty()) {
-    std::cerr << to_string(errors);
+    std::cerr << experiment::to_string(errors);
     return false;
   }
   if (!load_network_flags(flags, program, &out->domain, &out->net)) return false;
@@ -95,7 +95,7 @@ inline bool load_process_setup(const Flags& flags, const char* program, ProcessS
   return true;
 }
 
-inline bool load_network_flags(const Flags& flags, const char* program, uint32_t* domain_out,
+inline bool load_network_flags(const util::Flags& flags, const char* program, uint32_t* domain_out,
                                dds::NetworkDef* net_out) {
   struct {
     uint32_t domain = 0;
@@ -104,7 +104,7 @@ inline bool load_network_flags(const Flags& flags, const char* program, uint32_t
   const char* env = std::getenv("SWARM_DOMAIN");
   const std::string domain = flags.get("domain", env ? env : "0");
   uint64_t d = 0;
-  if (!parse_u64(domain, &d) || d > 229) {
+  if (!util::parse_u64(domain, &d) || d > 229) {
     std::cerr << program << ": --domain must be a whole number in [0, 229], got '" << domain
               << "'\n";
     return false;
@@ -117,7 +117,7 @@ inline bool load_network_flags(const Flags& flags, const char* program, uint32_t
     return false;
   }
   if (flags.has("dds-config")) {
-    if (!read_file(flags.get("dds-config"), &out->net.config_xml)) {
+    if (!util::read_file(flags.get("dds-config"), &out->net.config_xml)) {
       std::cerr << program << ": cannot read --dds-config " << flags.get("dds-config") << "\n";
       return false;
     }
@@ -145,7 +145,7 @@ inline bool set_security_identity(const char* program, const std::string& identi
 }
 
 // Logs to the run folder (and warnings to stderr).
-inline void setup_logging(const Flags& flags, const std::string& out_dir, const std::string& name) {
+inline void setup_logging(const util::Flags& flags, const std::string& out_dir, const std::string& name) {
   const std::string path = flags.get("log", out_dir + "/" + name + ".log");
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);

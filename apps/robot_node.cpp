@@ -13,11 +13,11 @@
 #include <random>
 
 #include "apps/process.h"
-#include "common/dds_bus.h"
-#include "common/identity.h"
-#include "common/dds_radio.h"
-#include "common/radio_faults.h"
-#include "launch/crash_plan.h"
+#include "dds/dds_bus.h"
+#include "core/identity.h"
+#include "dds/dds_radio.h"
+#include "core/radio_faults.h"
+#include "core/crash_plan.h"
 #include "robot_node/joiner.h"
 #include "robot_node/robot.h"
 #include "robot_node/robot_checkpoint.h"
@@ -68,7 +68,7 @@ constexpr const char* kUsageTail = R"(  --checkpoint-every K  checkpoint at ever
   --max-gossip-writers K  writers kept, the least recently used goes
                     (default 64; with cache, 2 x the newscast cache size)
   --help            this text
-A robot the experiment's crash entries kill (launch/crash_plan.h) dies by
+A robot the experiment's crash entries kill (core/crash_plan.h) dies by
 SIGKILL on the frame of its crash tick; started again with its id, it waits
 for its restart tick and resumes from its checkpoint, or, killed for good,
 exits 0.
@@ -84,12 +84,12 @@ struct Options {
   uint32_t id = swarm::robot::Joiner::kAnyId;  // kAnyId: ask the world for one
 };
 
-bool parse_options(const swarm::Flags& flags, uint32_t robots, uint32_t cache_size, Options* o) {
-  if (!swarm::parse_u64(flags.get("checkpoint-every", "1"), &o->every) || o->every == 0 ||
-      !swarm::parse_u64(flags.get("radio-loss-permille", "0"), &o->loss) || o->loss > 1000 ||
-      !swarm::parse_u64(flags.get("idle-timeout", "30"), &o->idle) ||
-      !swarm::parse_u64(flags.get("join-timeout", flags.get("idle-timeout", "30")), &o->join) ||
-      !swarm::parse_u64(flags.get("discovery-timeout", "90"), &o->discovery)) {
+bool parse_options(const swarm::util::Flags& flags, uint32_t robots, uint32_t cache_size, Options* o) {
+  if (!swarm::util::parse_u64(flags.get("checkpoint-every", "1"), &o->every) || o->every == 0 ||
+      !swarm::util::parse_u64(flags.get("radio-loss-permille", "0"), &o->loss) || o->loss > 1000 ||
+      !swarm::util::parse_u64(flags.get("idle-timeout", "30"), &o->idle) ||
+      !swarm::util::parse_u64(flags.get("join-timeout", flags.get("idle-timeout", "30")), &o->join) ||
+      !swarm::util::parse_u64(flags.get("discovery-timeout", "90"), &o->discovery)) {
     std::cerr << "robot_node: --checkpoint-every >= 1, --radio-loss-permille in [0, 1000], "
                  "--idle-timeout, --join-timeout and --discovery-timeout in seconds\n";
     return false;
@@ -100,7 +100,7 @@ bool parse_options(const swarm::Flags& flags, uint32_t robots, uint32_t cache_si
   }
   uint64_t id = 0;
   if (flags.has("id")) {
-    if (!swarm::parse_u64(flags.get("id"), &id) || id >= robots) {
+    if (!swarm::util::parse_u64(flags.get("id"), &id) || id >= robots) {
       std::cerr << "robot_node: --id must be in [0, " << robots - 1 << "], got '"
                 << flags.get("id") << "'\n";
       return false;
@@ -114,7 +114,7 @@ bool parse_options(const swarm::Flags& flags, uint32_t robots, uint32_t cache_si
 // within `idle` seconds (said on stderr) or we are stopped.
 bool join(DdsBus& bus, swarm::robot::Joiner& joiner, bool ready, uint64_t idle) {
   const auto t0 = Clock::now();
-  while (!joiner.answered(ready) && !swarm::stop_requested()) {
+  while (!joiner.answered(ready) && !swarm::util::stop_requested()) {
     if (auto ask = joiner.due(ready, since(t0))) bus.publish_join(ask->nonce, ask->id, ask->ready);
     bus.poll(DDS_MSECS(50));
     if (since(t0) > static_cast<double>(idle)) {
@@ -122,7 +122,7 @@ bool join(DdsBus& bus, swarm::robot::Joiner& joiner, bool ready, uint64_t idle) 
       return false;
     }
   }
-  return !swarm::stop_requested();
+  return !swarm::util::stop_requested();
 }
 
 // The radio, once it has discovered the swarm (DdsRadio::ready()): with a
@@ -141,7 +141,7 @@ std::unique_ptr<swarm::dds::DdsRadio> open_radio(DdsBus& bus, const swarm::apps:
   auto radio = std::make_unique<swarm::dds::DdsRadio>(id, rdef);
   radio->await_ready(discovery_s, [&bus] {
     bus.poll(DDS_MSECS(20));
-    return !swarm::stop_requested();
+    return !swarm::util::stop_requested();
   });
   return radio;
 }
@@ -150,13 +150,13 @@ std::unique_ptr<swarm::dds::DdsRadio> open_radio(DdsBus& bus, const swarm::apps:
 // (the world checks its side too): a frame written before then is lost.
 void wait_lockstep_matched(DdsBus& bus, uint64_t idle) {
   const auto t0 = Clock::now();
-  while (!swarm::stop_requested() && bus.lockstep_matched() < 1 &&
+  while (!swarm::util::stop_requested() && bus.lockstep_matched() < 1 &&
          since(t0) < static_cast<double>(idle)) {
     bus.poll(DDS_MSECS(10));
   }
 }
 
-// The experiment's crashes over DDS (launch/crash_plan.h): a robot the plan
+// The experiment's crashes over DDS (core/crash_plan.h): a robot the plan
 // kills at tick T dies by SIGKILL on the frame of T, a real kill -9 (what
 // it has is its checkpoint of its last evaluation end). Started again by
 // its supervisor (launch/swarm_launch.sh restarts robots killed so), it
@@ -175,7 +175,7 @@ struct FrameTicks : swarm::FrameHandler {
 };
 
 enum class Rejoin { kNow, kNever, kWorldGone, kStopped };
-Rejoin await_restart(DdsBus& bus, const std::vector<swarm::launch::CrashEvent>& plan, uint32_t id,
+Rejoin await_restart(DdsBus& bus, const std::vector<swarm::CrashEvent>& plan, uint32_t id,
                      uint64_t idle) {
   FrameTicks ticks;
   bus.add(static_cast<swarm::FrameHandler*>(&ticks));
@@ -183,12 +183,12 @@ Rejoin await_restart(DdsBus& bus, const std::vector<swarm::launch::CrashEvent>& 
   bool said = false;
   uint64_t seen = 0;
   auto heard = Clock::now();
-  while (!swarm::stop_requested()) {
+  while (!swarm::util::stop_requested()) {
     bus.poll(DDS_MSECS(50));
     if (ticks.seen != seen) {
       seen = ticks.seen;
       heard = Clock::now();
-      const auto* e = swarm::launch::crash_at(plan, id, ticks.last);
+      const auto* e = swarm::crash_at(plan, id, ticks.last);
       if (e == nullptr) return Rejoin::kNow;
       if (e->restart_tick == 0) return Rejoin::kNever;
       if (!said) spdlog::info("killed by the experiment at tick {}: back at tick {}", e->at_tick, e->restart_tick);
@@ -208,7 +208,7 @@ bool await_next_tick(DdsBus& bus, uint64_t idle) {
   bus.add(static_cast<swarm::FrameHandler*>(&ticks));
   const DdsBus::HandlersGuard guard{bus};
   const auto t0 = Clock::now();
-  while (!swarm::stop_requested() && since(t0) <= static_cast<double>(idle)) {
+  while (!swarm::util::stop_requested() && since(t0) <= static_cast<double>(idle)) {
     bus.poll(DDS_MSECS(20));
     if (ticks.first != UINT64_MAX && ticks.last > ticks.first) return true;
   }
@@ -219,10 +219,10 @@ bool await_next_tick(DdsBus& bus, uint64_t idle) {
 // last.
 struct CrashGate : swarm::FrameHandler {
   swarm::FrameHandler* node = nullptr;
-  const std::vector<swarm::launch::CrashEvent>* plan = nullptr;
+  const std::vector<swarm::CrashEvent>* plan = nullptr;
   uint32_t id = 0;
   void on_frame(const swarm::Frame& f) override {
-    if (swarm::launch::down_at(*plan, id, f.tick)) {
+    if (swarm::down_at(*plan, id, f.tick)) {
       spdlog::warn("killed by the experiment at tick {} (SIGKILL)", f.tick);
       spdlog::default_logger()->flush();
       ::raise(SIGKILL);
@@ -240,7 +240,7 @@ bool run_until_finished(DdsBus& bus, const swarm::robot::RobotNode& node, uint64
   const auto t0 = Clock::now();
   double stats_at = -1.0;
   swarm::robot::WorldWatch world(ticks, static_cast<double>(idle), 0.0);
-  while (!swarm::stop_requested() && !node.finished()) {
+  while (!swarm::util::stop_requested() && !node.finished()) {
     bus.poll(DDS_MSECS(500));
     std::lock_guard<std::mutex> lock(bus.mutex());
     const uint64_t frames = node.last_tick() == UINT64_MAX ? 0 : node.last_tick() + 1;
@@ -265,7 +265,7 @@ bool run_until_finished(DdsBus& bus, const swarm::robot::RobotNode& node, uint64
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags(swarm::apps::process_flag_names(
+  swarm::util::Flags flags(swarm::apps::process_flag_names(
                          {"id", "checkpoint-every", "radio-loss-permille", "idle-timeout", "join-timeout", "discovery-timeout",
                           "gossip-writers", "gossip-groups", "max-gossip-writers"}),
                      swarm::apps::process_bool_flag_names({}));
@@ -288,7 +288,7 @@ int main(int argc, char** argv) {
   const std::string identity =
       o.id == swarm::robot::Joiner::kAnyId ? std::string("robot") : "robot-" + std::to_string(o.id);
   if (!swarm::apps::set_security_identity("robot_node", identity, &ps.net)) return 2;
-  swarm::install_stop_handlers();
+  swarm::util::install_stop_handlers();
 
   try {
     DdsBus bus(swarm::dds::Role::kRobot, {swarm::dds::body_domain(ps.domain), ps.net, robots, true,
@@ -301,7 +301,7 @@ int main(int argc, char** argv) {
     };
     swarm::robot::Joiner joiner(new_nonce(), o.id);
     bus.on_join_reply = [&](uint64_t n, uint32_t id, bool ready) { joiner.on_reply(n, id, ready); };
-    if (!join(bus, joiner, false, o.join)) return swarm::stop_requested() ? 130 : 1;
+    if (!join(bus, joiner, false, o.join)) return swarm::util::stop_requested() ? 130 : 1;
     // Restarted right after a kill -9 (its checkpoint is there), a robot can
     // ask for its id while the world still counts the killed process present:
     // until the deadline of the tick it died on marks it absent. Refused so,
@@ -312,9 +312,9 @@ int main(int argc, char** argv) {
         o.id != swarm::robot::Joiner::kAnyId &&
         std::filesystem::exists(swarm::robot::RobotCheckpoint(setup.out_dir + "/robots", o.id, o.every).path());
     for (int again = 0; again < 3 && joiner.refused() && has_checkpoint; ++again) {
-      if (!await_next_tick(bus, o.idle)) return swarm::stop_requested() ? 130 : 1;
+      if (!await_next_tick(bus, o.idle)) return swarm::util::stop_requested() ? 130 : 1;
       joiner = swarm::robot::Joiner(new_nonce(), o.id);
-      if (!join(bus, joiner, false, o.join)) return swarm::stop_requested() ? 130 : 1;
+      if (!join(bus, joiner, false, o.join)) return swarm::util::stop_requested() ? 130 : 1;
     }
     if (joiner.refused()) {
       std::cerr << "robot_node: " << joiner.why_refused() << "\n";
@@ -323,8 +323,8 @@ int main(int argc, char** argv) {
     const uint32_t id = joiner.id();
     swarm::apps::setup_logging(flags, setup.out_dir + "/robots", "robot-" + std::to_string(id));
     swarm::robot::RobotCheckpoint checkpoint(setup.out_dir + "/robots", id, o.every);
-    std::vector<swarm::launch::CrashEvent> crashes;
-    swarm::launch::plan_crashes(setup.crashes, robots, setup.seed, &crashes);  // make_setup checked it
+    std::vector<swarm::CrashEvent> crashes;
+    swarm::plan_crashes(setup.crashes, robots, setup.seed, &crashes);  // make_setup checked it
     const bool restarting = std::filesystem::exists(checkpoint.path());
     if (!crashes.empty() && restarting) {
       switch (await_restart(bus, crashes, id, o.idle)) {
@@ -332,7 +332,7 @@ int main(int argc, char** argv) {
           break;
         case Rejoin::kNever:
           std::cerr << "robot_node: robot " << id << " was killed for good by the experiment; "
-                    << swarm::exit_meaning(0) << "\n";
+                    << swarm::util::exit_meaning(0) << "\n";
           return 0;
         case Rejoin::kWorldGone:
           std::cerr << "robot_node: no frame from the world for " << o.idle << " s: the world is gone\n";
@@ -350,7 +350,7 @@ int main(int argc, char** argv) {
     const double discovery = restarting ? 0.0 : static_cast<double>(o.discovery);
     if (setup.gossip) radio = open_radio(bus, ps, id, o, discovery);
     wait_lockstep_matched(bus, o.idle);
-    if (!join(bus, joiner, true, o.join)) return swarm::stop_requested() ? 130 : 1;
+    if (!join(bus, joiner, true, o.join)) return swarm::util::stop_requested() ? 130 : 1;
     if (joiner.refused()) {
       std::cerr << "robot_node: " << joiner.why_refused() << "\n";
       return o.id == swarm::robot::Joiner::kAnyId ? 1 : 2;  // none free; bad --id

@@ -1,6 +1,6 @@
 // swarm_inspect: a DDS traffic inspector that knows the swarm (issue 15,
 // docs/inspect.md). A passive participant on a live swarm's body and radio
-// domains (common/dds_inspect.h) that feeds the views (inspect/views.h) and
+// domains (dds/dds_inspect.h) that feeds the views (inspect/views.h) and
 // prints them (inspect/print.h); here: flags, the watch loop, record and
 // replay.
 #include <spawn.h>
@@ -14,10 +14,10 @@
 #include <thread>
 
 #include "apps/process.h"
-#include "common/dds_inspect.h"
-#include "common/file_io.h"
-#include "common/stop.h"
-#include "common/wall_clock.h"
+#include "dds/dds_inspect.h"
+#include "util/file_io.h"
+#include "util/stop.h"
+#include "util/wall_clock.h"
 #include "inspect/command.h"
 #include "inspect/print.h"
 #include "inspect/recording.h"
@@ -120,7 +120,7 @@ void write_overlay(const swarm::inspect::Views& v, std::string dot, const std::s
   if (!png.empty() && dot.empty()) dot = temp_dot = png + ".dot";
   const std::filesystem::path path(dot);
   const std::string dir = path.has_parent_path() ? path.parent_path().string() : ".";
-  if (auto why = swarm::write_file_atomically(dir, path.filename().string(), swarm::inspect::overlay_dot(v));
+  if (auto why = swarm::util::write_file_atomically(dir, path.filename().string(), swarm::inspect::overlay_dot(v));
       !why.empty()) {
     std::cerr << "swarm_inspect: " << why << "\n";
     return;
@@ -156,7 +156,7 @@ int replay(const InspectOptions& o, const swarm::dds::InspectDef& def) {
       }
       return false;
     };
-    while (!swarm::stop_requested() && !any_reader() && since(w0) < o.wait_readers) {
+    while (!swarm::util::stop_requested() && !any_reader() && since(w0) < o.wait_readers) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling discovery, bounded
     }
     const auto t0 = Clock::now();
@@ -164,7 +164,7 @@ int replay(const InspectOptions& o, const swarm::dds::InspectDef& def) {
     uint64_t n = 0, failed = 0;  // samples written, and not
     swarm::proto::RecordedSample s;
     std::string why;
-    while (!swarm::stop_requested() && reader.next(&s, &why)) {
+    while (!swarm::util::stop_requested() && reader.next(&s, &why)) {
       if (first < 0) first = s.received_ns();
       const double wait = swarm::inspect::replay_wait(first, s.received_ns(), o.rate, since(t0));
       if (wait > 0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));  // the pace asked for
@@ -191,7 +191,7 @@ int replay(const InspectOptions& o, const swarm::dds::InspectDef& def) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags({"domain", "dds-config", "secure", "seconds", "robot", "field", "count", "dot", "png", "topic", "rate",
+  swarm::util::Flags flags({"domain", "dds-config", "secure", "seconds", "robot", "field", "count", "dot", "png", "topic", "rate",
                       "wait-readers", "duty", "receivers", "gossip-groups"},
                      {"multicast", "json", "csv", "genes", "reliable"});
   if (auto err = flags.parse(argc, argv); !err.empty()) {
@@ -217,7 +217,7 @@ int main(int argc, char** argv) {
   def.reliable = flags.has("reliable");
   if (o.command == "gossip") def.gossip_receivers = static_cast<uint32_t>(o.receivers);
   def.gossip_groups = static_cast<uint32_t>(o.gossip_groups);
-  swarm::install_stop_handlers();
+  swarm::util::install_stop_handlers();
   if (o.command == "replay") return replay(o, def);
   const bool tty = isatty(STDOUT_FILENO) && !o.json && !o.csv;
 
@@ -227,7 +227,7 @@ int main(int argc, char** argv) {
     swarm::inspect::RecordWriter recording;
     std::map<std::string, uint64_t> recorded;
     if (o.command == "record") {
-      if (auto why = recording.open(o.file, def.domain, swarm::wall_ns(), def.topics); !why.empty()) {
+      if (auto why = recording.open(o.file, def.domain, swarm::util::wall_ns(), def.topics); !why.empty()) {
         std::cerr << "swarm_inspect: " << why << "\n";
         return 1;
       }
@@ -287,7 +287,7 @@ int main(int argc, char** argv) {
       echo.print(std::cout, s.topic, j);
     };
 
-    while (!swarm::stop_requested()) {
+    while (!swarm::util::stop_requested()) {
       const double now = since(t0);
       if (o.seconds > 0 && now >= o.seconds) break;
       if (!swarm_seen) {

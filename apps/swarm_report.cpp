@@ -5,13 +5,13 @@
 #include <string>
 #include <vector>
 
-#include "common/flags.h"
-#include "common/line_reader.h"
-#include "common/text.h"
-#include "monitor/lineage.h"
-#include "monitor/report.h"
+#include "util/flags.h"
+#include "util/line_reader.h"
+#include "util/text.h"
+#include "report/lineage.h"
+#include "report/report.h"
 #include "monitor/run_folder.h"
-#include "monitor/spread.h"
+#include "report/spread.h"
 
 namespace {
 
@@ -69,7 +69,7 @@ Exit status: 0 report written, 1 no runs found or output not writable,
 bool read_evaluations(const std::string& run_dir,
                       const std::function<std::string(const std::function<bool(std::string&)>&,
                                                       const std::string&)>& read) {
-  swarm::LineReader in;
+  swarm::util::LineReader in;
   std::string err = in.open(run_dir + "/" + swarm::monitor::kEvaluationsFile);
   if (err.empty()) err = read([&](std::string& line) { return in.next(&line); }, in.path());
   if (err.empty()) err = in.error();
@@ -79,7 +79,7 @@ bool read_evaluations(const std::string& run_dir,
 
 int tau_selection(const std::string& run_dir, const std::string& bin_text) {
   uint64_t bin = 0;
-  if (!swarm::parse_u64(bin_text, &bin) || bin == 0) {
+  if (!swarm::util::parse_u64(bin_text, &bin) || bin == 0) {
     std::cerr << "swarm_report: --bin-ticks must be a whole number > 0, got '" << bin_text << "'\n";
     return 2;
   }
@@ -92,11 +92,11 @@ int tau_selection(const std::string& run_dir, const std::string& bin_text) {
   return 0;
 }
 
-int spread(const std::string& run_dir, const swarm::Flags& flags) {
+int spread(const std::string& run_dir, const swarm::util::Flags& flags) {
   uint64_t every = 0, bin = 0, robots = 0;
-  if (!swarm::parse_u64(flags.get("every-ticks", "10000"), &every) || every == 0 ||
-      !swarm::parse_u64(flags.get("bin-ticks", "500000"), &bin) || bin == 0 ||
-      !swarm::parse_u64(flags.get("robots", "0"), &robots) || robots > 100000) {
+  if (!swarm::util::parse_u64(flags.get("every-ticks", "10000"), &every) || every == 0 ||
+      !swarm::util::parse_u64(flags.get("bin-ticks", "500000"), &bin) || bin == 0 ||
+      !swarm::util::parse_u64(flags.get("robots", "0"), &robots) || robots > 100000) {
     std::cerr << "swarm_report: --every-ticks and --bin-ticks take whole numbers > 0, --robots a count\n";
     return 2;
   }
@@ -121,7 +121,7 @@ int spread(const std::string& run_dir, const swarm::Flags& flags) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags({"runs", "out", "gnuplot", "tau-selection", "bin-ticks", "spread", "every-ticks", "robots"}, {"csv"});
+  swarm::util::Flags flags({"runs", "out", "gnuplot", "tau-selection", "bin-ticks", "spread", "every-ticks", "robots"}, {"csv"});
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "swarm_report: " << err << "\n";
     return 2;

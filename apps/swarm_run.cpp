@@ -1,9 +1,9 @@
 // swarm_run: one experiment, the whole swarm in one process (DESIGN.md §1 (b)).
 #include <iostream>
 
-#include "common/flags.h"
-#include "common/stop.h"
-#include "launch/experiment.h"
+#include "util/flags.h"
+#include "util/stop.h"
+#include "experiment/experiment.h"
 #include "launch/run_loop.h"
 
 namespace {
@@ -39,7 +39,7 @@ Exit status: 0 done, 1 failed, 2 refused (bad input; nothing written),
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags(swarm::launch::experiment_flag_names(), {"resume", "force", "quiet"});
+  swarm::util::Flags flags(swarm::experiment::experiment_flag_names(), {"resume", "force", "quiet"});
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "swarm_run: " << err << "\n";
     return 2;
@@ -53,19 +53,19 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  const auto o = swarm::launch::overrides_from(flags);
-  swarm::launch::Setup setup;
-  const auto errors = swarm::launch::load_setup(flags.get("config"), o, &setup);
+  const auto o = swarm::experiment::overrides_from(flags);
+  swarm::experiment::Setup setup;
+  const auto errors = swarm::experiment::load_setup(flags.get("config"), o, &setup);
   if (!errors.empty()) {
-    std::cerr << swarm::to_string(errors);
+    std::cerr << swarm::experiment::to_string(errors);
     return 2;
   }
 
-  swarm::install_stop_handlers();
+  swarm::util::install_stop_handlers();
 
   swarm::launch::RunOptions opt;
   opt.resume = flags.has("resume");
   opt.force = flags.has("force");
   opt.progress = !flags.has("quiet");
-  return swarm::launch::run_experiment(setup, opt, swarm::stop_flag(), std::cerr);
+  return swarm::launch::run_experiment(setup, opt, swarm::util::stop_flag(), std::cerr);
 }

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "common/flags.h"
-#include "common/stop.h"
-#include "launch/sweep_plan.h"
-#include "launch/sweep_run.h"
+#include "util/flags.h"
+#include "util/stop.h"
+#include "sweep/sweep_plan.h"
+#include "sweep/sweep_run.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -72,7 +72,7 @@ int refuse(const std::string& why) {
 
 int main(int argc, char** argv) {
   using namespace swarm::sweep;
-  swarm::Flags flags({"out", "scenarios", "taus", "seeds", "ticks", "evaluations", "compress",
+  swarm::util::Flags flags({"out", "scenarios", "taus", "seeds", "ticks", "evaluations", "compress",
                       "jobs", "runner", "scenario-dir"},
                      {"print-commands", "slurm"});
   if (auto err = flags.parse(argc, argv); !err.empty()) return refuse(err);
@@ -109,13 +109,13 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  swarm::install_stop_handlers();
+  swarm::util::install_stop_handlers();
 
   std::cout << "swarm_sweep: " << plan.total << " runs in the grid: " << plan.skipped
             << " complete (skipped), " << plan.resumed << " to resume, "
             << plan.pending.size() - plan.resumed << " to start; " << def.jobs
             << " at a time; runner " << def.runner << std::endl;
   std::vector<std::string> args(argv, argv + argc);
-  const SweepResult r = run_sweep(def, plan, swarm::stop_flag(), std::cout, shell_join(args));
+  const SweepResult r = run_sweep(def, plan, swarm::util::stop_flag(), std::cout, shell_join(args));
   return r.exit_status();
 }

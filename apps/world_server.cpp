@@ -6,11 +6,11 @@
 #include <cstdio>
 
 #include "apps/process.h"
-#include "apps/progress_line.h"
-#include "common/dds_bus.h"
-#include "common/identity.h"
+#include "util/progress_line.h"
+#include "dds/dds_bus.h"
+#include "core/identity.h"
 #include "monitor/tick_watch.h"
-#include "common/text.h"
+#include "util/text.h"
 #include "world_server/join_desk.h"
 #include "world_server/lockstep.h"
 #include "world_server/world.h"
@@ -51,9 +51,9 @@ struct Options {
   uint64_t deadline_ms = 200, start_timeout = 120;
 };
 
-bool parse_options(const swarm::Flags& flags, Options* o) {
-  if (!swarm::parse_u64(flags.get("deadline-ms", "200"), &o->deadline_ms) || o->deadline_ms == 0 ||
-      !swarm::parse_u64(flags.get("start-timeout", "120"), &o->start_timeout)) {
+bool parse_options(const swarm::util::Flags& flags, Options* o) {
+  if (!swarm::util::parse_u64(flags.get("deadline-ms", "200"), &o->deadline_ms) || o->deadline_ms == 0 ||
+      !swarm::util::parse_u64(flags.get("start-timeout", "120"), &o->start_timeout)) {
     std::cerr << "world_server: --deadline-ms and --start-timeout take whole numbers (ms >= 1)\n";
     return false;
   }
@@ -82,11 +82,11 @@ void wait_for_robots(DdsBus& bus, const swarm::world::WorldNode& node, uint32_t 
                      const Options& o) {
   const auto t0 = Clock::now();
   const auto open = [&] {
-    return !swarm::stop_requested() && since(t0) < static_cast<double>(o.start_timeout);
+    return !swarm::util::stop_requested() && since(t0) < static_cast<double>(o.start_timeout);
   };
   while (open() && node.present_count() < robots) bus.poll(DDS_MSECS(50));
   while (open() && bus.lockstep_matched() < node.present_count()) bus.poll(DDS_MSECS(10));
-  if (!swarm::stop_requested()) {
+  if (!swarm::util::stop_requested()) {
     spdlog::info("starting with {} of {} robots after {:.2f}s", node.present_count(), robots,
                  since(t0));
   }
@@ -96,7 +96,7 @@ void wait_for_robots(DdsBus& bus, const swarm::world::WorldNode& node, uint32_t 
 // ticks (world_server/lockstep.h); this thread keeps time: deadline,
 // republishing, joins, the progress line.
 swarm::world::RunStats run_lockstep(DdsBus& bus, swarm::world::WorldNode& node, uint64_t ticks,
-                      const Options& o, swarm::apps::ProgressLine& progress) {
+                      const Options& o, swarm::util::ProgressLine& progress) {
   const auto robots = static_cast<uint32_t>(node.world().def().robot_count);
   swarm::world::Lockstep::Def ldef;
   ldef.ticks = ticks;
@@ -119,7 +119,7 @@ swarm::world::RunStats run_lockstep(DdsBus& bus, swarm::world::WorldNode& node, 
   const auto t0 = Clock::now();
   std::unique_lock<std::mutex> lock(bus.mutex());
   step.start();
-  while (!swarm::stop_requested() && !step.finished()) {
+  while (!swarm::util::stop_requested() && !step.finished()) {
     const int64_t wait = step.on_timer();
     if (step.finished()) break;
     if (since(window_at) >= 1.0) {
@@ -134,7 +134,7 @@ swarm::world::RunStats run_lockstep(DdsBus& bus, swarm::world::WorldNode& node, 
     bus.poll(0);  // joins
     lock.lock();
     if (wait > 0) {
-      bus.wait_until(lock, [&] { return step.finished() || swarm::stop_requested(); },
+      bus.wait_until(lock, [&] { return step.finished() || swarm::util::stop_requested(); },
                      std::min<int64_t>(wait, DDS_MSECS(100)));
     }
   }
@@ -149,7 +149,7 @@ swarm::world::RunStats run_lockstep(DdsBus& bus, swarm::world::WorldNode& node, 
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags(swarm::apps::process_flag_names({"deadline-ms", "start-timeout"}),
+  swarm::util::Flags flags(swarm::apps::process_flag_names({"deadline-ms", "start-timeout"}),
                      swarm::apps::process_bool_flag_names({"quiet"}));
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "world_server: " << err << "\n";
@@ -167,7 +167,7 @@ int main(int argc, char** argv) {
   }
   const auto& setup = ps.setup;
   swarm::apps::setup_logging(flags, setup.out_dir, "world_server");
-  swarm::install_stop_handlers();
+  swarm::util::install_stop_handlers();
   const auto robots = static_cast<uint32_t>(setup.world.robot_count);
 
   try {
@@ -180,26 +180,26 @@ int main(int argc, char** argv) {
     spdlog::info("world_server: {} robots, {} ticks, domain {}, waiting for robots", robots,
                  setup.ticks, ps.domain);
     wait_for_robots(bus, node, robots, o);
-    if (swarm::stop_requested()) {
-      std::cerr << "world_server: stopped before tick 0; " << swarm::exit_meaning(130) << "\n";
+    if (swarm::util::stop_requested()) {
+      std::cerr << "world_server: stopped before tick 0; " << swarm::util::exit_meaning(130) << "\n";
       return 130;
     }
     // A world of none: every robot failed to start (their stderr says why).
     if (node.present_count() == 0) {
       std::cerr << "world_server: no robot joined within " << o.start_timeout << " s (--start-timeout); "
-                << swarm::exit_meaning(1) << "\n";
+                << swarm::util::exit_meaning(1) << "\n";
       node.publish_final_status();  // the monitor and any robot still starting end too
       bus.wait_for_acks(DDS_SECS(2));
       return 1;
     }
 
-    swarm::apps::ProgressLine progress(flags.has("quiet"));
+    swarm::util::ProgressLine progress(flags.has("quiet"));
     const swarm::world::RunStats run = run_lockstep(bus, node, setup.ticks, o, progress);
     // The last status says the run is over: robots and the monitor exit.
     node.publish_final_status();
     progress.end();
     // Stopped before the run's last tick: 130, as every program.
-    const int status = world.tick() < setup.ticks && swarm::stop_requested() ? 130 : 0;
+    const int status = world.tick() < setup.ticks && swarm::util::stop_requested() ? 130 : 0;
     const std::string done = swarm::world::final_line(world.tick(), run, node.rejected_total(), node.late(),
                                                       bus.dropped_summary(), status);
     spdlog::info("{}", done);

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/gossip.h"
-#include "common/rng.h"
+#include "core/gossip.h"
+#include "core/rng.h"
 #include "robot_node/genome.h"
 
 namespace swarm::bench {

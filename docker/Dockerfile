@@ -17,13 +17,19 @@ WORKDIR /src
 # Only what the programs are built from, so that a change to tests, docs or
 # scripts leaves the image's cached layers valid.
 COPY CMakeLists.txt ./
+# The libraries' folders, as the top CMakeLists.txt adds them.
 COPY idl idl
-COPY common common
+COPY util util
+COPY core core
 COPY world_server world_server
 COPY robot_node robot_node
 COPY monitor monitor
+COPY experiment experiment
 COPY launch launch
+COPY report report
+COPY sweep sweep
 COPY inspect inspect
+COPY dds dds
 COPY apps apps
 # No .git in the context: the revision summary.json records comes from here.
 ARG GIT_REVISION=unknown

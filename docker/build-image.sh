@@ -71,7 +71,7 @@ esac
 if [ $print_engine -eq 1 ]; then echo "$engine"; exit 0; fi
 
 # What the image is built from: the files the Dockerfile copies, and itself.
-sources=(CMakeLists.txt idl common world_server robot_node monitor launch apps docker/Dockerfile docker/cyclonedds-peers.xml)
+sources=(CMakeLists.txt idl util core world_server robot_node monitor experiment launch report sweep inspect dds apps docker/Dockerfile docker/cyclonedds-peers.xml)
 source_hash() {
   (cd "$root" && find "${sources[@]}" -type f -print0 | LC_ALL=C sort -z |
      xargs -0 sha256sum | sha256sum | cut -c1-16)

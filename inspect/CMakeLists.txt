@@ -13,4 +13,4 @@ add_library(swarm_inspect_lib STATIC
   command.cc
 )
 add_library(swarm::inspect ALIAS swarm_inspect_lib)
-target_link_libraries(swarm_inspect_lib PUBLIC swarm::common swarm::monitor swarm::proto nlohmann_json::nlohmann_json)
+target_link_libraries(swarm_inspect_lib PUBLIC swarm::core swarm::util swarm::monitor swarm::proto nlohmann_json::nlohmann_json)

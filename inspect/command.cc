@@ -4,14 +4,14 @@
 #include <set>
 #include <sstream>
 
-#include "common/text.h"
+#include "util/text.h"
 #include "inspect/print.h"
 
 namespace swarm::inspect {
 namespace {
 
 // A number from a flag; -1 if it is none (refused by every range below).
-double number_flag(const Flags& flags, const std::string& name) {
+double number_flag(const util::Flags& flags, const std::string& name) {
   try {
     return std::stod(flags.get(name));
   } catch (const std::exception&) {
@@ -31,7 +31,7 @@ std::vector<std::string> split_commas(const std::string& s) {
 
 }  // namespace
 
-std::string parse_inspect_options(const Flags& flags, const std::vector<std::string>& topics, InspectOptions* o) {
+std::string parse_inspect_options(const util::Flags& flags, const std::vector<std::string>& topics, InspectOptions* o) {
   const auto& pos = flags.positional();
   if (pos.empty()) return "no command (see --help)";
   o->command = pos[0];
@@ -63,17 +63,17 @@ std::string parse_inspect_options(const Flags& flags, const std::vector<std::str
     if (!(o->seconds > 0)) return "--seconds takes a positive number";
   }
   if (flags.has("robot")) {
-    if (!parse_u64(flags.get("robot"), &v)) return "--robot takes a robot id";
+    if (!util::parse_u64(flags.get("robot"), &v)) return "--robot takes a robot id";
     o->robot = static_cast<int64_t>(v);
   }
-  if (flags.has("receivers") && (!parse_u64(flags.get("receivers"), &o->receivers) || o->receivers > 1u << 16)) {
+  if (flags.has("receivers") && (!util::parse_u64(flags.get("receivers"), &o->receivers) || o->receivers > 1u << 16)) {
     return "--receivers takes a number of robots (0: all)";
   }
-  if (flags.has("gossip-groups") && (!parse_u64(flags.get("gossip-groups"), &o->gossip_groups) ||
+  if (flags.has("gossip-groups") && (!util::parse_u64(flags.get("gossip-groups"), &o->gossip_groups) ||
                                       o->gossip_groups == 0 || o->gossip_groups > 1u << 16)) {
     return "--gossip-groups takes a number of groups >= 1";
   }
-  if (flags.has("count") && (!parse_u64(flags.get("count"), &o->count) || o->count == 0)) {
+  if (flags.has("count") && (!util::parse_u64(flags.get("count"), &o->count) || o->count == 0)) {
     return "--count takes a whole number >= 1";
   }
   if (flags.has("field")) o->fields = split_commas(flags.get("field"));

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "common/flags.h"
-#include "common/gossip.h"
-#include "common/inspected.h"
+#include "util/flags.h"
+#include "core/gossip.h"
+#include "core/inspected.h"
 #include "inspect/views.h"
 
 namespace swarm::inspect {
@@ -32,7 +32,7 @@ struct InspectOptions {
 
 // The command and its options from `flags`; `topics` are the swarm's topic
 // names. "" or what is wrong, for the user.
-std::string parse_inspect_options(const Flags& flags, const std::vector<std::string>& topics, InspectOptions* o);
+std::string parse_inspect_options(const util::Flags& flags, const std::vector<std::string>& topics, InspectOptions* o);
 
 // Topics of every tick, or hundreds of samples a second: hz and bw read
 // them in bursts.

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "common/gossip.h"
-#include "common/messages.h"
+#include "core/gossip.h"
+#include "core/messages.h"
 
 namespace swarm::inspect {
 

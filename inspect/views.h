@@ -1,6 +1,6 @@
 #pragma once
 // swarm_inspect's views (docs/inspect.md): what every command shows, made
-// from the samples and discovery data it saw (common/inspected.h). The
+// from the samples and discovery data it saw (core/inspected.h). The
 // watchers are the monitor's own (monitor/tick_watch.h, link_watch.h,
 // overlay.h) and inspect/'s; each view is rows of JSON, which
 // inspect/print.h prints as JSON Lines or a table. Pure: no DDS here.
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "common/inspected.h"
+#include "core/inspected.h"
 #include "inspect/sample_json.h"
 #include "inspect/spread_watch.h"
 #include "inspect/topic_rates.h"

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Cyclone DDS for a normal LAN: multicast discovery on the default interface.
-     launch/swarm_launch.sh --lan uses it; the built-in default (common/dds_config.cc)
+     launch/swarm_launch.sh --lan uses it; the built-in default (dds/dds_config.cc)
      is for loopback without multicast. -->
 <CycloneDDS>
   <Domain id="any">

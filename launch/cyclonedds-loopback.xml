@@ -2,7 +2,7 @@
 <!-- Cyclone DDS on a loopback interface without multicast (this machine's lo):
      unicast discovery to localhost, enough participant indices for 52+
      processes (the default of 9 fails past 9). The same as the built-in default
-     of common/dds_config.cc, as a file to copy and edit. -->
+     of dds/dds_config.cc, as a file to copy and edit. -->
 <CycloneDDS>
   <Domain id="any">
     <General>

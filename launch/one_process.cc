@@ -34,14 +34,14 @@ std::vector<uint32_t> seed_peers(uint32_t self, uint32_t n) {
 
 }  // namespace
 
-OneProcessSwarm::OneProcessSwarm(const Setup& setup, monitor::RunOutputs* out)
+OneProcessSwarm::OneProcessSwarm(const experiment::Setup& setup, monitor::RunOutputs* out)
     : setup_(setup),
       world_(setup.world),
       world_node_(&world_, &bus_, /*all_present=*/true),
       monitor_(static_cast<uint32_t>(setup.world.robot_count), setup.metrics, setup.world.schedule, out) {
   // Honest reports only, so every check holds here: the same checks as
   // over DDS, and a test that no honest report is ever refused.
-  monitor_.set_report_limits(report_limits(setup));
+  monitor_.set_report_limits(experiment::report_limits(setup));
   const auto n = static_cast<uint32_t>(setup.world.robot_count);
   if (auto why = plan_crashes(setup.crashes, n, setup.seed, &crash_plan_); !why.empty()) {
     throw std::invalid_argument(why);
@@ -142,7 +142,7 @@ uint64_t OneProcessSwarm::state_hash() const {
 
 void OneProcessSwarm::save(proto::Checkpoint* out) const {
   out->set_tick(world_.tick());
-  *out->mutable_experiment() = effective_experiment(setup_);
+  *out->mutable_experiment() = experiment::effective_experiment(setup_);
   world_.save(out->mutable_world());
   for (const auto& r : robots_) r->save(out->add_robots());
   monitor::save_metrics(monitor_.state(), out->mutable_monitor());

@@ -4,7 +4,7 @@
 // on an InMemoryBus, gossip over an InMemoryRadio (behind the fault wrapper
 // when the experiment injects faults). Deterministic for a given seed: the
 // bus dispatches synchronously and the radio delivers in a fixed order.
-// The experiment's crashes (launch/crash_plan.h) happen here too: a killed
+// The experiment's crashes (core/crash_plan.h) happen here too: a killed
 // robot answers no frame and its radio is down; restarted, it continues
 // from its state at its last evaluation end before the crash.
 
@@ -15,11 +15,11 @@
 #include <vector>
 
 #include "robot_state.pb.h"
-#include "common/bus.h"
-#include "common/radio_faults.h"
-#include "common/radio_memory.h"
-#include "launch/crash_plan.h"
-#include "launch/experiment.h"
+#include "core/bus.h"
+#include "core/radio_faults.h"
+#include "core/radio_memory.h"
+#include "core/crash_plan.h"
+#include "experiment/experiment.h"
 #include "monitor/monitor_node.h"
 #include "robot_node/robot.h"
 #include "robot_node/robot_node.h"
@@ -36,7 +36,7 @@ class OneProcessSwarm {
  public:
   // `out` may be null (no files). Throws std::invalid_argument if the setup
   // cannot be built (make_setup has already checked it).
-  OneProcessSwarm(const Setup& setup, monitor::RunOutputs* out);
+  OneProcessSwarm(const experiment::Setup& setup, monitor::RunOutputs* out);
 
   // One lockstep tick: Frame(t) to every robot, their Motor(t) back, step.
   void step();
@@ -44,7 +44,7 @@ class OneProcessSwarm {
   // Call once when the run has reached its last tick: takes the final sample.
   void finish() { monitor_.finish(world_.tick()); }
 
-  const Setup& setup() const { return setup_; }
+  const experiment::Setup& setup() const { return setup_; }
   const world::World& world() const { return world_; }
   const robot::Robot& robot(size_t i) const { return *robots_[i]; }
   size_t robot_count() const { return robots_.size(); }
@@ -78,7 +78,7 @@ class OneProcessSwarm {
   };
   void apply_crashes(uint64_t tick);
 
-  Setup setup_;
+  experiment::Setup setup_;
   InMemoryBus bus_;
   InMemoryRadio radio_;
   std::unique_ptr<FaultyRadio> faulty_;

@@ -16,17 +16,14 @@
 #include <unistd.h>
 
 #include "checkpoint.pb.h"
-#include "common/file_io.h"
-#include "common/text.h"
+#include "util/file_io.h"
+#include "util/text.h"
+#include "experiment/run_summary.h"
 #include "launch/one_process.h"
 #include "monitor/run_folder.h"
 #include "monitor/run_outputs.h"
 #include "monitor/summary.h"
 #include "robot_node/genome.h"
-
-#ifndef SWARM_GIT_REVISION
-#define SWARM_GIT_REVISION "unknown"
-#endif
 
 namespace swarm::launch {
 namespace fs = std::filesystem;
@@ -44,7 +41,7 @@ std::string write_checkpoint(const OneProcessSwarm& swarm, monitor::RunOutputs& 
   cp.set_wall_seconds(wall_seconds);
   std::string bytes;
   if (!cp.SerializeToString(&bytes)) return "cannot serialise the checkpoint";
-  return write_checked_file_atomically(dir, monitor::kCheckpointFile, bytes);
+  return util::write_checked_file_atomically(dir, monitor::kCheckpointFile, bytes);
 }
 
 // Nearest-rank quantiles. REQUIRES: !v.empty().
@@ -78,61 +75,16 @@ void fill_gene_stats(const OneProcessSwarm& swarm, proto::GeneStats* out) {
 
 proto::RunSummary make_summary(const OneProcessSwarm& swarm, double wall, double tps) {
   proto::RunSummary sum =
-      make_summary(swarm.setup(), swarm.monitor().metrics(), swarm.tick(), wall, tps,
+      experiment::make_summary(swarm.setup(), swarm.monitor().metrics(), swarm.tick(), wall, tps,
                    swarm.world().total_plants_eaten(), swarm.world().total_collisions());
   fill_gene_stats(swarm, sum.mutable_genes());
-  if (const FaultyRadio* f = swarm.faulty_radio()) set_radio_faults(f->counters(), &sum);
+  if (const FaultyRadio* f = swarm.faulty_radio()) experiment::set_radio_faults(f->counters(), &sum);
   return sum;
 }
 
 }  // namespace
 
-void set_radio_faults(const FaultCounters& c, proto::RunSummary* sum) {
-  auto* out = sum->mutable_radio_faults();
-  out->set_sent(c.sent);
-  out->set_dropped_loss(c.dropped_loss);
-  out->set_dropped_down(c.dropped_down);
-  out->set_dropped_partition(c.dropped_partition);
-  out->set_duplicated(c.duplicated);
-  out->set_reordered(c.reordered);
-  out->set_delivered(c.delivered);
-}
-
-const char* git_revision() { return SWARM_GIT_REVISION; }
-
-proto::RunSummary make_summary(const Setup& s, const monitor::SwarmMetrics& m, uint64_t ticks_done,
-                               double wall, double tps, uint64_t plants, uint64_t collisions) {
-  proto::RunSummary sum;
-  sum.set_name(s.name);
-  sum.set_seed(s.seed);
-  sum.set_tau_mode(tau_label(s.robot.evolution));
-  sum.set_ticks_planned(s.ticks);
-  sum.set_ticks_done(ticks_done);
-  sum.set_complete(ticks_done >= s.ticks);
-  sum.set_wall_seconds(wall);
-  sum.set_ticks_per_second(tps);
-  sum.set_evaluations(m.evaluations());
-  sum.set_final_fitness(m.current_fitness());
-  sum.set_final_mean_tau(m.current_mean_tau());
-  monitor::fill_phase(m.overall(ticks_done), sum.mutable_overall());
-  for (const auto& p : m.per_phase(ticks_done)) monitor::fill_phase(p, sum.add_phases());
-  sum.set_git_revision(git_revision());
-  *sum.mutable_config() = effective_experiment(s);
-  sum.set_robots(static_cast<uint32_t>(s.world.robot_count));
-  sum.set_plants_eaten(plants);
-  sum.set_collisions(collisions);
-  std::vector<CrashEvent> crashes;
-  plan_crashes(s.crashes, static_cast<uint32_t>(s.world.robot_count), s.seed, &crashes);  // checked in make_setup
-  for (const auto& c : crashes) {
-    auto* r = sum.add_crashes();
-    r->set_at_tick(c.at_tick);
-    r->set_restart_tick(c.restart_tick);
-    for (uint32_t id : c.ids) r->add_robots(id);
-  }
-  return sum;
-}
-
-RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::atomic<bool>& stop,
+RunExit run_experiment(const experiment::Setup& setup, const RunOptions& opt, const std::atomic<bool>& stop,
                        std::ostream& log) {
   const std::string& dir = setup.out_dir;
   const monitor::RunFolderInfo info = monitor::inspect_run_folder(dir);
@@ -160,7 +112,7 @@ RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::ato
   if (resuming) {
     std::string bytes;
     const std::string path = (fs::path(dir) / monitor::kCheckpointFile).string();
-    if (auto why = read_checked_file(path, &bytes); !why.empty()) {
+    if (auto why = util::read_checked_file(path, &bytes); !why.empty()) {
       log << why << "\n";
       return kRunFailed;
     }
@@ -174,7 +126,7 @@ RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::ato
     if (!made_with->has_evaluations()) made_with->set_evaluations("all");
     if (!made_with->has_compress()) made_with->set_compress("none");
     if (!google::protobuf::util::MessageDifferencer::Equals(cp.experiment(),
-                                                            effective_experiment(setup))) {
+                                                            experiment::effective_experiment(setup))) {
       log << dir << ": the checkpoint was made with another experiment setup; "
           << "resume with the same config and flags, or --force to start over\n";
       return kRunRefused;
@@ -223,7 +175,7 @@ RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::ato
                   "tick %llu/%llu (%.1f%%)  %.0f ticks/s  ETA %s  F=%.3f  mean tau=%.0f  evals=%llu",
                   static_cast<unsigned long long>(swarm->tick()),
                   static_cast<unsigned long long>(setup.ticks),
-                  100.0 * swarm->tick() / setup.ticks, tps, format_duration(eta).c_str(),
+                  100.0 * swarm->tick() / setup.ticks, tps, util::format_duration(eta).c_str(),
                   m.current_fitness(), m.current_mean_tau(),
                   static_cast<unsigned long long>(m.evaluations()));
     if (tty) log << "\r" << line << "\x1b[K" << (final_line ? "\n" : "") << std::flush;
@@ -261,7 +213,7 @@ RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::ato
   const double tps = elapsed > 0 ? (swarm->tick() - start_tick) / elapsed : 0.0;
   const auto summary = make_summary(*swarm, wall_before + elapsed, tps);
   out.close();
-  if (auto why = write_file_atomically(dir, monitor::kSummaryFile, monitor::to_json(summary));
+  if (auto why = util::write_file_atomically(dir, monitor::kSummaryFile, monitor::to_json(summary));
       !why.empty()) {
     log << why << "\n";
     return kRunFailed;
@@ -270,7 +222,7 @@ RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::ato
     log << "stopped at tick " << swarm->tick() << "; continue with --resume\n";
     return kRunStopped;
   }
-  log << "done: " << swarm->tick() << " ticks in " << format_duration(elapsed) << " ("
+  log << "done: " << swarm->tick() << " ticks in " << util::format_duration(elapsed) << " ("
       << static_cast<long long>(tps) << " ticks/s), plateau F_W=" << summary.overall().plateau()
       << ", convergence " << summary.overall().convergence_ticks() << " ticks -> " << dir << "\n";
   return kRunComplete;

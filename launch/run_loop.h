@@ -8,7 +8,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "launch/experiment.h"
+#include "experiment/experiment.h"
 #include "monitor/swarm_metrics.h"
 #include "summary.pb.h"
 
@@ -32,17 +32,7 @@ enum RunExit : int {
 };
 
 // `stop` is polled between ticks (a signal handler sets it).
-RunExit run_experiment(const Setup& setup, const RunOptions& opt, const std::atomic<bool>& stop,
+RunExit run_experiment(const experiment::Setup& setup, const RunOptions& opt, const std::atomic<bool>& stop,
                        std::ostream& log);
-
-// The revision this binary was built from ("unknown" outside git).
-const char* git_revision();
-
-// summary.json's content, for the one-process runner and the DDS monitor.
-proto::RunSummary make_summary(const Setup& s, const monitor::SwarmMetrics& m, uint64_t ticks_done,
-                               double wall, double tps, uint64_t plants, uint64_t collisions);
-// What the injected radio faults did (one FaultyRadio's counts, or the
-// distributed robots' summed), into summary.json's radio_faults.
-void set_radio_faults(const FaultCounters& c, proto::RunSummary* sum);
 
 }  // namespace swarm::launch

@@ -1,5 +1,5 @@
 #pragma once
-// Gossip links as the robots count them (RobotStats, common/link_stats.h):
+// Gossip links as the robots count them (RobotStats, core/link_stats.h):
 // for each directed pair (from, to), what `from` sent to `to` and what `to`
 // received, lost, got twice or out of order, and the one-way latency,
 // during the watch (the latest counts minus the first seen from each robot).
@@ -10,7 +10,7 @@
 #include <map>
 #include <vector>
 
-#include "common/messages.h"
+#include "core/messages.h"
 
 namespace swarm::monitor {
 

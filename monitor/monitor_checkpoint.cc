@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "common/file_io.h"
+#include "util/file_io.h"
 #include "monitor/metrics_codec.h"
 
 namespace swarm::monitor {
@@ -44,7 +44,7 @@ std::string find_monitor_checkpoint(const std::string& dir, const proto::Experim
   if (!std::filesystem::exists(path)) return "";
   std::string bytes;
   proto::MonitorCheckpoint cp;
-  if (auto why = read_checked_file(path, &bytes); !why.empty()) return why;
+  if (auto why = util::read_checked_file(path, &bytes); !why.empty()) return why;
   if (!cp.ParseFromString(bytes)) {
     return path + ": cannot read the checkpoint (delete it to start over)";
   }
@@ -65,7 +65,7 @@ std::string write_monitor_checkpoint(const std::string& dir, const proto::Experi
   proto::MonitorCheckpoint cp;
   *cp.mutable_experiment() = experiment;
   save_monitor_checkpoint(s, at, &cp);
-  return write_checked_file_atomically(dir, kMonitorCheckpointFile, cp.SerializeAsString());
+  return util::write_checked_file_atomically(dir, kMonitorCheckpointFile, cp.SerializeAsString());
 }
 
 }  // namespace swarm::monitor

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "common/text.h"
+#include "util/text.h"
 
 namespace swarm::monitor {
 
@@ -46,7 +46,7 @@ std::string final_line(uint64_t ticks_done, const MonitorCounters& c, const std:
                 static_cast<unsigned long long>(c.implausible), static_cast<unsigned long long>(c.unknown_robot));
   char fw[64];
   std::snprintf(fw, sizeof fw, "; plateau F_W=%.4f -> ", plateau);
-  return line + malformed + fw + out_dir + "; " + exit_meaning(exit_status);  // a path of any length
+  return line + malformed + fw + out_dir + "; " + util::exit_meaning(exit_status);  // a path of any length
 }
 
 }  // namespace swarm::monitor

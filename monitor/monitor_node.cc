@@ -6,7 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "common/text.h"
+#include "util/text.h"
 
 namespace swarm::monitor {
 
@@ -170,15 +170,15 @@ std::string implausible_report(const EvaluationReport& r, const ReportLimits& li
   // The robot's own formula (robot_node/robot.cc), so the same bits.
   const double f = 100.0 * static_cast<double>(r.plants) / static_cast<double>(r.tau);
   if (!(std::fabs(r.fitness - f) <= 1e-9 * std::max(1.0, f))) {
-    return "fitness " + format_number(r.fitness) + " is not 100 x " + std::to_string(r.plants) +
+    return "fitness " + util::format_number(r.fitness) + " is not 100 x " + std::to_string(r.plants) +
            " plants / tau " + std::to_string(r.tau);
   }
   if (!(r.fitness <= limits.max_fitness)) {
-    return "fitness " + format_number(r.fitness) + " above what plants allow";
+    return "fitness " + util::format_number(r.fitness) + " above what plants allow";
   }
   if (!(r.genome_fitness >= 0 && r.genome_fitness <= limits.max_fitness)) {
-    return "genome fitness " + format_number(r.genome_fitness) + " outside [0, " +
-           format_number(limits.max_fitness) + "]";
+    return "genome fitness " + util::format_number(r.genome_fitness) + " outside [0, " +
+           util::format_number(limits.max_fitness) + "]";
   }
   // Evaluations follow each other, tau frames each: one ends at least tau
   // ticks after the previous one (the first, at tick tau - 1 or later).

@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "common/bus.h"
-#include "common/tick_bound.h"
+#include "core/bus.h"
+#include "core/tick_bound.h"
 #include "monitor/run_outputs.h"
 #include "monitor/swarm_metrics.h"
 
@@ -36,7 +36,7 @@ struct MonitorCounters {
   uint64_t implausible = 0;       // dropped: a report no honest evaluation can give (ReportLimits)
 };
 
-// What an honest evaluation report holds (launch/experiment.h computes it
+// What an honest evaluation report holds (experiment/experiment.h computes it
 // from the experiment): tau within the evolution's range, fitness exactly
 // 100 plants / tau, no more plants than a robot can eat in tau ticks, and
 // an end no earlier than tau ticks after its start, and after the robot's
@@ -63,7 +63,7 @@ class MonitorNode : public ReportHandler, public StatusHandler {
   void set_report_limits(const ReportLimits& limits) { limits_ = limits; }
   // Over DDS, where samples are untrusted: reports and statuses further
   // ahead of our view of time than the swarm can have stepped
-  // (common/tick_bound.h) are dropped and counted. The view starts now, at
+  // (core/tick_bound.h) are dropped and counted. The view starts now, at
   // the tick we resumed from or 0; `now_s` is the clock. Unset: no bound.
   void bound_ticks(std::function<double()> now_s);
   bool plausible_tick(uint64_t tick) const;

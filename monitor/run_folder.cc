@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "common/file_io.h"
+#include "util/file_io.h"
 #include "monitor/summary.h"
 #include "summary.pb.h"
 
@@ -37,7 +37,7 @@ uint64_t fixed_tau_of_label(const std::string& label) {
 RunFolderInfo inspect_run_folder(const std::string& dir) {
   RunFolderInfo info;
   std::string json;
-  if (read_file(fs::path(dir) / kSummaryFile, &json)) {
+  if (util::read_file(fs::path(dir) / kSummaryFile, &json)) {
     proto::RunSummary s;
     if (from_json(json, &s).empty()) {
       info.ticks_planned = s.ticks_planned();

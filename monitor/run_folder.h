@@ -18,7 +18,7 @@ inline constexpr const char* kSummaryFile = "summary.json";        // monitor/su
 inline constexpr const char* kCheckpointFile = "checkpoint.pb";    // idl/checkpoint.proto
 inline constexpr const char* kTimeseriesFile = "timeseries.csv";   // monitor/run_outputs.h
 // With compression, the file on disk has the suffix ".zst" added
-// (common/output_file.h); readers give this name (common/line_reader.h).
+// (util/output_file.h); readers give this name (util/line_reader.h).
 inline constexpr const char* kEvaluationsFile = "evaluations.csv";
 inline constexpr const char* kRunLogFile = "run.log";  // the sweep's copy of the runner's output
 

@@ -52,11 +52,11 @@ std::string RunOutputs::open(const std::string& dir, const OutputDef& def, bool 
   if (ec) return dir + ": cannot create folder: " + ec.message();
   const fs::path d(dir);
   auto err =
-      timeseries_.open((d / kTimeseriesFile).string(), Compression::kNone, resume, at.timeseries);
+      timeseries_.open((d / kTimeseriesFile).string(), util::Compression::kNone, resume, at.timeseries);
   if (!err.empty()) return err;
   if (!resume) timeseries_.write(timeseries_header());
   const std::string ev = (d / kEvaluationsFile).string();
-  if (def.evaluations == EvaluationRows::kNone) return resume ? "" : remove_output_file(ev);
+  if (def.evaluations == EvaluationRows::kNone) return resume ? "" : util::remove_output_file(ev);
   err = evaluations_.open(ev, def.compress, resume, at.evaluations);
   if (!err.empty()) return err;
   if (!resume) evaluations_.write(evaluations_header());

@@ -3,13 +3,13 @@
 // sample), evaluations.csv (one row per evaluation report, or only the
 // children's, or none; plain or zstd-compressed: OutputDef). A resumed run
 // truncates each file back to the byte offset its checkpoint recorded, so no
-// row is lost or duplicated (common/output_file.h).
+// row is lost or duplicated (util/output_file.h).
 
 #include <cstdint>
 #include <string>
 
-#include "common/messages.h"
-#include "common/output_file.h"
+#include "core/messages.h"
+#include "util/output_file.h"
 #include "monitor/swarm_metrics.h"
 
 namespace swarm::monitor {
@@ -32,7 +32,7 @@ struct OutputDef {
   // a study of the fitness noise, which can ask for "all".
   EvaluationRows evaluations = EvaluationRows::kChildren;
   // evaluations.csv only: timeseries.csv is small and read by people.
-  Compression compress = Compression::kNone;
+  util::Compression compress = util::Compression::kNone;
 };
 
 struct OutputOffsets {
@@ -64,8 +64,8 @@ class RunOutputs {
 
  private:
   OutputDef def_;
-  OutputFile timeseries_;
-  OutputFile evaluations_;
+  util::OutputFile timeseries_;
+  util::OutputFile evaluations_;
 };
 
 }  // namespace swarm::monitor

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <functional>
 
-#include "common/bus.h"
+#include "core/bus.h"
 #include "monitor/link_watch.h"
 #include "monitor/tick_watch.h"
 

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "common/season.h"
-#include "common/messages.h"
+#include "core/season.h"
+#include "core/messages.h"
 
 namespace swarm::monitor {
 

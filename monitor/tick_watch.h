@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "common/messages.h"
+#include "core/messages.h"
 
 namespace swarm::monitor {
 

@@ -12,4 +12,4 @@ add_library(swarm_robot STATIC
   robot_checkpoint.cc
 )
 add_library(swarm::robot ALIAS swarm_robot)
-target_link_libraries(swarm_robot PUBLIC swarm::common swarm::proto Eigen3::Eigen spdlog::spdlog)
+target_link_libraries(swarm_robot PUBLIC swarm::core swarm::util swarm::proto Eigen3::Eigen spdlog::spdlog)

@@ -17,7 +17,7 @@
 
 #include <Eigen/Core>
 
-#include "common/body_types.h"
+#include "core/body_types.h"
 #include "robot_node/robot_def.h"
 
 namespace swarm::robot {

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/gossip.h"
-#include "common/rng.h"
+#include "core/gossip.h"
+#include "core/rng.h"
 #include "robot_node/robot_def.h"
 
 namespace swarm::robot {

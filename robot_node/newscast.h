@@ -25,8 +25,8 @@
 #include <string>
 #include <vector>
 
-#include "common/gossip.h"
-#include "common/rng.h"
+#include "core/gossip.h"
+#include "core/rng.h"
 #include "robot_node/robot_def.h"
 
 namespace swarm::proto {

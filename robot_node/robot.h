@@ -20,11 +20,11 @@
 #include <string>
 #include <vector>
 
-#include "common/body_types.h"
-#include "common/gossip.h"
-#include "common/messages.h"
-#include "common/radio.h"
-#include "common/rng.h"
+#include "core/body_types.h"
+#include "core/gossip.h"
+#include "core/messages.h"
+#include "core/radio.h"
+#include "core/rng.h"
 #include "robot_node/controller.h"
 #include "robot_node/newscast.h"
 #include "robot_node/robot_def.h"
@@ -36,7 +36,7 @@ class RobotState;
 namespace swarm::robot {
 
 // What a robot tells the monitor when an evaluation ends: the shared struct
-// of common/messages.h (robot_id, tick, tau, fitness, plants, is_child,
+// of core/messages.h (robot_id, tick, tau, fitness, plants, is_child,
 // genome_id, parent_a, parent_b, genome_fitness after the update,
 // genome_evaluations, and newscast health: cache_fill, gossip_sent =
 // requests + replies sent, gossip_received, gossip_rejected = messages

@@ -4,7 +4,7 @@
 #include <system_error>
 
 #include "checkpoint.pb.h"
-#include "common/file_io.h"
+#include "util/file_io.h"
 #include "robot_node/state_codec.h"
 
 namespace swarm::robot {
@@ -23,7 +23,7 @@ std::string RobotCheckpoint::resume(Robot* robot, RobotNode* node, bool* resumed
   if (!fs::exists(path_, ec)) return "";
   std::string bytes;
   proto::RobotNodeCheckpoint cp;
-  if (auto why = read_checked_file(path_, &bytes); !why.empty()) return why;
+  if (auto why = util::read_checked_file(path_, &bytes); !why.empty()) return why;
   if (!cp.ParseFromString(bytes)) return path_ + ": not a robot checkpoint";
   if (auto why = robot->restore(cp.robot()); !why.empty()) return path_ + ": " + why;
   published_ = cp.evaluations_published();
@@ -52,7 +52,7 @@ std::string RobotCheckpoint::save(const Robot& robot,
   if (ec) return dir_ + ": cannot create: " + ec.message();
   std::string bytes;
   cp.SerializeToString(&bytes);
-  return write_checked_file_atomically(dir_, name_, bytes);
+  return util::write_checked_file_atomically(dir_, name_, bytes);
 }
 
 }  // namespace swarm::robot

@@ -12,7 +12,7 @@
 #include <optional>
 #include <string>
 
-#include "common/messages.h"
+#include "core/messages.h"
 #include "robot_node/robot.h"
 #include "robot_node/robot_node.h"
 

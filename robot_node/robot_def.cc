@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "common/text.h"
+#include "util/text.h"
 
 namespace swarm::robot {
 
@@ -23,7 +23,7 @@ GeneSpace gene_space(const EvolutionDef& d) {
 
 DefError validate(const EvolutionDef& d) {
   if (d.mu < 1) return {"mu", "must be >= 1 (got " + std::to_string(d.mu) + ")"};
-  if (!(d.rho >= 0.0 && d.rho <= 1.0)) return {"rho", "must be in [0,1] (got " + format_number(d.rho) + ")"};
+  if (!(d.rho >= 0.0 && d.rho <= 1.0)) return {"rho", "must be in [0,1] (got " + util::format_number(d.rho) + ")"};
   if (d.fixed_tau < 1) return {"fixed_tau", "must be >= 1"};
   if (d.tau_min < 1) return {"tau_min", "must be >= 1"};
   if (d.tau_min > d.tau_max) {
@@ -31,26 +31,26 @@ DefError validate(const EvolutionDef& d) {
                            std::to_string(d.tau_max) + ")"};
   }
   if (!(std::isfinite(d.sigma_floor) && d.sigma_floor > 0.0)) {
-    return {"sigma_floor", "must be finite and > 0 (got " + format_number(d.sigma_floor) + ")"};
+    return {"sigma_floor", "must be finite and > 0 (got " + util::format_number(d.sigma_floor) + ")"};
   }
   if (!(d.sigma_floor < kGeneNumericLimit)) {
-    return {"sigma_floor", "must be < 1e30 (got " + format_number(d.sigma_floor) + ")"};
+    return {"sigma_floor", "must be < 1e30 (got " + util::format_number(d.sigma_floor) + ")"};
   }
   if (d.bounds == GeneBounds::kBounded) {
     if (!(std::isfinite(d.sigma_max) && d.sigma_max >= d.sigma_floor &&
           d.sigma_max <= kGeneNumericLimit)) {
-      return {"sigma_max", "must be in [sigma_floor, 1e30] (got " + format_number(d.sigma_max) + ")"};
+      return {"sigma_max", "must be in [sigma_floor, 1e30] (got " + util::format_number(d.sigma_max) + ")"};
     }
     if (!(std::isfinite(d.weight_max) && d.weight_max >= 1.0 &&
           d.weight_max <= kGeneNumericLimit)) {
       // >= 1: the initial weights are U[0,1] (paper §3.3).
-      return {"weight_max", "must be in [1, 1e30] (got " + format_number(d.weight_max) + ")"};
+      return {"weight_max", "must be in [1, 1e30] (got " + util::format_number(d.weight_max) + ")"};
     }
   } else if (d.bounds != GeneBounds::kFloorOnly) {
     return {"bounds", "must be floor_only or bounded"};
   }
   if (!(std::isfinite(d.x_tau_step) && d.x_tau_step >= 0.0)) {
-    return {"x_tau_step", "must be finite and >= 0 (got " + format_number(d.x_tau_step) + ")"};
+    return {"x_tau_step", "must be finite and >= 0 (got " + util::format_number(d.x_tau_step) + ")"};
   }
   return {};
 }

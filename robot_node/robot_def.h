@@ -6,10 +6,10 @@
 #include <cstdint>
 #include <string>
 
-#include "common/body_def.h"
-#include "common/body_types.h"
-#include "common/def_error.h"
-#include "common/gossip.h"
+#include "core/body_def.h"
+#include "core/body_types.h"
+#include "core/def_error.h"
+#include "core/gossip.h"
 
 namespace swarm::robot {
 

@@ -4,7 +4,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "common/text.h"
+#include "util/text.h"
 
 namespace swarm::robot {
 
@@ -105,7 +105,7 @@ std::string final_line(const RobotNode& node, uint64_t published, const std::str
          n(node.frames_ignored()) + " without our slot, " + n(node.frames_stale()) + " stale, " +
          n(node.frames_beyond_run()) + " beyond the run, " + n(node.frames_ahead()) +
          " ahead of time; final statuses " + n(node.final_statuses_ahead()) + " ahead of time; " + bus_dropped +
-         (radio_dropped ? "; radio dropped " + n(*radio_dropped) : "") + "; " + exit_meaning(exit_status);
+         (radio_dropped ? "; radio dropped " + n(*radio_dropped) : "") + "; " + util::exit_meaning(exit_status);
 }
 
 int exit_status(const RobotNode& node, bool world_gone, uint64_t ticks) {

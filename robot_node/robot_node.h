@@ -9,8 +9,8 @@
 #include <optional>
 #include <string>
 
-#include "common/bus.h"
-#include "common/tick_bound.h"
+#include "core/bus.h"
+#include "core/tick_bound.h"
 #include "robot_node/robot.h"
 
 namespace swarm::robot {
@@ -44,7 +44,7 @@ class RobotNode : public FrameHandler, public StatusHandler {
   void set_run_ticks(uint64_t ticks) { run_ticks_ = ticks; }
 
   // Over DDS, where frames are untrusted: frames further ahead of our view
-  // of time than an honest world can step (common/tick_bound.h) are dropped
+  // of time than an honest world can step (core/tick_bound.h) are dropped
   // and counted. Our view starts at the last tick answered (a resumed
   // robot's) or 0, now; `now_s` is the clock. Unset (one process): no bound.
   void bound_ticks(std::function<double()> now_s);

@@ -5,8 +5,8 @@
 // and evaluation reports (the robot process's checkpoint of its last one).
 
 #include "checkpoint.pb.h"
-#include "common/gossip.h"
-#include "common/messages.h"
+#include "core/gossip.h"
+#include "core/messages.h"
 #include "robot_state.pb.h"
 
 namespace swarm::robot {

@@ -14,7 +14,7 @@
 
 #include <cstdint>
 
-#include "common/liveness.h"
+#include "core/liveness.h"
 
 namespace swarm::robot {
 

@@ -5,13 +5,13 @@
 #include <filesystem>
 #include <string>
 
-#include "common/file_io.h"
+#include "util/file_io.h"
 
 namespace swarm::test {
 
 inline std::string slurp(const std::filesystem::path& p) {
   std::string text;
-  return read_file(p.string(), &text) ? text : "";
+  return util::read_file(p.string(), &text) ? text : "";
 }
 
 }  // namespace swarm::test

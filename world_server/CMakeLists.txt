@@ -18,5 +18,5 @@ add_library(swarm_world STATIC
 )
 add_library(swarm::world ALIAS swarm_world)
 target_include_directories(swarm_world PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(swarm_world PUBLIC swarm::common swarm::proto)
+target_link_libraries(swarm_world PUBLIC swarm::core swarm::util swarm::proto)
 

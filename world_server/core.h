@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "common/body_types.h"
-#include "common/rng.h"
+#include "core/body_types.h"
+#include "core/rng.h"
 #include "world_server/geometry.h"
 #include "world_server/grid.h"
 #include "world_server/world_def.h"

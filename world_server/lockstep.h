@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <functional>
 
-#include "common/bus.h"
+#include "core/bus.h"
 #include "world_server/world_node.h"
 
 namespace swarm::world {

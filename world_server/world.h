@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "common/body_types.h"
+#include "core/body_types.h"
 #include "world_server/world_def.h"
 
 namespace swarm::proto {
@@ -53,7 +53,7 @@ class World {
   int robot_count() const;
   const WorldDef& def() const;
 
-  // Sensors of the current state, one per robot (layout: common/body_types.h).
+  // Sensors of the current state, one per robot (layout: core/body_types.h).
   const std::vector<Sensors>& sensors() const;
   // Plants robot i ate during the last step (all 0 before the first).
   const std::vector<int>& plants_eaten() const;

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "common/body_def.h"
-#include "common/def_error.h"
-#include "common/season.h"
+#include "core/body_def.h"
+#include "core/def_error.h"
+#include "core/season.h"
 
 namespace swarm::world {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "common/bus.h"
+#include "core/bus.h"
 #include "world_server/world.h"
 
 namespace swarm::world {

@@ -9,8 +9,8 @@
 #include <thread>
 
 #include "bench/gossip_fixture.h"
-#include "common/dds_convert.h"
-#include "common/dds_radio.h"
+#include "dds/dds_convert.h"
+#include "dds/dds_radio.h"
 #include "robot_node/genome.h"
 
 namespace swarm::dds {

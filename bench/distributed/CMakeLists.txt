@@ -1,6 +1,6 @@
 # The platform's floor for the distributed swarm: lockstep over plain UDP.
 add_executable(udp_lockstep udp_lockstep.cc)
-target_link_libraries(udp_lockstep PRIVATE swarm::common)
+target_link_libraries(udp_lockstep PRIVATE swarm::util)
 # The same lockstep over bare Cyclone DDS, as the swarm's body domain.
 add_executable(dds_lockstep dds_lockstep.cc)
 target_link_libraries(dds_lockstep PRIVATE swarm::dds swarm::robot)

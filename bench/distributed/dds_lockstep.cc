@@ -1,7 +1,7 @@
 // Bare Cyclone DDS lockstep, one process per robot: the distributed swarm's
 // body domain with nothing else (no radio, monitor, world physics, robot
 // mind or conversion). The same wire types, QoS, built-in configuration and
-// data-available listeners as common/dds_bus.cc: the world writes one Frame
+// data-available listeners as dds/dds_bus.cc: the world writes one Frame
 // sample per tick, every robot's listener answers with its Motor, and the
 // world's Motor listener writes the next Frame once all N are in. Next to
 // udp_lockstep (the same lockstep over plain UDP) it splits the swarm's cost
@@ -23,12 +23,12 @@
 #include <thread>
 #include <vector>
 
-#include "common/dds_bus.h"
-#include "common/dds_config.h"
-#include "common/dds_entities.h"
-#include "common/dds_radio.h"
-#include "common/flags.h"
-#include "common/text.h"
+#include "dds/dds_bus.h"
+#include "dds/dds_config.h"
+#include "dds/dds_entities.h"
+#include "dds/dds_radio.h"
+#include "util/flags.h"
+#include "util/text.h"
 #include "robot_node/robot.h"
 #include "robot_node/robot_node.h"
 #include "swarm_dds.h"
@@ -292,7 +292,7 @@ uint32_t matched(const Endpoint& ep) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags({"robots", "ticks", "domain", "robot", "as-robot"}, {"multicast", "progress", "exec", "gossip"});
+  swarm::util::Flags flags({"robots", "ticks", "domain", "robot", "as-robot"}, {"multicast", "progress", "exec", "gossip"});
   if (auto why = flags.parse(argc, argv); !why.empty()) {
     std::fprintf(stderr, "dds_lockstep: %s\n%s", why.c_str(), kUsage);
     return 2;
@@ -303,9 +303,9 @@ int main(int argc, char** argv) {
   }
   uint64_t robots = 0, ticks = 0, domain = 0;
   const std::string random_domain = std::to_string(200 + std::random_device{}() % 30);
-  if (!swarm::parse_u64(flags.get("robots", "50"), &robots) || robots < 1 || robots > 100 ||
-      !swarm::parse_u64(flags.get("ticks", "20000"), &ticks) || ticks < 2 ||
-      !swarm::parse_u64(flags.get("domain", random_domain), &domain) || domain > 229) {
+  if (!swarm::util::parse_u64(flags.get("robots", "50"), &robots) || robots < 1 || robots > 100 ||
+      !swarm::util::parse_u64(flags.get("ticks", "20000"), &ticks) || ticks < 2 ||
+      !swarm::util::parse_u64(flags.get("domain", random_domain), &domain) || domain > 229) {
     std::fprintf(stderr, "dds_lockstep: --robots in [1, 100], --ticks >= 2, --domain in [0, 229]\n");
     return 2;
   }
@@ -330,7 +330,7 @@ int main(int argc, char** argv) {
 
   if (flags.has("as-robot")) {
     uint64_t id = 0;
-    if (!swarm::parse_u64(flags.get("as-robot"), &id) || id >= robots) return 2;
+    if (!swarm::util::parse_u64(flags.get("as-robot"), &id) || id >= robots) return 2;
     robot(static_cast<uint32_t>(id), static_cast<uint32_t>(robots), static_cast<uint32_t>(domain),
           multicast, side, gossip);
   }

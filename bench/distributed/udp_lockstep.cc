@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "common/flags.h"
-#include "common/text.h"
+#include "util/flags.h"
+#include "util/text.h"
 
 namespace {
 
@@ -75,7 +75,7 @@ int bound_socket(sockaddr_in* addr) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags({"robots", "ticks", "frame-bytes"}, {});
+  swarm::util::Flags flags({"robots", "ticks", "frame-bytes"}, {});
   if (auto why = flags.parse(argc, argv); !why.empty()) {
     std::fprintf(stderr, "udp_lockstep: %s\n%s", why.c_str(), kUsage);
     return 2;
@@ -85,9 +85,9 @@ int main(int argc, char** argv) {
     return 0;
   }
   uint64_t robots = 0, ticks = 0, frame_bytes = 0;
-  if (!swarm::parse_u64(flags.get("robots", "50"), &robots) || robots < 1 || robots > 500 ||
-      !swarm::parse_u64(flags.get("ticks", "20000"), &ticks) || ticks < 1 ||
-      !swarm::parse_u64(flags.get("frame-bytes", "2553"), &frame_bytes) || frame_bytes < 8 ||
+  if (!swarm::util::parse_u64(flags.get("robots", "50"), &robots) || robots < 1 || robots > 500 ||
+      !swarm::util::parse_u64(flags.get("ticks", "20000"), &ticks) || ticks < 1 ||
+      !swarm::util::parse_u64(flags.get("frame-bytes", "2553"), &frame_bytes) || frame_bytes < 8 ||
       frame_bytes > 60000) {
     std::fprintf(stderr, "udp_lockstep: --robots in [1, 500], --ticks >= 1, --frame-bytes in [8, 60000]\n");
     return 2;

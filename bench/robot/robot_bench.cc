@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "bench/gossip_fixture.h"
-#include "common/radio_memory.h"
-#include "common/rng.h"
+#include "core/radio_memory.h"
+#include "core/rng.h"
 #include "robot_node/controller.h"
 #include "robot_node/genome.h"
 #include "robot_node/newscast.h"

@@ -8,11 +8,11 @@
 namespace swarm::launch {
 namespace {
 
-Setup default_setup(int season) {
-  ExperimentFile f;
+experiment::Setup default_setup(int season) {
+  experiment::ExperimentFile f;
   (void)f.parse("seasons: [" + std::to_string(season) + "]\n", "bench");
-  Setup s;
-  (void)make_setup(f, &s);
+  experiment::Setup s;
+  (void)experiment::make_setup(f, &s);
   return s;
 }
 

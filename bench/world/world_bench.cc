@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "common/rng.h"
+#include "core/rng.h"
 #include "world_server/core.h"
 #include "world_server/world.h"
 

@@ -1,4 +1,4 @@
-#include "common/dds_bus.h"
+#include "dds/dds_bus.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <functional>
 #include <limits>
 
-#include "common/file_io.h"
+#include "util/file_io.h"
 #include "dds_test_util.h"
 
 namespace swarm::dds {
@@ -249,8 +249,8 @@ TEST(DdsConfigTest, CycloneAcceptsTheLayeredConfigurations) {
   given.config_xml = "<?xml version=\"1.0\"?><!-- a, b --><CycloneDDS><Domain id=\"any\">"
                      "<General><FragmentSize>4000B</FragmentSize></General></Domain></CycloneDDS>";
   NetworkDef loopback, lan;
-  ASSERT_TRUE(read_file(SWARM_LAUNCH_DIR "/cyclonedds-loopback.xml", &loopback.config_xml));
-  ASSERT_TRUE(read_file(SWARM_LAUNCH_DIR "/cyclonedds-lan.xml", &lan.config_xml));
+  ASSERT_TRUE(util::read_file(SWARM_LAUNCH_DIR "/cyclonedds-loopback.xml", &loopback.config_xml));
+  ASSERT_TRUE(util::read_file(SWARM_LAUNCH_DIR "/cyclonedds-lan.xml", &lan.config_xml));
   NetworkDef multicast;
   multicast.multicast = true;
   for (const NetworkDef& net : {radio_network(NetworkDef{}), radio_network(given), NetworkDef{},

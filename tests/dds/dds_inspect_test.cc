@@ -1,15 +1,15 @@
 // The inspector's DDS edge in one process: it flags what fails the swarm's
 // checks instead of dropping it, sees the radio's stamps, and a replayed
 // sample decodes to what was recorded. Each test has domains of its own.
-#include "common/dds_inspect.h"
+#include "dds/dds_inspect.h"
 
 #include <gtest/gtest.h>
 
 #include <thread>
 
-#include "common/dds_bus.h"
-#include "common/dds_radio.h"
-#include "common/wall_clock.h"
+#include "dds/dds_bus.h"
+#include "dds/dds_radio.h"
+#include "util/wall_clock.h"
 #include "dds_test_util.h"
 #include "swarm_dds.h"
 
@@ -180,9 +180,9 @@ TEST(DdsInspectTest, AReplayWaitsForALaggingReliableReaderAndThenSaysSo) {
   taker.join();
   // Full again and nobody takes: it gives up after its patience, which is
   // longer than one blocked write.
-  const int64_t t0 = wall_ns();
+  const int64_t t0 = util::wall_ns();
   EXPECT_EQ(replay.write("swarm_status", cdr, DDS_MSECS(500)), "dds_writecdr(swarm_status): Timeout");
-  EXPECT_GE(wall_ns() - t0, DDS_MSECS(500));
+  EXPECT_GE(util::wall_ns() - t0, DDS_MSECS(500));
   dds_delete(p);
 }
 

@@ -1,4 +1,4 @@
-#include "common/dds_radio.h"
+#include "dds/dds_radio.h"
 
 #include <gtest/gtest.h>
 

@@ -11,7 +11,7 @@ const std::vector<std::string> kTopics = {"swarm_frame", "swarm_status", "swarm_
 // parse_inspect_options on a command line (without the program's name).
 std::string parse(std::vector<const char*> args, InspectOptions* o) {
   args.insert(args.begin(), "swarm_inspect");
-  Flags flags({"seconds", "robot", "field", "count", "topic", "rate", "wait-readers", "duty", "receivers",
+  util::Flags flags({"seconds", "robot", "field", "count", "topic", "rate", "wait-readers", "duty", "receivers",
                "gossip-groups", "dot", "png"},
               {"json", "csv", "genes"});
   if (auto err = flags.parse(static_cast<int>(args.size()), args.data()); !err.empty()) return err;

@@ -1,9 +1,9 @@
 // Robots killed mid-run (the experiment's crash entries): which robots the
-// seed picks (launch/crash_plan.h), and what a crash does in the one-process
+// seed picks (core/crash_plan.h), and what a crash does in the one-process
 // swarm: the killed robots stand still and go silent, their items age out
 // of the others' caches, and restarted they continue from their last
 // evaluation end and rejoin the overlay. Bit-identical across checkpoints.
-#include "launch/crash_plan.h"
+#include "core/crash_plan.h"
 
 #include <gtest/gtest.h>
 

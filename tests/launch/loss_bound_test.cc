@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <string>
 
-#include "launch/experiment.h"
+#include "experiment/experiment.h"
 #include "launch/one_process.h"
 
 namespace swarm::launch {
@@ -24,15 +24,15 @@ struct Outcome {
 };
 
 Outcome run_scenario(const std::string& name, int seed) {
-  Overrides o;
+  experiment::Overrides o;
   o.tau = "adaptive";
   o.seed = std::to_string(seed);
   o.ticks = std::to_string(kTicks);
   o.evaluations = "none";
-  Setup s;
+  experiment::Setup s;
   const auto errors =
-      load_setup(std::string(SWARM_SCENARIOS) + "/robustness/" + name + ".txtpb", o, &s);
-  EXPECT_TRUE(errors.empty()) << to_string(errors);
+      experiment::load_setup(std::string(SWARM_SCENARIOS) + "/robustness/" + name + ".txtpb", o, &s);
+  EXPECT_TRUE(errors.empty()) << experiment::to_string(errors);
   OneProcessSwarm swarm(s, nullptr);
   for (uint64_t t = 0; t < s.ticks; ++t) swarm.step();
   swarm.finish();

@@ -167,13 +167,13 @@ namespace {
 TEST(OneProcessEvolutionTest, SelfAdaptiveFitnessRisesAboveItsStartingLevel) {
   double early_sum = 0.0, plateau_sum = 0.0;
   for (uint64_t seed = 1; seed <= 3; ++seed) {
-    ExperimentFile f;
+    experiment::ExperimentFile f;
     ASSERT_TRUE(f.parse("robots: 20\nticks: 300000\nseasons: [2]\nseed: " + std::to_string(seed) +
                             "\ntau { self_adaptive {} }\n",
                         "test")
                     .empty());
-    launch::Setup s;
-    ASSERT_TRUE(make_setup(f, &s).empty());
+    experiment::Setup s;
+    ASSERT_TRUE(experiment::make_setup(f, &s).empty());
     OneProcessSwarm swarm(s, nullptr);
     for (uint64_t t = 0; t < s.ticks; ++t) swarm.step();
     swarm.finish();

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/line_reader.h"
-#include "common/text.h"
+#include "util/line_reader.h"
+#include "util/text.h"
 #include "monitor/run_folder.h"
 #include "monitor/run_outputs.h"
 #include "monitor/summary.h"
@@ -31,20 +31,20 @@ class RunLoopTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(root_); }
 
   // `output` adds fields to the output section, e.g. "compress: \"zstd\"".
-  launch::Setup setup(const std::string& dir, uint64_t ticks = 12000,
+  experiment::Setup setup(const std::string& dir, uint64_t ticks = 12000,
                       const std::string& output = "") {
-    ExperimentFile f;
+    experiment::ExperimentFile f;
     const std::string text = "robots: 8\nseasons: [2, 3]\nseed: 4\nticks: " +
                              std::to_string(ticks) +
                              "\noutput { sample_step: 500 window: 2000 checkpoint_every: 2500 dir: \"" +
                              (root_ / dir).string() + "\" " + output + " }\n";
     EXPECT_TRUE(f.parse(text, "test").empty());
-    launch::Setup s;
-    EXPECT_TRUE(make_setup(f, &s).empty());
+    experiment::Setup s;
+    EXPECT_TRUE(experiment::make_setup(f, &s).empty());
     return s;
   }
 
-  RunExit run(const launch::Setup& s, RunOptions opt = {}) {
+  RunExit run(const experiment::Setup& s, RunOptions opt = {}) {
     opt.progress = false;
     std::ostringstream log;
     const auto rc = run_experiment(s, opt, stop_, log);
@@ -100,7 +100,7 @@ TEST_F(RunLoopTest, StopThenResumeGivesTheSameFilesAsOneRun) {
 
 // Every line of a run file, plain or .zst, as one string.
 std::string read_lines(const fs::path& path) {
-  LineReader r;
+  util::LineReader r;
   if (auto e = r.open(path.string()); !e.empty()) return "open error: " + e;
   std::string all, line;
   while (r.next(&line)) all += line + "\n";
@@ -144,7 +144,7 @@ TEST_F(RunLoopTest, EvaluationsModeKeepsAllChildrenOrNoRows) {
   children_of_all = line + "\n";
   while (std::getline(all, line)) {
     ++rows;
-    if (split(line, ',').at(5) == "1") {  // is_child
+    if (util::split(line, ',').at(5) == "1") {  // is_child
       ++children;
       children_of_all += line + "\n";
     }

@@ -6,19 +6,19 @@
 
 #include <string>
 
-#include "launch/experiment.h"
+#include "experiment/experiment.h"
 #include "launch/one_process.h"
 
 namespace swarm::launch {
 
-inline Setup small_setup(uint64_t seed, const std::string& extra = "", int robots = 10) {
-  ExperimentFile f;
+inline experiment::Setup small_setup(uint64_t seed, const std::string& extra = "", int robots = 10) {
+  experiment::ExperimentFile f;
   const std::string text = "robots: " + std::to_string(robots) + "\nticks: 20000\nseasons: [2]\nseed: " +
                            std::to_string(seed) + "\noutput { sample_step: 1000 window: 5000 }\n" + extra;
   EXPECT_TRUE(f.parse(text, "test").empty());
-  Setup s;
-  const auto errors = make_setup(f, &s);
-  EXPECT_TRUE(errors.empty()) << to_string(errors);
+  experiment::Setup s;
+  const auto errors = experiment::make_setup(f, &s);
+  EXPECT_TRUE(errors.empty()) << experiment::to_string(errors);
   return s;
 }
 

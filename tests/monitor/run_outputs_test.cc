@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 using test::slurp;
 
 // Every row, plain: the reports below are re-evaluations (is_child false).
-const OutputDef kAll{EvaluationRows::kAll, Compression::kNone};
+const OutputDef kAll{EvaluationRows::kAll, util::Compression::kNone};
 
 class RunOutputsTest : public ::testing::Test {
  protected:
@@ -83,7 +83,7 @@ TEST_F(RunOutputsTest, EvaluationsModeChoosesTheRows) {
   for (auto mode : {EvaluationRows::kAll, EvaluationRows::kChildren, EvaluationRows::kNone}) {
     const fs::path dir = dir_ / evaluation_rows_name(mode);
     RunOutputs out;
-    ASSERT_EQ(out.open(dir.string(), {mode, Compression::kNone}, false, {}), "");
+    ASSERT_EQ(out.open(dir.string(), {mode, util::Compression::kNone}, false, {}), "");
     for (uint32_t i = 0; i < 10; ++i) {
       EvaluationReport r;
       r.robot_id = i;
@@ -104,7 +104,7 @@ TEST_F(RunOutputsTest, EvaluationsModeChoosesTheRows) {
 
 TEST_F(RunOutputsTest, ZstdCompressesEvaluationsOnly) {
   RunOutputs out;
-  ASSERT_EQ(out.open(dir_.string(), {EvaluationRows::kAll, Compression::kZstd}, false, {}), "");
+  ASSERT_EQ(out.open(dir_.string(), {EvaluationRows::kAll, util::Compression::kZstd}, false, {}), "");
   out.close();
   EXPECT_TRUE(fs::exists(dir_ / "evaluations.csv.zst"));
   EXPECT_FALSE(fs::exists(dir_ / "evaluations.csv"));

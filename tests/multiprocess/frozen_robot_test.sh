@@ -17,7 +17,7 @@ wait_pid "$MON" 30 || fail "monitor exited $?"
 for p in "${PIDS[@]}"; do wait_pid "$p" 30 || fail "a robot exited $?"; done
 # Whether it comes back through a late motor or an on-time one depends on
 # which frame it takes first after the thaw (a race, seen both ways under
-# load); tests/world/world_node_test.cc checks the late path exactly.
+# load); tests/world_server/world_node_test.cc checks the late path exactly.
 late=$(grep -o "late motors [0-9]*" "$log" | grep -o "[0-9]*$")
 # The world waited for robot 3 to the end: it answered nearly every tick.
 grep -q "deadlines missed [1-9]" "$log" || fail "no deadline was missed"

@@ -1,7 +1,7 @@
 // rogue_publisher: a hostile participant for the multi-process tests
 // (issue 17). It joins a live swarm's domains as anyone can without DDS
 // Security and writes forged samples of one class, through the swarm's own
-// topics and QoS (common/dds_bus.h, common/dds_radio.h):
+// topics and QoS (dds/dds_bus.h, dds/dds_radio.h):
 //   frame TICK        a frame of that tick, with a slot for every robot
 //   finished TICK     a final status of that tick (swarm_status and
 //                     swarm_control), as the world sends at the run's end
@@ -20,10 +20,10 @@
 #include <stdexcept>
 #include <thread>
 
-#include "common/dds_bus.h"
-#include "common/dds_radio.h"
-#include "common/flags.h"
-#include "common/text.h"
+#include "dds/dds_bus.h"
+#include "dds/dds_radio.h"
+#include "util/flags.h"
+#include "util/text.h"
 
 namespace {
 
@@ -90,16 +90,16 @@ bool await(F matched) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::Flags flags({"domain", "robots", "robot", "count", "secure", "identity", "wait", "every-ms"}, {});
+  swarm::util::Flags flags({"domain", "robots", "robot", "count", "secure", "identity", "wait", "every-ms"}, {});
   if (auto err = flags.parse(argc, argv); !err.empty() || flags.help()) {
     std::cerr << (err.empty() ? "" : "rogue_publisher: " + err + "\n") << kUsage;
     return err.empty() ? 0 : 2;
   }
   uint64_t domain = 0, robots = 0, robot = 0, count = 3;
   const auto& pos = flags.positional();
-  if (!swarm::parse_u64(flags.get("domain"), &domain) || !swarm::parse_u64(flags.get("robots"), &robots) ||
-      robots == 0 || !swarm::parse_u64(flags.get("robot", "0"), &robot) ||
-      !swarm::parse_u64(flags.get("count", "3"), &count) || pos.empty()) {
+  if (!swarm::util::parse_u64(flags.get("domain"), &domain) || !swarm::util::parse_u64(flags.get("robots"), &robots) ||
+      robots == 0 || !swarm::util::parse_u64(flags.get("robot", "0"), &robot) ||
+      !swarm::util::parse_u64(flags.get("count", "3"), &count) || pos.empty()) {
     std::cerr << kUsage;
     return 2;
   }
@@ -111,10 +111,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   uint64_t wait_s = 20;
-  if (flags.has("wait") && !swarm::parse_u64(flags.get("wait"), &wait_s)) return 2;
+  if (flags.has("wait") && !swarm::util::parse_u64(flags.get("wait"), &wait_s)) return 2;
   g_wait_s = static_cast<double>(wait_s);
   uint64_t every_ms = 0;
-  if (flags.has("every-ms") && !swarm::parse_u64(flags.get("every-ms"), &every_ms)) return 2;
+  if (flags.has("every-ms") && !swarm::util::parse_u64(flags.get("every-ms"), &every_ms)) return 2;
   const auto pace = [every_ms] {
     if (every_ms) std::this_thread::sleep_for(std::chrono::milliseconds(every_ms));  // the rogue's pace
   };
@@ -131,8 +131,8 @@ int main(int argc, char** argv) {
     if (what == "fitness") offset = 30;
     if (pos.size() > 1 && pos[1][0] == '+') {
       relative = true;
-      if (!swarm::parse_u64(pos[1].substr(1), &offset)) return 2;
-    } else if (!relative && (pos.size() < 2 || !swarm::parse_u64(pos[1], &tick))) {
+      if (!swarm::util::parse_u64(pos[1].substr(1), &offset)) return 2;
+    } else if (!relative && (pos.size() < 2 || !swarm::util::parse_u64(pos[1], &tick))) {
       std::cerr << kUsage;
       return 2;
     }

@@ -1,0 +1,13 @@
+# The swarm's shared vocabulary (namespace swarm): messages, the bus and the
+# radio with their in-memory and fault-injecting versions, the body, seasons,
+# the RNG, link counts, identities, the crash plan. No DDS, no files.
+add_library(swarm_core STATIC
+  body_def.cc
+  crash_plan.cc
+  identity.cc
+  link_stats.cc
+  radio_faults.cc
+  radio_memory.cc
+)
+add_library(swarm::core ALIAS swarm_core)
+target_include_directories(swarm_core PUBLIC ${PROJECT_SOURCE_DIR})

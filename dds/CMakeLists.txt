@@ -1,0 +1,20 @@
+# The Cyclone DDS edge (namespace swarm::dds): the only library that includes
+# a Cyclone header. RAII over the C API, the domains' configuration, wire
+# conversion, the DDS bus and radio, the inspector's participant.
+add_library(swarm_dds STATIC
+  dds_config.cc
+  dds_convert.cc
+  dds_bus.cc
+  dds_radio.cc
+  dds_inspect.cc
+)
+add_library(swarm::dds ALIAS swarm_dds)
+target_link_libraries(swarm_dds PUBLIC swarm::core swarm::util swarm_dds_idl CycloneDDS::ddsc Threads::Threads)
+# DDS Security's plugins (Debian: libddsc0debian/, beside libddsc); the
+# secure mode says so when they are missing.
+find_path(SWARM_DDS_SECURITY_DIR libdds_security_auth.so
+          PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} /usr/lib)
+if(NOT SWARM_DDS_SECURITY_DIR)
+  set(SWARM_DDS_SECURITY_DIR "")
+endif()
+target_compile_definitions(swarm_dds PRIVATE SWARM_DDS_SECURITY_DIR="${SWARM_DDS_SECURITY_DIR}")

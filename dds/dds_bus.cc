@@ -1,0 +1,327 @@
+#include "dds/dds_bus.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <mutex>
+
+namespace swarm::dds {
+namespace {
+
+const char* drop_name(Drop d) {
+  switch (d) {
+    case Drop::kFrame: return "frame";
+    case Drop::kMotor: return "motor";
+    case Drop::kReport: return "evaluation report";
+    case Drop::kStatus: return "world status";
+    case Drop::kJoin: return "join";
+    case Drop::kRobotStats: return "robot stats";
+    case Drop::kCount: break;
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::shared_ptr<Entity> acquire_domain(uint32_t id, const std::string& config_xml) {
+  static std::mutex mu;
+  static std::map<uint32_t, std::weak_ptr<Entity>> domains;
+  std::lock_guard<std::mutex> lock(mu);
+  if (auto d = domains[id].lock()) return d;
+  auto d = std::make_shared<Entity>(create_domain(id, config_xml));
+  domains[id] = d;
+  return d;
+}
+
+BodyQos::BodyQos() {
+  // Frame: the latest matters, one sample per tick for the whole swarm.
+  frame.reliable().keep_last(2);
+  // Motor: keyed per robot; the world takes them as they come.
+  motor.reliable().keep_last(4);
+}
+
+DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
+  domain_ = acquire_domain(def.domain, domain_config(def.domain, def.net));
+  Qos pq;
+  if (!def.identity.empty()) pq.user_data(def.identity);
+  for (const auto& [name, value] : security_properties(def.net.security)) pq.property(name, value);
+  participant_ = create_participant(def.domain, &pq);
+  waitset_ = std::make_unique<WaitSet>(participant_);
+
+  Qos topic_qos;
+  topic_qos.reliable().volatile_durability();
+  t_frame_ = create_topic(participant_, &swarm_dds_Frame_desc, "swarm_frame", &topic_qos);
+  t_motor_ = create_topic(participant_, &swarm_dds_Motor_desc, "swarm_motor", &topic_qos);
+  t_report_ = create_topic(participant_, &swarm_dds_EvaluationReport_desc, "swarm_report", &topic_qos);
+  t_status_ = create_topic(participant_, &swarm_dds_WorldStatus_desc, "swarm_status", &topic_qos);
+  // The status that ends the run goes to the robots on a topic of its own:
+  // robots reading every tick's status woke 50 processes once more per tick.
+  t_control_ = create_topic(participant_, &swarm_dds_WorldStatus_desc, "swarm_control", &topic_qos);
+  t_join_ = create_topic(participant_, &swarm_dds_Join_desc, "swarm_join", &topic_qos);
+  t_join_reply_ = create_topic(participant_, &swarm_dds_JoinReply_desc, "swarm_join_reply", &topic_qos);
+  t_stats_ = create_topic(participant_, &swarm_dds_RobotStats_desc, "swarm_robot_stats", &topic_qos);
+  t_lockstep_ = create_topic(participant_, &swarm_dds_LockstepWindow_desc, "swarm_lockstep", &topic_qos);
+
+  const BodyQos body;
+  const Qos& frame_qos = body.frame;
+  const Qos& motor_qos = body.motor;
+  // Reports: none may be lost (the monitor's files are the experiment).
+  // Transient-local, the last kReportHistory per robot: a monitor started
+  // again after a crash is sent what it missed (monitor/monitor_checkpoint.h).
+  Qos report_qos;
+  report_qos.reliable(DDS_SECS(1)).transient_local().keep_last(kReportHistory);
+  Qos status_qos;
+  status_qos.reliable().keep_last(64);
+  Qos join_qos;
+  join_qos.reliable().keep_last(1);
+
+  auto attach = [this](const Entity& r) { waitset_->attach_reader(r); };
+  // A reader whose samples are handled in Cyclone's listener.
+  auto listened = [&](const Entity& topic, const Qos& qos) {
+    dds_listener_t* l = dds_create_listener(this);
+    dds_lset_data_available(l, &DdsBus::on_data_available);
+    const dds_entity_t r = dds_create_reader(participant_.get(), topic.get(), qos.get(), l);
+    dds_delete_listener(l);
+    check(r, "dds_create_reader(listener)");
+    return Entity(r);
+  };
+  switch (role) {
+    case Role::kWorld:
+      w_frame_ = create_writer(participant_, t_frame_, frame_qos);
+      w_status_ = create_writer(participant_, t_status_, status_qos);
+      w_control_ = create_writer(participant_, t_control_, join_qos);
+      w_join_reply_ = create_writer(participant_, t_join_reply_, join_qos);
+      // For watchers (swarm_inspect ticks); nobody in the swarm reads it.
+      w_lockstep_ = create_writer(participant_, t_lockstep_, join_qos);
+      if (def.listeners) {
+        r_motor_ = listened(t_motor_, motor_qos);
+      } else {
+        r_motor_ = create_reader(participant_, t_motor_, motor_qos);
+        attach(r_motor_);
+      }
+      r_join_ = create_reader(participant_, t_join_, join_qos);
+      attach(r_join_);
+      break;
+    case Role::kRobot:
+      w_motor_ = create_writer(participant_, t_motor_, motor_qos);
+      w_report_ = create_writer(participant_, t_report_, report_qos);
+      w_join_ = create_writer(participant_, t_join_, join_qos);
+      if (def.listeners) {
+        r_frame_ = listened(t_frame_, frame_qos);
+      } else {
+        r_frame_ = create_reader(participant_, t_frame_, frame_qos);
+        attach(r_frame_);
+      }
+      r_status_ = create_reader(participant_, t_control_, join_qos);
+      r_join_reply_ = create_reader(participant_, t_join_reply_, join_qos);
+      // Keyed by robot, the latest counts: cumulative, so none is missed.
+      w_stats_ = create_writer(participant_, t_stats_, join_qos);
+      attach(r_status_);
+      attach(r_join_reply_);
+      break;
+    case Role::kMonitor:
+      r_report_ = create_reader(participant_, t_report_, report_qos);
+      r_status_ = create_reader(participant_, t_status_, status_qos);
+      r_stats_ = create_reader(participant_, t_stats_, join_qos);
+      attach(r_report_);
+      attach(r_status_);
+      attach(r_stats_);
+      break;
+  }
+}
+
+DdsBus::~DdsBus() {
+  // Listeners must not fire into a half-destroyed bus: the readers go first.
+  r_frame_.reset();
+  r_motor_.reset();
+}
+
+void DdsBus::on_data_available(dds_entity_t reader, void* arg) {
+  auto* self = static_cast<DdsBus*>(arg);
+  bool wake = true;
+  try {
+    std::lock_guard<std::mutex> lock(self->mu_);
+    if (reader == self->r_frame_.get()) self->take_frames();
+    if (reader == self->r_motor_.get()) self->take_motors();
+    wake = !self->wake_when_ || self->wake_when_();
+  } catch (const std::exception& e) {
+    spdlog::error("listener: {}", e.what());
+  }
+  if (wake) self->cv_.notify_all();
+}
+
+bool DdsBus::wait_until(std::unique_lock<std::mutex>& lock, const std::function<bool()>& done,
+                        int64_t timeout_ns) {
+  return cv_.wait_for(lock, std::chrono::nanoseconds(timeout_ns), done);
+}
+
+int DdsBus::take_frames() {
+  return take_all<swarm_dds_Frame>(r_frame_, [&](const swarm_dds_Frame& w, const dds_sample_info_t&) {
+    if (auto why = from_wire(w, def_.robots, &frame_in_, frame_slot_); !why.empty()) {
+      return drop(Drop::kFrame, why);
+    }
+    for (auto* h : frames_) h->on_frame(frame_in_);
+  });
+}
+
+int DdsBus::take_motors() {
+  return take_all<swarm_dds_Motor>(r_motor_, [&](const swarm_dds_Motor& w, const dds_sample_info_t&) {
+    MotorCommand m;
+    if (auto why = from_wire(w, &m); !why.empty()) return drop(Drop::kMotor, why);
+    for (auto* h : motors_) h->on_motor(m);
+  });
+}
+
+void DdsBus::drop(Drop d, const std::string& why) {
+  const uint64_t n = ++dropped_[static_cast<int>(d)];
+  if (n == 1 || n % 1000 == 0) {
+    spdlog::warn("dropped {} sample #{}: {}", drop_name(d), n, why);
+  }
+}
+
+uint64_t DdsBus::dropped_total() const {
+  uint64_t n = 0;
+  for (uint64_t d : dropped_) n += d;
+  return n;
+}
+
+std::string DdsBus::dropped_summary() const {
+  std::string by;
+  for (int d = 0; d < static_cast<int>(Drop::kCount); ++d) {
+    if (dropped_[d] == 0) continue;
+    by += (by.empty() ? "" : ", ") + std::to_string(dropped_[d]) + " " + drop_name(static_cast<Drop>(d));
+  }
+  return "malformed samples " + std::to_string(dropped_total()) + (by.empty() ? "" : " (" + by + ")");
+}
+
+void DdsBus::publish(const Frame& f) {
+  to_wire(f, &wire_frame_);
+  check(dds_write(w_frame_.get(), &wire_frame_.msg), "dds_write(frame)");
+}
+
+void DdsBus::publish(const MotorCommand& m) {
+  swarm_dds_Motor w{};
+  to_wire(m, &w);
+  check(dds_write(w_motor_.get(), &w), "dds_write(motor)");
+}
+
+void DdsBus::publish(const EvaluationReport& r) {
+  swarm_dds_EvaluationReport w{};
+  to_wire(r, &w);
+  check(dds_write(w_report_.get(), &w), "dds_write(report)");
+}
+
+void DdsBus::publish(const WorldStatus& s) {
+  swarm_dds_WorldStatus w{};
+  to_wire(s, &w);
+  check(dds_write(w_status_.get(), &w), "dds_write(status)");
+  if (s.finished) check(dds_write(w_control_.get(), &w), "dds_write(control)");
+}
+
+void DdsBus::publish_join(uint64_t nonce, uint32_t robot_id, bool ready) {
+  swarm_dds_Join w{nonce, robot_id, ready};
+  check(dds_write(w_join_.get(), &w), "dds_write(join)");
+}
+
+void DdsBus::publish_join_reply(uint64_t nonce, uint32_t robot_id, bool ready) {
+  swarm_dds_JoinReply w{nonce, robot_id, ready};
+  check(dds_write(w_join_reply_.get(), &w), "dds_write(join reply)");
+}
+
+void DdsBus::publish(const RobotStats& s) {
+  WireRobotStats w;
+  to_wire(s, &w);
+  check(dds_write(w_stats_.get(), &w.msg), "dds_write(robot stats)");
+}
+
+void DdsBus::publish(const LockstepWindow& w) {
+  WireLockstep wire;
+  to_wire(w, &wire);
+  check(dds_write(w_lockstep_.get(), &wire.msg), "dds_write(lockstep)");
+}
+
+void DdsBus::wait_for_acks(int64_t timeout_ns) {
+  for (const Entity* w : {&w_frame_, &w_motor_, &w_report_, &w_status_, &w_control_, &w_join_,
+                          &w_join_reply_}) {
+    if (*w) dds_wait_for_acks(w->get(), timeout_ns);
+  }
+}
+
+namespace {
+uint32_t readers_matched(const Entity& writer) {
+  dds_publication_matched_status_t st{};
+  if (!writer || dds_get_publication_matched_status(writer.get(), &st) < 0) return 0;
+  return st.current_count;
+}
+}  // namespace
+
+uint32_t DdsBus::report_readers() const { return readers_matched(w_report_); }
+uint32_t DdsBus::status_readers() const { return readers_matched(w_status_); }
+
+uint32_t DdsBus::lockstep_matched() const {
+  const bool world = role_ == Role::kWorld;
+  const Entity& w = world ? w_frame_ : w_motor_;
+  const Entity& r = world ? r_motor_ : r_frame_;
+  if (!w || !r) return 0;
+  dds_publication_matched_status_t pub{};
+  dds_subscription_matched_status_t sub{};
+  if (dds_get_publication_matched_status(w.get(), &pub) < 0 ||
+      dds_get_subscription_matched_status(r.get(), &sub) < 0) {
+    return 0;
+  }
+  return std::min(pub.current_count, sub.current_count);
+}
+
+int DdsBus::poll(int64_t timeout_ns) {
+  waitset_->wait(timeout_ns);
+  std::lock_guard<std::mutex> lock(mu_);
+  int n = 0;
+  if (r_frame_ && !def_.listeners) n += take_frames();
+  if (r_motor_ && !def_.listeners) n += take_motors();
+  if (r_report_) {
+    n += take_all<swarm_dds_EvaluationReport>(
+        r_report_, [&](const swarm_dds_EvaluationReport& w, const dds_sample_info_t&) {
+          EvaluationReport r;
+          if (auto why = from_wire(w, def_.robots, &r); !why.empty()) return drop(Drop::kReport, why);
+          for (auto* h : reports_) h->on_report(r);
+        });
+  }
+  if (r_status_) {
+    n += take_all<swarm_dds_WorldStatus>(
+        r_status_, [&](const swarm_dds_WorldStatus& w, const dds_sample_info_t&) {
+          WorldStatus s;
+          if (auto why = from_wire(w, &s); !why.empty()) return drop(Drop::kStatus, why);
+          for (auto* h : statuses_) h->on_status(s);
+        });
+  }
+  if (r_stats_) {
+    n += take_all<swarm_dds_RobotStats>(
+        r_stats_, [&](const swarm_dds_RobotStats& w, const dds_sample_info_t&) {
+          RobotStats r;
+          if (auto why = from_wire(w, def_.robots, &r); !why.empty()) {
+            return drop(Drop::kRobotStats, why);
+          }
+          if (on_robot_stats) on_robot_stats(r);
+        });
+  }
+  if (r_join_) {
+    n += take_all<swarm_dds_Join>(r_join_, [&](const swarm_dds_Join& w, const dds_sample_info_t&) {
+      if (w.robot_id != kAnyId && w.robot_id >= def_.robots) {
+        return drop(Drop::kJoin, "join as robot " + std::to_string(w.robot_id) + " of " +
+                                     std::to_string(def_.robots));
+      }
+      if (on_join) on_join(w.nonce, w.robot_id, w.ready);
+    });
+  }
+  if (r_join_reply_) {
+    n += take_all<swarm_dds_JoinReply>(
+        r_join_reply_, [&](const swarm_dds_JoinReply& w, const dds_sample_info_t&) {
+          if (on_join_reply) on_join_reply(w.nonce, w.robot_id, w.ready);
+        });
+  }
+  return n;
+}
+
+}  // namespace swarm::dds

@@ -1,0 +1,505 @@
+#include "dds/dds_inspect.h"
+
+#include "dds/dds_radio.h"
+
+#include <dds/ddsi/ddsi_serdata.h>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <map>
+
+#include "dds/dds_bus.h"
+#include "util/wall_clock.h"
+#include "dds/dds_convert.h"
+#include "util/stop.h"
+#include "swarm_dds.h"
+
+namespace swarm::dds {
+namespace {
+
+// Generous bounds: the inspector shows a swarm of any size, and flags
+// what no swarm of ours would send rather than refusing to look.
+constexpr uint32_t kMaxRobots = 1u << 16;
+constexpr GossipLimits kInspectLimits{1024, 64, 1u << 16};
+
+struct TopicDef {
+  const char* name;
+  const dds_topic_descriptor_t* desc;
+  bool radio;
+};
+
+const std::vector<TopicDef>& topic_defs() {
+  static const std::vector<TopicDef> defs = {
+      {"swarm_frame", &swarm_dds_Frame_desc, false},
+      {"swarm_motor", &swarm_dds_Motor_desc, false},
+      {"swarm_status", &swarm_dds_WorldStatus_desc, false},
+      {"swarm_control", &swarm_dds_WorldStatus_desc, false},
+      {"swarm_report", &swarm_dds_EvaluationReport_desc, false},
+      {"swarm_robot_stats", &swarm_dds_RobotStats_desc, false},
+      {"swarm_lockstep", &swarm_dds_LockstepWindow_desc, false},
+      {"swarm_join", &swarm_dds_Join_desc, false},
+      {"swarm_join_reply", &swarm_dds_JoinReply_desc, false},
+      {"swarm_gossip", &swarm_dds_Gossip_desc, true},
+  };
+  return defs;
+}
+
+// Throws std::invalid_argument for a topic not of the swarm.
+const TopicDef* find_topic(const std::string& name) {
+  for (const auto& t : topic_defs()) {
+    if (name == t.name) return &t;
+  }
+  throw std::invalid_argument("unknown topic " + name);
+}
+
+std::string guid_text(const dds_guid_t& g) {
+  static const char* hex = "0123456789abcdef";
+  std::string s;
+  for (int i = 0; i < 16; ++i) {
+    if (i == 4 || i == 8 || i == 12) s += ':';
+    s += hex[g.v[i] >> 4];
+    s += hex[g.v[i] & 15];
+  }
+  return s;
+}
+
+
+// The wire sample, decoded by Cyclone, then through the swarm's checks.
+template <class W, class F>
+void decode(const ddsi_serdata* sd, const dds_topic_descriptor_t* desc, InspectedSample* out,
+            F&& convert) {
+  W w;
+  std::memset(&w, 0, sizeof w);
+  if (!ddsi_serdata_to_sample(sd, &w, nullptr, nullptr)) {
+    out->why = "the serialized sample does not decode";
+    return;
+  }
+  out->why = convert(w, &out->message);
+  if (!out->why.empty()) out->message = std::monostate{};
+  dds_sample_free(&w, desc, DDS_FREE_CONTENTS);
+}
+
+void decode_sample(const std::string& topic, const ddsi_serdata* sd, const dds_topic_descriptor_t* desc,
+                   InspectedSample* out) {
+  if (topic == "swarm_frame") {
+    decode<swarm_dds_Frame>(sd, desc, out, [](const swarm_dds_Frame& w, Decoded* m) {
+      if (w.robots > kMaxRobots) return std::string("frame for ") + std::to_string(w.robots) + " robots";
+      Frame f;
+      auto why = from_wire(w, w.robots, &f);
+      *m = std::move(f);
+      return why;
+    });
+  } else if (topic == "swarm_motor") {
+    decode<swarm_dds_Motor>(sd, desc, out, [](const swarm_dds_Motor& w, Decoded* m) {
+      MotorCommand c;
+      auto why = from_wire(w, &c);
+      *m = c;
+      return why;
+    });
+  } else if (topic == "swarm_status" || topic == "swarm_control") {
+    decode<swarm_dds_WorldStatus>(sd, desc, out, [](const swarm_dds_WorldStatus& w, Decoded* m) {
+      WorldStatus s;
+      auto why = from_wire(w, &s);
+      *m = s;
+      return why;
+    });
+  } else if (topic == "swarm_report") {
+    decode<swarm_dds_EvaluationReport>(sd, desc, out, [](const swarm_dds_EvaluationReport& w, Decoded* m) {
+      EvaluationReport r;
+      auto why = from_wire(w, kMaxRobots, &r);
+      *m = std::move(r);
+      return why;
+    });
+  } else if (topic == "swarm_robot_stats") {
+    decode<swarm_dds_RobotStats>(sd, desc, out, [](const swarm_dds_RobotStats& w, Decoded* m) {
+      RobotStats s;
+      auto why = from_wire(w, kMaxRobots, &s);
+      *m = std::move(s);
+      return why;
+    });
+  } else if (topic == "swarm_lockstep") {
+    decode<swarm_dds_LockstepWindow>(sd, desc, out, [](const swarm_dds_LockstepWindow& w, Decoded* m) {
+      LockstepWindow l;
+      auto why = from_wire(w, kMaxRobots, &l);
+      *m = std::move(l);
+      return why;
+    });
+  } else if (topic == "swarm_join") {
+    decode<swarm_dds_Join>(sd, desc, out, [](const swarm_dds_Join& w, Decoded* m) {
+      *m = JoinSample{w.nonce, w.robot_id, w.ready};
+      return std::string();
+    });
+  } else if (topic == "swarm_join_reply") {
+    decode<swarm_dds_JoinReply>(sd, desc, out, [](const swarm_dds_JoinReply& w, Decoded* m) {
+      *m = JoinSample{w.nonce, w.robot_id, w.ready};
+      return std::string();
+    });
+  } else if (topic == "swarm_gossip") {
+    decode<swarm_dds_Gossip>(sd, desc, out, [](const swarm_dds_Gossip& w, Decoded* m) {
+      GossipSample g;
+      auto why = from_wire(w, kInspectLimits, &g.msg);
+      g.incarnation = w.incarnation;
+      g.seq = w.seq;
+      g.sent_ns = w.sent_ns;
+      *m = std::move(g);
+      return why;
+    });
+  }
+}
+
+}  // namespace
+
+const std::vector<std::string>& swarm_topics() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const auto& t : topic_defs()) v.push_back(t.name);
+    return v;
+  }();
+  return names;
+}
+
+bool is_radio_topic(const std::string& topic) { return topic == "swarm_gossip"; }
+
+struct DdsInspector::Impl {
+  struct Reader {
+    std::string topic;
+    const TopicDef* def = nullptr;
+    Entity topic_entity, subscriber, reader;  // reader and subscriber only while listening
+    int attached = -1;                        // its waitset condition
+  };
+  struct Side {
+    uint32_t domain = 0;
+    std::shared_ptr<Entity> dom;
+    Entity participant;
+    dds_guid_t guid{};
+    Entity participants, publications, subscriptions;  // built-in topic readers
+    std::unique_ptr<WaitSet> waitset;
+  };
+  Side body, radio;
+  bool keep_cdr = false;
+  // What discovery has told so far, by GUID (built-in samples are taken).
+  std::map<std::string, ParticipantInfo> participants_seen;
+  std::map<std::string, EndpointInfo> endpoints_seen;
+  std::vector<Reader> readers;  // declared after the sides: deleted first
+  std::map<std::string, const Side*> side_of;
+
+  bool reliable = false;
+  uint32_t gossip_receivers = 0;
+  uint32_t gossip_groups = 0;
+
+  Side& side(const TopicDef& t) { return t.radio ? radio : body; }
+
+  void start(Reader& r) {
+    Side& s = side(*r.def);
+    Qos sq;
+    // Gossip is addressed (a partition per robot or per group of robots,
+    // dds/dds_radio.h): every robot's, or the first few robots'.
+    if (r.def->radio) sq.partitions(gossip_partitions(gossip_receivers, gossip_groups));
+    r.subscriber = create_subscriber(s.participant, &sq);
+    Qos rq;
+    if (reliable && !r.def->radio) {
+      rq.reliable().keep_last(256).volatile_durability();
+    } else {
+      rq.best_effort().keep_last(256).volatile_durability();
+    }
+    r.reader = create_reader(r.subscriber, r.topic_entity, rq);
+    r.attached = s.waitset->attach_reader(r.reader);
+  }
+  // Our reader gone, the swarm's writers stop sending to it.
+  void stop(Reader& r) {
+    side(*r.def).waitset->detach(r.attached);
+    r.attached = -1;
+    r.reader.reset();
+    r.subscriber.reset();
+  }
+
+  void open(Side& s, uint32_t domain, const std::string& xml, const NetworkDef::Security& security) {
+    s.domain = domain;
+    s.dom = acquire_domain(domain, xml);
+    Qos pq;
+    pq.user_data(format_identity(this_process("inspect")));
+    for (const auto& [name, value] : security_properties(security)) pq.property(name, value);
+    s.participant = create_participant(domain, &pq);
+    check(dds_get_guid(s.participant.get(), &s.guid), "dds_get_guid");
+    const auto builtin = [&](dds_entity_t topic, const char* what) {
+      return Entity(check(dds_create_reader(s.participant.get(), topic, nullptr, nullptr), what));
+    };
+    s.participants = builtin(DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, "dds_create_reader(DCPSParticipant)");
+    s.publications = builtin(DDS_BUILTIN_TOPIC_DCPSPUBLICATION, "dds_create_reader(DCPSPublication)");
+    s.subscriptions = builtin(DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, "dds_create_reader(DCPSSubscription)");
+    s.waitset = std::make_unique<WaitSet>(s.participant);
+  }
+};
+
+DdsInspector::DdsInspector(const InspectDef& def) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.keep_cdr = def.keep_cdr;
+  m.open(m.body, body_domain(def.domain), domain_config(body_domain(def.domain), def.net), def.net.security);
+  m.open(m.radio, radio_domain(def.domain),
+         domain_config(radio_domain(def.domain), radio_network(def.net)), def.net.security);
+  m.reliable = def.reliable;
+  m.gossip_receivers = def.gossip_receivers;
+  m.gossip_groups = def.gossip_groups;
+  for (const std::string& name : def.topics) {
+    const TopicDef* td = find_topic(name);
+    Impl::Reader r;
+    r.topic = name;
+    r.def = td;
+    Qos tq;
+    tq.reliable().volatile_durability();
+    if (td->radio) tq.best_effort();
+    r.topic_entity = create_topic(m.side(*td).participant, td->desc, name, &tq);
+    m.readers.push_back(std::move(r));
+    m.start(m.readers.back());
+  }
+}
+
+bool DdsInspector::listen(const std::string& topic, bool on) {
+  for (Impl::Reader& r : impl_->readers) {
+    if (r.topic != topic) continue;
+    if (on && !r.reader) impl_->start(r);
+    if (!on && r.reader) impl_->stop(r);
+    return true;
+  }
+  return false;
+}
+
+DdsInspector::~DdsInspector() = default;
+
+namespace {
+
+// Takes every sample of a built-in topic reader: a live one is handed to
+// `alive`, the key of one whose instance is gone (the participant or
+// endpoint left) to `gone`. Taking, not reading: a read returns the same
+// samples again and again.
+template <class T, class Alive, class Gone>
+void drain_builtin(dds_entity_t reader, const char* what, Alive&& alive, Gone&& gone) {
+  constexpr int kBatch = 64;
+  for (;;) {
+    void* samples[kBatch] = {nullptr};
+    dds_sample_info_t infos[kBatch];
+    const dds_return_t n = dds_take(reader, samples, infos, kBatch, kBatch);
+    if (n < 0) throw DdsError(what, n);
+    for (dds_return_t i = 0; i < n; ++i) {
+      const T& s = *static_cast<const T*>(samples[i]);
+      if (infos[i].instance_state != DDS_IST_ALIVE) {
+        gone(s.key);
+      } else if (infos[i].valid_data) {
+        alive(s);
+      }
+    }
+    if (n > 0) dds_return_loan(reader, samples, n);
+    if (n < kBatch) return;
+  }
+}
+
+}  // namespace
+
+std::vector<ParticipantInfo> DdsInspector::participants() {
+  for (Impl::Side* s : {&impl_->body, &impl_->radio}) {
+    drain_builtin<dds_builtintopic_participant_t>(
+        s->participants.get(), "dds_take(DCPSParticipant)",
+        [&](const dds_builtintopic_participant_t& p) {
+          if (std::memcmp(p.key.v, s->guid.v, 16) == 0) return;
+          ParticipantInfo info;
+          info.domain = s->domain;
+          info.guid = guid_text(p.key);
+          void* ud = nullptr;
+          size_t n = 0;
+          if (p.qos && dds_qget_userdata(p.qos, &ud, &n) && ud) {
+            const std::string text(static_cast<const char*>(ud), n);
+            info.swarm = parse_identity(text, &info.identity);
+            dds_free(ud);
+          }
+          impl_->participants_seen[info.guid] = std::move(info);
+        },
+        [&](const dds_guid_t& g) { impl_->participants_seen.erase(guid_text(g)); });
+  }
+  std::vector<ParticipantInfo> out;
+  for (const auto& [guid, p] : impl_->participants_seen) {
+    if (p.swarm && p.identity.role == "inspect") continue;  // another inspector's
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::vector<EndpointInfo> DdsInspector::endpoints() {
+  for (Impl::Side* s : {&impl_->body, &impl_->radio}) {
+    for (bool writer : {true, false}) {
+      drain_builtin<dds_builtintopic_endpoint_t>(
+          (writer ? s->publications : s->subscriptions).get(), "dds_take(DCPSPublication/Subscription)",
+          [&](const dds_builtintopic_endpoint_t& e) {
+            if (std::memcmp(e.participant_key.v, s->guid.v, 16) == 0) return;
+            EndpointInfo info;
+            info.domain = s->domain;
+            info.writer = writer;
+            info.guid = guid_text(e.key);
+            info.participant_guid = guid_text(e.participant_key);
+            info.topic = e.topic_name ? e.topic_name : "";
+            info.type = e.type_name ? e.type_name : "";
+            if (e.qos) {
+              dds_reliability_kind_t rk;
+              dds_duration_t blocking;
+              if (dds_qget_reliability(e.qos, &rk, &blocking)) info.reliable = rk == DDS_RELIABILITY_RELIABLE;
+              dds_durability_kind_t dk;
+              if (dds_qget_durability(e.qos, &dk)) info.transient_local = dk != DDS_DURABILITY_VOLATILE;
+              dds_history_kind_t hk;
+              int32_t depth = 0;
+              if (dds_qget_history(e.qos, &hk, &depth)) {
+                info.keep_all = hk == DDS_HISTORY_KEEP_ALL;
+                info.depth = depth;
+              }
+              uint32_t np = 0;
+              char** ps = nullptr;
+              if (dds_qget_partition(e.qos, &np, &ps)) {
+                for (uint32_t i = 0; i < np; ++i) {
+                  info.partitions.emplace_back(ps[i]);
+                  dds_free(ps[i]);
+                }
+                dds_free(ps);
+              }
+            }
+            impl_->endpoints_seen[info.guid] = std::move(info);
+          },
+          [&](const dds_guid_t& g) { impl_->endpoints_seen.erase(guid_text(g)); });
+    }
+  }
+  std::vector<EndpointInfo> out;
+  for (const auto& [guid, e] : impl_->endpoints_seen) out.push_back(e);
+  return out;
+}
+
+int DdsInspector::poll(int64_t timeout_ns, const std::function<void(const InspectedSample&)>& f) {
+  Impl& m = *impl_;
+  // One waitset per domain; the body carries a frame every tick, so waiting
+  // on it alone still lets the radio's samples out within `timeout_ns`.
+  m.body.waitset->wait(timeout_ns);
+  int total = 0;
+  for (Impl::Reader& r : m.readers) {
+    if (!r.reader) continue;  // not listening
+    constexpr int kBatch = 64;
+    for (;;) {
+      ddsi_serdata* sds[kBatch];
+      dds_sample_info_t infos[kBatch];
+      const dds_return_t n = dds_takecdr(r.reader.get(), sds, kBatch, infos, 0);
+      if (n < 0) throw DdsError("dds_takecdr(" + r.topic + ")", n);
+      const int64_t now = util::wall_ns();
+      for (dds_return_t i = 0; i < n; ++i) {
+        if (infos[i].valid_data) {
+          InspectedSample s;
+          s.topic = r.topic;
+          s.source_ns = infos[i].source_timestamp;
+          s.received_ns = now;
+          s.bytes = ddsi_serdata_size(sds[i]);
+          s.writer = infos[i].publication_handle;
+          if (m.keep_cdr) {
+            s.cdr.resize(s.bytes);
+            ddsi_serdata_to_ser(sds[i], 0, s.bytes, s.cdr.data());
+          }
+          decode_sample(r.topic, sds[i], r.def->desc, &s);
+          f(s);
+          ++total;
+        }
+        ddsi_serdata_unref(sds[i]);
+      }
+      if (n < kBatch) break;
+    }
+  }
+  return total;
+}
+
+struct DdsReplayer::Impl {
+  struct Out {
+    Entity topic, publisher, writer;
+    const ddsi_sertype* type = nullptr;  // the topic's, learnt by the probe
+  };
+  std::shared_ptr<Entity> body_dom, radio_dom;
+  Entity body, radio;
+  std::map<std::string, Out> out;
+};
+
+DdsReplayer::DdsReplayer(uint32_t domain, const NetworkDef& net, const std::vector<std::string>& topics)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.body_dom = acquire_domain(body_domain(domain), domain_config(body_domain(domain), net));
+  m.radio_dom = acquire_domain(radio_domain(domain), domain_config(radio_domain(domain), radio_network(net)));
+  Qos pq;
+  pq.user_data(format_identity(this_process("replay")));
+  m.body = create_participant(body_domain(domain), &pq);
+  m.radio = create_participant(radio_domain(domain), &pq);
+  for (const std::string& name : topics) {
+    const TopicDef* td = find_topic(name);
+    Entity& part = td->radio ? m.radio : m.body;
+    Impl::Out o;
+    Qos tq;
+    tq.reliable().volatile_durability();
+    if (td->radio) tq.best_effort();
+    o.topic = create_topic(part, td->desc, name, &tq);
+    Qos gq;
+    if (td->radio) gq.partition("robot.replay");
+    o.publisher = create_publisher(part, &gq);
+    Qos wq;
+    if (td->radio) {
+      wq.best_effort().keep_last(64);
+    } else {
+      wq.reliable().keep_all();
+    }
+    o.writer = create_writer(o.publisher, o.topic, wq);
+    // The public API hands out no sertype; a sample written to a reader of
+    // our own, in a partition nobody else reads, brings one back with it.
+    const std::string probe = "swarm_inspect.probe." + std::to_string(getpid());
+    Qos probe_q;
+    probe_q.partition(probe);
+    Entity ppub = create_publisher(part, &probe_q);
+    Entity psub = create_subscriber(part, &probe_q);
+    Qos rq;
+    rq.reliable().keep_last(1);
+    Entity pw = create_writer(ppub, o.topic, rq);
+    Entity pr = create_reader(psub, o.topic, rq);
+    std::vector<unsigned char> zero(td->desc->m_size, 0);
+    check(dds_write(pw.get(), zero.data()), "dds_write(probe)");
+    ddsi_serdata* sd = nullptr;
+    dds_sample_info_t info;
+    const dds_return_t n = dds_takecdr(pr.get(), &sd, 1, &info, 0);
+    if (n != 1 || !sd) throw DdsError("dds_takecdr(probe " + name + ")", n < 0 ? n : DDS_RETCODE_ERROR);
+    o.type = sd->type;  // the topic holds it for as long as we live
+    ddsi_serdata_unref(sd);
+    m.out.emplace(name, std::move(o));
+  }
+}
+
+DdsReplayer::~DdsReplayer() = default;
+
+uint32_t DdsReplayer::matched(const std::string& topic) const {
+  const auto it = impl_->out.find(topic);
+  if (it == impl_->out.end()) return 0;
+  dds_publication_matched_status_t st{};
+  if (dds_get_publication_matched_status(it->second.writer.get(), &st) < 0) return 0;
+  return st.current_count;
+}
+
+std::string DdsReplayer::write(const std::string& topic, const std::string& cdr, int64_t patience_ns) {
+  const auto it = impl_->out.find(topic);
+  if (it == impl_->out.end()) return "topic " + topic + " is not being replayed";
+  ddsrt_iovec_t iov;
+  iov.iov_base = const_cast<char*>(cdr.data());
+  iov.iov_len = static_cast<ddsrt_iov_len_t>(cdr.size());
+  const int64_t t0 = util::wall_ns();
+  for (;;) {
+    ddsi_serdata* sd = ddsi_serdata_from_ser_iov(it->second.type, SDK_DATA, 1, &iov, cdr.size());
+    if (!sd) return "a " + topic + " sample that does not deserialize";
+    const dds_return_t rc = dds_writecdr(it->second.writer.get(), sd);  // takes our reference
+    if (rc == DDS_RETCODE_OK) return "";
+    if (rc != DDS_RETCODE_TIMEOUT || util::stop_requested() || util::wall_ns() - t0 >= patience_ns) {
+      return std::string("dds_writecdr(") + topic + "): " + dds_strretcode(rc);
+    }
+  }
+}
+
+void DdsReplayer::wait_for_acks(int64_t timeout_ns) {
+  for (auto& [name, o] : impl_->out) dds_wait_for_acks(o.writer.get(), timeout_ns);
+}
+
+}  // namespace swarm::dds

@@ -1,0 +1,101 @@
+#pragma once
+// swarm_inspect's eyes on a live swarm (issue 15): a passive participant on
+// the swarm's body domain D and radio domain D+1. Its readers are all
+// best-effort: a reliable writer sends to such a reader but never waits for
+// its acknowledgements nor repeats a sample for it, so the lockstep does
+// not wait on the inspector. Discovery (participants with their identity,
+// readers and writers with their QoS) comes from Cyclone's built-in topics.
+// Samples are taken as serialized data (their size is what bw reports) and
+// decoded with the swarm's own checks (dds/dds_convert.h): a sample that
+// fails them is handed on with the reason, not dropped.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dds/dds_config.h"
+#include "dds/dds_entities.h"
+#include "core/gossip.h"
+#include "core/inspected.h"
+
+namespace swarm::dds {
+
+// The swarm's topics, in the order the inspector lists them.
+const std::vector<std::string>& swarm_topics();
+bool is_radio_topic(const std::string& topic);
+
+struct InspectDef {
+  uint32_t domain = 0;              // the swarm's domain: body D, radio D+1
+  NetworkDef net;
+  std::vector<std::string> topics;  // read these; empty: discovery only
+  bool keep_cdr = false;            // fill InspectedSample::cdr (to record)
+  // Reliable readers on the body (a replay's or a recording's readers may
+  // want every sample; on a live swarm a slow reliable reader slows the
+  // writers it has matched, so the default stays best-effort).
+  bool reliable = false;
+  // Gossip read: that to robots 0 .. gossip_receivers - 1 only (each
+  // reader of gossip costs its senders a send of every message to it; 0:
+  // every robot's).
+  uint32_t gossip_receivers = 0;
+  // The swarm's robots address gossip in this many groups (robot_node
+  // --gossip-groups; by default the newscast cache size); the
+  // robots' own partitions (--gossip-writers all) are read as well.
+  uint32_t gossip_groups = kDefaultCacheSize;
+};
+
+class DdsInspector {
+ public:
+  // Throws DdsError (e.g. a bad configuration).
+  explicit DdsInspector(const InspectDef& def);
+  ~DdsInspector();
+  DdsInspector(const DdsInspector&) = delete;
+  DdsInspector& operator=(const DdsInspector&) = delete;
+
+  // Participants alive now on both domains, ourselves excluded.
+  std::vector<ParticipantInfo> participants();
+  // Readers and writers alive now on both domains, ours excluded.
+  std::vector<EndpointInfo> endpoints();
+  // Starts or stops reading one of InspectDef::topics (all start on):
+  // while stopped, its reader is gone and the swarm sends it nothing.
+  // False for a topic not in InspectDef::topics.
+  bool listen(const std::string& topic, bool on);
+  // Waits up to `timeout_ns` for samples, then hands each one to `f`.
+  // Returns how many.
+  int poll(int64_t timeout_ns, const std::function<void(const InspectedSample&)>& f);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Puts recorded samples (their CDR bytes) back onto a domain: body topics
+// on D, gossip on D+1 in partition "robot.replay" (which an inspector's
+// "robot.*" reads; the robots' own partitions are not reproduced).
+class DdsReplayer {
+ public:
+  DdsReplayer(uint32_t domain, const NetworkDef& net, const std::vector<std::string>& topics);
+  ~DdsReplayer();
+  DdsReplayer(const DdsReplayer&) = delete;
+  DdsReplayer& operator=(const DdsReplayer&) = delete;
+
+  // Readers our writer of `topic` has matched.
+  uint32_t matched(const std::string& topic) const;
+  // "" or the reason (unknown topic, bytes that do not make a sample, a
+  // reliable reader that took nothing for `patience_ns`). A reliable
+  // writer whose readers lag blocks for its max_blocking_time (100 ms) and
+  // then fails; write() tries again, so a slow reader (a sanitized echo)
+  // is waited for instead of its sample being lost. Gives up early when a
+  // stop is requested.
+  std::string write(const std::string& topic, const std::string& cdr, int64_t patience_ns);
+  // Waits (bounded) until every sample written is acknowledged by reliable
+  // readers (best-effort ones, like an inspector's, need no wait).
+  void wait_for_acks(int64_t timeout_ns);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace swarm::dds

@@ -1,0 +1,16 @@
+# Reports over run folders (namespace swarm::report): grid tables with
+# confidence intervals, the paper's figures, tau selection, lineage spread.
+# They read files only and do not link the simulation.
+add_library(swarm_report_lib STATIC
+  csv_table.cc
+  statistics.cc
+  run_set.cc
+  results.cc
+  results_render.cc
+  gnuplot_figures.cc
+  report.cc
+  lineage.cc
+  spread.cc
+)
+add_library(swarm::report ALIAS swarm_report_lib)
+target_link_libraries(swarm_report_lib PUBLIC swarm::monitor swarm::util)

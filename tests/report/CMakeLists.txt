@@ -1,0 +1,5 @@
+# The report tool's library: pure functions and reports over synthetic run
+# folders (no simulation is linked).
+swarm_add_test(report_tests
+  SOURCES csv_table_test.cc statistics_test.cc report_test.cc lineage_test.cc spread_test.cc
+  LIBS swarm::report)

@@ -1,0 +1,32 @@
+#pragma once
+// A small command-line parser shared by every program: "--name value",
+// "--name=value" and boolean "--name". Unknown flags and missing values are
+// errors with a message; --help is always understood.
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace swarm::util {
+
+class Flags {
+ public:
+  // `value_flags`: flags that take a value; `bool_flags`: flags that don't.
+  Flags(std::vector<std::string> value_flags, std::vector<std::string> bool_flags);
+
+  // "" on success, else a message naming the bad argument.
+  std::string parse(int argc, const char* const* argv);
+
+  bool help() const { return has("help"); }
+  bool has(const std::string& name) const { return values_.count(name) != 0; }
+  std::string get(const std::string& name, const std::string& fallback = "") const;
+  const std::vector<std::string>& positional() const { return positional_; }
+
+ private:
+  std::vector<std::string> value_flags_;
+  std::vector<std::string> bool_flags_;
+  std::map<std::string, std::string> values_;
+  std::vector<std::string> positional_;
+};
+
+}  // namespace swarm::util
