@@ -13,7 +13,7 @@
 #include <iostream>
 #include <thread>
 
-#include "apps/process.h"
+#include "dds/network_flags.h"
 #include "dds/dds_inspect.h"
 #include "util/file_io.h"
 #include "util/stop.h"
@@ -26,7 +26,8 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using swarm::apps::since;
+// Seconds from `t` to now.
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 using swarm::inspect::InspectOptions;
 using swarm::inspect::Json;
 using swarm::inspect::num;
@@ -208,10 +209,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   swarm::dds::InspectDef def;
-  if (!swarm::apps::load_network_flags(flags, "swarm_inspect", &def.domain, &def.net) ||
-      !swarm::apps::set_security_identity("swarm_inspect", "inspect", &def.net)) {
+  if (auto why = swarm::dds::load_network_flags(flags, &def.domain, &def.net); !why.empty()) {
+    std::cerr << "swarm_inspect: " << why << "\n";
     return 2;
   }
+  if (!swarm::dds::set_security_identity("swarm_inspect", "inspect", &def.net, std::cerr)) return 2;
   def.topics = swarm::inspect::topics_for(o, swarm::dds::swarm_topics());
   def.keep_cdr = o.command == "record";
   def.reliable = flags.has("reliable");

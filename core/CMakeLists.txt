@@ -4,10 +4,15 @@
 add_library(swarm_core STATIC
   body_def.cc
   crash_plan.cc
+  gossip_addressing.cc
+  node_link.cc
+  tick_watch.cc
   identity.cc
   link_stats.cc
+  memory_link.cc
   radio_faults.cc
   radio_memory.cc
 )
 add_library(swarm::core ALIAS swarm_core)
+target_link_libraries(swarm_core PUBLIC Threads::Threads)
 target_include_directories(swarm_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -83,7 +83,7 @@ struct WorldStatus {
 };
 
 // The lockstep over a window of ticks (about a second), as the world
-// publishes it on swarm_lockstep: monitor/tick_watch.h builds and reads it.
+// publishes it on swarm_lockstep: core/tick_watch.h builds and reads it.
 struct LockstepWindow {
   static constexpr int kBuckets = 24;  // bucket k: waits in [2^k, 2^(k+1)) us; 0 also holds 0
   uint64_t tick = 0;                   // the last tick in it

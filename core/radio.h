@@ -6,9 +6,11 @@
 // robot processes.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/gossip.h"
+#include "core/link_stats.h"
 
 namespace swarm {
 
@@ -23,6 +25,19 @@ class Radio {
   // Appends to `out` every message that has arrived for `node` by tick `now`,
   // in a deterministic order, and forgets them.
   virtual void receive(uint32_t node, uint64_t now, std::vector<GossipMessage>& out) = 0;
+};
+
+// A radio between processes that counts what it carries (dds::DdsRadio):
+// what a robot process publishes in its stats and says at its end.
+class CountingRadio : public Radio {
+ public:
+  // Per peer: what we sent it, and what it sent us as the sequence numbers
+  // tell (core/link_stats.h).
+  virtual std::vector<LinkCount> links() const = 0;
+  // Messages received and dropped before the robot saw them.
+  virtual uint64_t dropped() const = 0;
+  // Its counters in words, for the robot's log.
+  virtual std::string summary() const = 0;
 };
 
 }  // namespace swarm

@@ -7,6 +7,7 @@ add_library(swarm_dds STATIC
   dds_bus.cc
   dds_radio.cc
   dds_inspect.cc
+  network_flags.cc
 )
 add_library(swarm::dds ALIAS swarm_dds)
 target_link_libraries(swarm_dds PUBLIC swarm::core swarm::util swarm_dds_idl CycloneDDS::ddsc Threads::Threads)

@@ -7,6 +7,8 @@
 #include <map>
 #include <mutex>
 
+#include "util/wall_clock.h"
+
 namespace swarm::dds {
 namespace {
 
@@ -145,7 +147,7 @@ void DdsBus::on_data_available(dds_entity_t reader, void* arg) {
     std::lock_guard<std::mutex> lock(self->mu_);
     if (reader == self->r_frame_.get()) self->take_frames();
     if (reader == self->r_motor_.get()) self->take_motors();
-    wake = !self->wake_when_ || self->wake_when_();
+    wake = self->wakes();
   } catch (const std::exception& e) {
     spdlog::error("listener: {}", e.what());
   }
@@ -157,12 +159,14 @@ bool DdsBus::wait_until(std::unique_lock<std::mutex>& lock, const std::function<
   return cv_.wait_for(lock, std::chrono::nanoseconds(timeout_ns), done);
 }
 
+double DdsBus::now_s() const { return util::steady_s(); }
+
 int DdsBus::take_frames() {
   return take_all<swarm_dds_Frame>(r_frame_, [&](const swarm_dds_Frame& w, const dds_sample_info_t&) {
     if (auto why = from_wire(w, def_.robots, &frame_in_, frame_slot_); !why.empty()) {
       return drop(Drop::kFrame, why);
     }
-    for (auto* h : frames_) h->on_frame(frame_in_);
+    dispatch(frame_in_);
   });
 }
 
@@ -170,7 +174,7 @@ int DdsBus::take_motors() {
   return take_all<swarm_dds_Motor>(r_motor_, [&](const swarm_dds_Motor& w, const dds_sample_info_t&) {
     MotorCommand m;
     if (auto why = from_wire(w, &m); !why.empty()) return drop(Drop::kMotor, why);
-    for (auto* h : motors_) h->on_motor(m);
+    dispatch(m);
   });
 }
 
@@ -285,7 +289,7 @@ int DdsBus::poll(int64_t timeout_ns) {
         r_report_, [&](const swarm_dds_EvaluationReport& w, const dds_sample_info_t&) {
           EvaluationReport r;
           if (auto why = from_wire(w, def_.robots, &r); !why.empty()) return drop(Drop::kReport, why);
-          for (auto* h : reports_) h->on_report(r);
+          dispatch(r);
         });
   }
   if (r_status_) {
@@ -293,7 +297,7 @@ int DdsBus::poll(int64_t timeout_ns) {
         r_status_, [&](const swarm_dds_WorldStatus& w, const dds_sample_info_t&) {
           WorldStatus s;
           if (auto why = from_wire(w, &s); !why.empty()) return drop(Drop::kStatus, why);
-          for (auto* h : statuses_) h->on_status(s);
+          dispatch(s);
         });
   }
   if (r_stats_) {

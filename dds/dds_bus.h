@@ -15,14 +15,12 @@
 #include <string>
 #include <vector>
 
-#include "core/bus.h"
+#include "core/node_link.h"
 #include "dds/dds_config.h"
 #include "dds/dds_convert.h"
 #include "dds/dds_entities.h"
 
 namespace swarm::dds {
-
-enum class Role { kWorld, kRobot, kMonitor };
 
 // Each robot's report writer keeps its last this many reports for a
 // monitor that joins late (one restarted after a crash).
@@ -51,103 +49,51 @@ struct BodyQos {
 // Why a received sample was dropped.
 enum class Drop : int { kFrame = 0, kMotor, kReport, kStatus, kJoin, kRobotStats, kCount };
 
-class DdsBus : public Bus {
+class DdsBus : public NodeLink {
  public:
-  static constexpr uint32_t kAnyId = 0xFFFFFFFFu;
+  static constexpr uint32_t kAnyId = NodeLink::kAnyId;
 
   DdsBus(Role role, const BusDef& def);
   ~DdsBus() override;
-
-  // Safe while listeners may fire.
-  void add(FrameHandler* h) { std::lock_guard<std::mutex> l(mu_); frames_.push_back(h); }
-  void add(MotorHandler* h) { std::lock_guard<std::mutex> l(mu_); motors_.push_back(h); }
-  void add(ReportHandler* h) { std::lock_guard<std::mutex> l(mu_); reports_.push_back(h); }
-  void add(StatusHandler* h) { std::lock_guard<std::mutex> l(mu_); statuses_.push_back(h); }
-  void remove(MotorHandler* h) {
-    std::lock_guard<std::mutex> l(mu_);
-    std::erase(motors_, h);
-  }
-  // Every handler leaves the bus; none runs after this returns (dispatch
-  // holds the mutex). Call it before destroying handlers that a listener
-  // may still reach: frames keep arriving on Cyclone's thread until the
-  // bus itself goes.
-  void clear_handlers() {
-    std::lock_guard<std::mutex> l(mu_);
-    frames_.clear();
-    motors_.clear();
-    reports_.clear();
-    statuses_.clear();
-  }
-  // clear_handlers() on every way out of a scope: declared after the
-  // handlers it guards, it is destroyed before them.
-  struct HandlersGuard {
-    DdsBus& bus;
-    ~HandlersGuard() { bus.clear_handlers(); }
-  };
-  // A listener dispatch wakes wait_until() only when this says so (checked
-  // with the mutex held); unset, every dispatch wakes it. The world wakes its
-  // main thread only at the end: once per motor costs about 25 futex calls a
-  // tick at 50 robots.
-  void set_wake_when(std::function<bool()> f) {
-    std::lock_guard<std::mutex> l(mu_);
-    wake_when_ = std::move(f);
-  }
-  // Robot: frames are checked and copied for this robot's slot only (the
-  // whole frame costs 4 us of a robot's ~110 us tick, for 49 slots it never
-  // reads). Unset: every slot.
-  void set_frame_slot(uint32_t robot_id) {
-    std::lock_guard<std::mutex> l(mu_);
-    frame_slot_ = robot_id;
-  }
-  // World: a robot asks to join (robot_id = kAnyId asks for a free id);
-  // `ready`: it is set up and answers frames from now on.
-  std::function<void(uint64_t nonce, uint32_t robot_id, bool ready)> on_join;
-  // Robot: the world's answer.
-  std::function<void(uint64_t nonce, uint32_t robot_id, bool ready)> on_join_reply;
-  // Monitor: a robot's counters (swarm_robot_stats), handled in poll().
-  std::function<void(const RobotStats&)> on_robot_stats;
 
   void publish(const Frame& f) override;
   void publish(const MotorCommand& m) override;
   void publish(const EvaluationReport& r) override;
   void publish(const WorldStatus& s) override;
-  void publish_join(uint64_t nonce, uint32_t robot_id, bool ready);
-  void publish_join_reply(uint64_t nonce, uint32_t robot_id, bool ready);
-  void publish(const RobotStats& s);  // robot
-  void publish(const LockstepWindow& w);  // world
+  void publish_join(uint64_t nonce, uint32_t robot_id, bool ready) override;
+  void publish_join_reply(uint64_t nonce, uint32_t robot_id, bool ready) override;
+  void publish(const RobotStats& s) override;
+  void publish(const LockstepWindow& w) override;
 
-  // Waits up to `timeout_ns` for samples, then dispatches every one that is
-  // available. Returns how many were dispatched.
-  int poll(int64_t timeout_ns);
-
-  // Handlers never run concurrently: listener dispatch and poll() hold this
-  // mutex, and so must the caller whenever it touches handler state.
-  std::mutex& mutex() { return mu_; }
-  // With the mutex held by `lock`: waits until `done()` or `timeout_ns`
-  // (listener dispatches wake it). Returns done().
+  int poll(int64_t timeout_ns) override;
   bool wait_until(std::unique_lock<std::mutex>& lock, const std::function<bool()>& done,
-                  int64_t timeout_ns);
-  // Waits (bounded) until every reliable sample we wrote is acknowledged.
-  void wait_for_acks(int64_t timeout_ns);
+                  int64_t timeout_ns) override;
+  void wait_for_acks(int64_t timeout_ns) override;
   // Wakes a poll() in progress (e.g. from a signal-watching thread).
   void wake() { waitset_->wake(); }
 
-  // Peers of the lockstep matched both ways (for waiting on discovery): the
-  // smaller of the readers our lockstep writer matched and the writers our
-  // lockstep reader matched (world: frames out, motors in; robot: motors
-  // out, frames in). One way is not enough: a Frame written before the
-  // world's writer knows a robot's reader never reaches that robot.
-  uint32_t lockstep_matched() const;
+  // The smaller of the readers our lockstep writer matched and the writers
+  // our lockstep reader matched (world: frames out, motors in; robot:
+  // motors out, frames in). One way is not enough: a Frame written before
+  // the world's writer knows a robot's reader never reaches that robot.
+  uint32_t lockstep_matched() const override;
   // Readers our report writer, or our status writer, matched (the
   // monitor's, an inspector's).
   uint32_t report_readers() const;
   uint32_t status_readers() const;
 
+  // Robot: frames are checked and copied for this robot's slot only (the
+  // whole frame costs 4 us of a robot's ~110 us tick, for 49 slots it never
+  // reads). Unset: every slot.
+  void set_frame_slot(uint32_t robot_id) override {
+    std::lock_guard<std::mutex> l(mu_);
+    frame_slot_ = robot_id;
+  }
+
   uint64_t dropped(Drop d) const { return dropped_[static_cast<int>(d)]; }
   uint64_t dropped_total() const;
-  // The malformed samples dropped, by topic, for a final line:
-  // "malformed samples 0" or "malformed samples 3 (2 frame, 1 join)".
-  std::string dropped_summary() const;
+  std::string dropped_summary() const override;
+  double now_s() const override;
 
  private:
   void drop(Drop d, const std::string& why);
@@ -165,17 +111,10 @@ class DdsBus : public Bus {
       w_lockstep_;
   Entity r_frame_, r_motor_, r_report_, r_status_, r_join_, r_join_reply_, r_stats_;
   std::unique_ptr<WaitSet> waitset_;
-  std::vector<FrameHandler*> frames_;
-  std::vector<MotorHandler*> motors_;
-  std::vector<ReportHandler*> reports_;
-  std::vector<StatusHandler*> statuses_;
   WireFrame wire_frame_;
   Frame frame_in_;
   uint32_t frame_slot_ = kAllSlots;
   std::array<uint64_t, static_cast<int>(Drop::kCount)> dropped_{};
-  std::mutex mu_;
-  std::condition_variable cv_;
-  std::function<bool()> wake_when_;
 };
 
 // One Cyclone domain per id per process: DdsBus and DdsRadio of the same

@@ -17,10 +17,6 @@ namespace {
 
 constexpr const char* kTopic = "swarm_gossip";
 
-std::string partition_name(bool grouped, uint32_t group) {
-  return (grouped ? "group." : "robot.") + std::to_string(group);
-}
-
 uint64_t count_gossip_endpoints(Entity& builtin, uint64_t* known, const char* what) {
   if (!builtin) return *known;
   // Each endpoint once: samples already read stay, marked read.
@@ -38,66 +34,12 @@ uint64_t count_gossip_endpoints(Entity& builtin, uint64_t* known, const char* wh
 
 }  // namespace
 
-bool parse_gossip_writers(const std::string& s, GossipWriters* out) {
-  for (GossipWriters w : {GossipWriters::kAll, GossipWriters::kCache, GossipWriters::kGroups}) {
-    if (s == to_string(w)) {
-      *out = w;
-      return true;
-    }
-  }
-  return false;
-}
-
-std::vector<std::string> gossip_partitions(uint32_t receivers, uint32_t groups) {
-  if (receivers == 0) return {"robot.*", "group.*"};
-  std::vector<std::string> out;
-  const auto add = [&out](std::string p) {
-    if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(std::move(p));
-  };
-  for (uint32_t k = 0; k < receivers; ++k) add(partition_name(false, k));
-  for (uint32_t k = 0; k < receivers && groups > 0; ++k) add(partition_name(true, k % groups));
-  return out;
-}
-
 std::string to_string(const RadioCounters& c) {
   return std::to_string(c.sent) + " sent, " + std::to_string(c.received) + " received; dropped " +
          std::to_string(c.dropped_queue) + " queue full, " + std::to_string(c.dropped_decode) +
          " undecodable, " + std::to_string(c.dropped_foreign) + " foreign; " +
          std::to_string(c.writers_made) + " writers made, " + std::to_string(c.writers_evicted) +
          " evicted";
-}
-
-std::string parse_gossip_flags(const util::Flags& flags, uint32_t robots, uint32_t cache_size,
-                               RadioDef* def) {
-  if (!parse_gossip_writers(flags.get("gossip-writers", "groups"), &def->writers)) {
-    return "--gossip-writers must be all, cache or groups, got '" + flags.get("gossip-writers") + "'";
-  }
-  def->max_writers = def->writers == GossipWriters::kCache ? 2ull * cache_size : 64;
-  def->groups = cache_size;
-  uint64_t v = 0;
-  if (flags.has("gossip-groups")) {
-    if (!util::parse_u64(flags.get("gossip-groups"), &v) || v == 0 || v > robots) {
-      return "--gossip-groups must be in [1, " + std::to_string(robots) + "], got '" +
-             flags.get("gossip-groups") + "'";
-    }
-    def->groups = static_cast<uint32_t>(v);
-  }
-  if (flags.has("max-gossip-writers")) {
-    if (!util::parse_u64(flags.get("max-gossip-writers"), &v) || v == 0) {
-      return "--max-gossip-writers must be >= 1, got '" + flags.get("max-gossip-writers") + "'";
-    }
-    def->max_writers = v;
-  }
-  return "";
-}
-
-const char* to_string(GossipWriters w) {
-  switch (w) {
-    case GossipWriters::kAll: return "all";
-    case GossipWriters::kCache: return "cache";
-    case GossipWriters::kGroups: return "groups";
-  }
-  return "?";
 }
 
 // The destination is right after the 4-byte encapsulation header in the
@@ -133,7 +75,7 @@ DdsRadio::DdsRadio(uint32_t self, const RadioDef& def)
   tq.best_effort();
   topic_ = create_topic(participant_, &swarm_dds_Gossip_desc, kTopic, &tq);
   Qos sq;
-  sq.partition(partition_of_group(group_of(self)));
+  sq.partition(def_.partition(def_.group_of(self)));
   subscriber_ = create_subscriber(participant_, &sq);
   Qos rq;
   rq.best_effort().keep_last(32);
@@ -152,13 +94,9 @@ DdsRadio::DdsRadio(uint32_t self, const RadioDef& def)
       dds_create_reader(participant_.get(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr),
       "dds_create_reader(DCPSSubscription)"));
   if (def_.writers != GossipWriters::kCache) {
-    for (uint32_t g : groups_written_by(self_)) writer_for(g);
+    for (uint32_t g : def_.groups_written_by(self_, def_.peers)) writer_for(g);
   }
-  if (def_.writers == GossipWriters::kCache) {
-    endpoints_expected_ = def_.peers.size();
-  } else {
-    for (uint32_t r : def_.peers) endpoints_expected_ += groups_written_by(r).size();
-  }
+  endpoints_expected_ = def_.endpoints_expected(def_.peers);
 }
 
 DdsRadio::~DdsRadio() {
@@ -179,7 +117,7 @@ void DdsRadio::send(GossipMessage msg, uint64_t) {
     send_wire_.msg.seq = links_.next_seq(msg.destination);
   }
   send_wire_.msg.sent_ns = util::wall_ns();
-  const dds_return_t rc = dds_write(writer_for(group_of(msg.destination)).get(), &send_wire_.msg);
+  const dds_return_t rc = dds_write(writer_for(def_.group_of(msg.destination)).get(), &send_wire_.msg);
   std::lock_guard<std::mutex> lock(mu_);
   if (rc >= 0) ++counters_.sent;
 }
@@ -209,25 +147,6 @@ uint32_t DdsRadio::matched_peers() const {
 bool DdsRadio::discovered() const {
   std::lock_guard<std::mutex> lock(writers_mu_);
   return matched_peers_locked() >= writers_.size();
-}
-
-uint32_t DdsRadio::group_of(uint32_t dest) const {
-  return def_.writers == GossipWriters::kGroups ? dest % def_.groups : dest;
-}
-
-std::string DdsRadio::partition_of_group(uint32_t group) const {
-  return partition_name(def_.writers == GossipWriters::kGroups, group);
-}
-
-std::vector<uint32_t> DdsRadio::groups_written_by(uint32_t r) const {
-  std::vector<uint32_t> out;
-  for (uint32_t p : def_.peers) {
-    const uint32_t g = group_of(p);
-    if (p != r && out.size() < def_.max_writers && std::find(out.begin(), out.end(), g) == out.end()) {
-      out.push_back(g);
-    }
-  }
-  return out;
 }
 
 uint32_t DdsRadio::matched_peers_locked() const {
@@ -292,7 +211,7 @@ Entity& DdsRadio::writer_for(uint32_t group) {
     ++counters_.writers_evicted;
   }
   Qos pq;
-  pq.partition(partition_of_group(group));
+  pq.partition(def_.partition(group));
   Entity pub = create_publisher(participant_, &pq);
   Qos wq;
   wq.best_effort().keep_last(8);

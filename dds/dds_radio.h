@@ -9,7 +9,7 @@
 // decodes and checks sample shapes in a listener and queues what is ours,
 // which receive() hands over (the newscast then validates content). No
 // thread of our own: it cost a wake-up per message either way.
-// How messages find their destination is RadioDef::writers (GossipWriters);
+// How messages find their destination is RadioDef's GossipAddressing;
 // whatever the choice, a message to a peer not yet matched may be lost,
 // which newscast's fire-and-forget exchanges absorb.
 
@@ -25,8 +25,8 @@
 #include "dds/dds_config.h"
 #include "dds/dds_convert.h"
 #include "dds/dds_entities.h"
-#include "util/flags.h"
 #include "core/gossip.h"
+#include "core/gossip_addressing.h"
 #include "core/link_stats.h"
 #include "core/radio.h"
 
@@ -39,47 +39,14 @@ namespace swarm::dds {
 // otherwise. For readers that drop copies meant for others.
 bool gossip_destination(const ddsi_serdata* sd, uint32_t* out);
 
-// How a robot addresses its gossip (docs/distributed.md, "What the start-up
-// costs"). Discovery announces every writer to every participant, so the
-// swarm's writers, not its messages, decide the start-up on unicast.
-enum class GossipWriters {
-  // A writer per destination partition, made at start for every peer
-  // (RadioDef::peers, up to max_writers): N x (N-1) writers, all discovered
-  // before the run, none during it.
-  kAll,
-  // The same writers made on first use, at most max_writers of them (the
-  // least recently used goes): the robot starts once it knows the swarm's
-  // N readers, and pays for each new writer's discovery during the run.
-  kCache,
-  // The robots in RadioDef::groups groups (robot d in group d mod G), a
-  // writer per group, made at start like kAll's: min(G, N-1) writers per
-  // robot, N x G in the swarm. A message goes to every robot of its
-  // destination's group, and each reader keeps only what is addressed to
-  // it (read from the serialized sample's first field; nothing else of a
-  // foreign copy is decoded): on unicast about N/G copies travel. G = 1 is one
-  // writer per robot and every message to all.
-  kGroups,
-};
-
-// "all", "cache", "groups"; false for anything else.
-bool parse_gossip_writers(const std::string& s, GossipWriters* out);
-const char* to_string(GossipWriters w);
-
-// The partitions that carry the gossip to robots 0 .. receivers-1 (0: to
-// every robot): theirs (kAll, kCache) and their groups' in a swarm whose
-// robots address it in `groups` groups (kGroups). What the inspector reads:
-// a partition no writer uses costs nothing.
-std::vector<std::string> gossip_partitions(uint32_t receivers, uint32_t groups);
-
-struct RadioDef {
+// How messages find their destination is the GossipAddressing part
+// (core/gossip_addressing.h).
+struct RadioDef : GossipAddressing {
   uint32_t domain = 1;        // the radio domain id
   NetworkDef net;
   int xmit_loss_permille = 0; // Cyclone drops this share of outgoing packets
   GossipLimits limits;
   size_t max_queue = 256;     // received, not yet handed over; beyond, dropped (counted)
-  GossipWriters writers = GossipWriters::kGroups;
-  uint32_t groups = kDefaultCacheSize;  // kGroups: G >= 1 (robot_node: the newscast cache size c)
-  size_t max_writers = 64;
   // The swarm's robots. kAll makes a writer at start for each, so that
   // discovery of the swarm's writers happens before the run, not during it:
   // made lazily, each new writer's discovery traffic costs the running swarm
@@ -104,13 +71,7 @@ struct RadioCounters {
 // writers made, N evicted": a robot's last log line about its radio.
 std::string to_string(const RadioCounters& c);
 
-// robot_node's --gossip-writers, --gossip-groups and --max-gossip-writers
-// into `def` (defaults: groups of the newscast cache size; 64 writers, 2 x
-// the cache size with kCache). "" or what is wrong, for the user.
-std::string parse_gossip_flags(const util::Flags& flags, uint32_t robots, uint32_t cache_size,
-                               RadioDef* def);
-
-class DdsRadio : public Radio {
+class DdsRadio : public CountingRadio {
  public:
   DdsRadio(uint32_t self, const RadioDef& def);
   ~DdsRadio() override;
@@ -119,9 +80,9 @@ class DdsRadio : public Radio {
   void receive(uint32_t node, uint64_t now, std::vector<GossipMessage>& out) override;
 
   RadioCounters counters() const;
-  // Per peer: what we sent it, and what it sent us as the sequence
-  // numbers tell (core/link_stats.h).
-  std::vector<LinkCount> links() const;
+  std::vector<LinkCount> links() const override;
+  uint64_t dropped() const override { return counters().dropped(); }
+  std::string summary() const override { return to_string(counters()); }
   // Peers both ways matched: our writer to them found their reader, and
   // their writer to us found ours (the smaller of the two counts).
   uint32_t matched_peers() const;
@@ -155,12 +116,6 @@ class DdsRadio : public Radio {
   static void on_data_available(dds_entity_t reader, void* arg);
   void take(dds_entity_t reader);  // every gossip sample, ours into inbox_
   void decode(const ddsi_serdata* sd);  // one of ours
-  // Where a message to robot `dest` is written: its own partition, or its
-  // group's (kGroups).
-  uint32_t group_of(uint32_t dest) const;
-  std::string partition_of_group(uint32_t group) const;
-  // The groups robot `r` writes to at start (kAll, kGroups), at most max_writers.
-  std::vector<uint32_t> groups_written_by(uint32_t r) const;
   Entity& writer_for(uint32_t group);
   uint32_t matched_peers_locked() const;  // writers_mu_ held
 

@@ -176,7 +176,7 @@ Json tick_summary(const Views& v) {
   Json slowest = Json::array();
   for (const auto& [robot, n] : s.slowest) slowest.push_back(Json{{"robot", robot}, {"last", n}});
   Json hist = Json::array();
-  for (int k = 0; k < monitor::TickWatch::kBuckets; ++k) {
+  for (int k = 0; k < TickWatch::kBuckets; ++k) {
     if (s.histogram[k]) {
       hist.push_back(Json{{"from_us", k == 0 ? 0 : (uint64_t{1} << k)}, {"to_us", (uint64_t{2} << k)},
                           {"ticks", s.histogram[k]}});

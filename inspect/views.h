@@ -1,7 +1,7 @@
 #pragma once
 // swarm_inspect's views (docs/inspect.md): what every command shows, made
 // from the samples and discovery data it saw (core/inspected.h). The
-// watchers are the monitor's own (monitor/tick_watch.h, link_watch.h,
+// watchers are the monitor's own (core/tick_watch.h, link_watch.h,
 // overlay.h) and inspect/'s; each view is rows of JSON, which
 // inspect/print.h prints as JSON Lines or a table. Pure: no DDS here.
 
@@ -15,7 +15,7 @@
 #include "inspect/spread_watch.h"
 #include "inspect/topic_rates.h"
 #include "monitor/link_watch.h"
-#include "monitor/tick_watch.h"
+#include "core/tick_watch.h"
 
 namespace swarm::inspect {
 
@@ -37,7 +37,7 @@ struct Views {
 
   TopicRates rates;
   std::vector<std::string> topics;
-  monitor::TickWatch ticks;
+  TickWatch ticks;
   monitor::LinkWatch links;
   SpreadWatch spread;
   std::map<uint32_t, double> stats_at;           // robot -> when its stats last came

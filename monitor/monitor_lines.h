@@ -7,7 +7,7 @@
 #include <string>
 
 #include "monitor/monitor_node.h"
-#include "monitor/tick_watch.h"
+#include "core/tick_watch.h"
 
 namespace swarm::monitor {
 

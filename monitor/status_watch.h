@@ -10,7 +10,7 @@
 
 #include "core/bus.h"
 #include "monitor/link_watch.h"
-#include "monitor/tick_watch.h"
+#include "core/tick_watch.h"
 
 namespace swarm::monitor {
 

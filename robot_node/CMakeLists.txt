@@ -10,6 +10,8 @@ add_library(swarm_robot STATIC
   state_codec.cc
   joiner.cc
   robot_checkpoint.cc
+  robot_process.cc
+  robot_flags.cc
 )
 add_library(swarm::robot ALIAS swarm_robot)
 target_link_libraries(swarm_robot PUBLIC swarm::core swarm::util swarm::proto Eigen3::Eigen spdlog::spdlog)

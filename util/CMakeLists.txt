@@ -4,6 +4,7 @@
 add_library(swarm_util STATIC
   file_io.cc
   flags.cc
+  logging.cc
   line_reader.cc
   output_file.cc
   stop.cc

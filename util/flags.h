@@ -3,6 +3,7 @@
 // "--name=value" and boolean "--name". Unknown flags and missing values are
 // errors with a message; --help is always understood.
 
+#include <initializer_list>
 #include <map>
 #include <string>
 #include <vector>
@@ -28,5 +29,12 @@ class Flags {
   std::map<std::string, std::string> values_;
   std::vector<std::string> positional_;
 };
+
+// Lists of flag names (a library's and a program's own) as one.
+inline std::vector<std::string> flag_names(std::initializer_list<std::vector<std::string>> lists) {
+  std::vector<std::string> out;
+  for (const auto& l : lists) out.insert(out.end(), l.begin(), l.end());
+  return out;
+}
 
 }  // namespace swarm::util

@@ -15,6 +15,7 @@ add_library(swarm_world STATIC
   lockstep.cc
   join_desk.cc
   world_lines.cc
+  world_process.cc
 )
 add_library(swarm::world ALIAS swarm_world)
 target_include_directories(swarm_world PUBLIC ${PROJECT_SOURCE_DIR})

@@ -187,7 +187,7 @@ struct Answer : swarm::FrameHandler {
 int robot_on_bus(uint32_t id, uint32_t robots, uint32_t domain, bool multicast, bool mind) {
   NetworkDef net;
   net.multicast = multicast;
-  DdsBus bus(Role::kRobot, {domain, net, robots});
+  DdsBus bus(swarm::Role::kRobot, {domain, net, robots});
   bus.set_frame_slot(id);
   std::vector<uint32_t> peers;
   swarm::robot::Robot robot(id, swarm::robot::RobotDef{}, 1, nullptr, peers);

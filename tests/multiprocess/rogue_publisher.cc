@@ -49,7 +49,7 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 class SwarmClock {
  public:
   SwarmClock(uint32_t domain, uint32_t robots, const swarm::dds::NetworkDef& net)
-      : bus_(swarm::dds::Role::kMonitor, {domain, net, robots, false, "role=rogue"}) {
+      : bus_(swarm::Role::kMonitor, {domain, net, robots, false, "role=rogue"}) {
     bus_.add(static_cast<swarm::StatusHandler*>(&last_));
   }
   std::optional<uint64_t> now() {
@@ -145,7 +145,7 @@ int main(int argc, char** argv) {
       return tick = *t + offset;
     };
     if (what == "frame" || what == "finished") {
-      DdsBus bus(swarm::dds::Role::kWorld, {body, net, n, false, "role=rogue"});
+      DdsBus bus(swarm::Role::kWorld, {body, net, n, false, "role=rogue"});
       // Every robot's frame reader, and for a status the monitor's reader.
       if (!await([&] { return bus.lockstep_matched() >= n && (what == "frame" || bus.status_readers() >= 1); })) {
         return 1;
@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
       }
       bus.wait_for_acks(DDS_SECS(10));  // bounded; every matched reader has it then
     } else if (what == "report" || what == "fitness") {
-      DdsBus bus(swarm::dds::Role::kRobot, {body, net, n, false, "role=rogue"});
+      DdsBus bus(swarm::Role::kRobot, {body, net, n, false, "role=rogue"});
       // The monitor's report reader must know our writer: what we write
       // before, and then leave, it never sees.
       if (!await([&] { return bus.report_readers() >= 1; })) return 1;

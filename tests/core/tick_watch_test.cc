@@ -1,8 +1,8 @@
-#include "monitor/tick_watch.h"
+#include "core/tick_watch.h"
 
 #include <gtest/gtest.h>
 
-namespace swarm::monitor {
+namespace swarm {
 namespace {
 
 WorldStatus status(uint64_t tick, uint64_t latency_us, uint32_t slowest, uint64_t deadlines,
@@ -82,4 +82,4 @@ TEST(TickWatchTest, WindowsAddUpToTheStatusesTheyHold) {
 }
 
 }  // namespace
-}  // namespace swarm::monitor
+}  // namespace swarm

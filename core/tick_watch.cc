@@ -1,9 +1,9 @@
-#include "monitor/tick_watch.h"
+#include "core/tick_watch.h"
 
 #include <algorithm>
 #include <bit>
 
-namespace swarm::monitor {
+namespace swarm {
 namespace {
 
 int bucket_of(uint64_t us) {
@@ -93,4 +93,4 @@ TickWatch::Summary TickWatch::summary(size_t top) const {
   return out;
 }
 
-}  // namespace swarm::monitor
+}  // namespace swarm

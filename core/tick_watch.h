@@ -13,7 +13,7 @@
 
 #include "core/messages.h"
 
-namespace swarm::monitor {
+namespace swarm {
 
 class TickWatch {
  public:
@@ -48,4 +48,4 @@ class TickWatch {
   uint64_t deadlines_first_ = 0;        // the count before the first tick seen
 };
 
-}  // namespace swarm::monitor
+}  // namespace swarm

@@ -1,0 +1,79 @@
+#include "dds/network_flags.h"
+
+#include <cstdlib>
+
+#include "util/file_io.h"
+#include "util/text.h"
+
+namespace swarm::dds {
+
+std::vector<std::string> network_flag_names() { return {"domain", "dds-config", "secure"}; }
+std::vector<std::string> network_bool_flag_names() { return {"multicast"}; }
+
+std::string load_network_flags(const util::Flags& flags, uint32_t* domain_out, NetworkDef* net_out) {
+  NetworkDef net;
+  const char* env = std::getenv("SWARM_DOMAIN");
+  const std::string domain = flags.get("domain", env ? env : "0");
+  uint64_t d = 0;
+  if (!util::parse_u64(domain, &d) || d > 229) {
+    return "--domain must be a whole number in [0, 229], got '" + domain + "'";
+  }
+  net.multicast = flags.has("multicast");
+  if (net.multicast && flags.has("dds-config")) {
+    return "--multicast changes the built-in configuration; with --dds-config, say multicast in that file";
+  }
+  if (flags.has("dds-config") && !util::read_file(flags.get("dds-config"), &net.config_xml)) {
+    return "cannot read --dds-config " + flags.get("dds-config");
+  }
+  const char* secure = std::getenv("SWARM_SECURE");
+  net.security.dir = flags.get("secure", secure ? secure : "");
+  *domain_out = static_cast<uint32_t>(d);
+  *net_out = std::move(net);
+  return "";
+}
+
+std::string check_unicast_capacity(uint32_t robots, const NetworkDef& net) {
+  if (net.multicast || !net.config_xml.empty() || static_cast<int>(robots) + 5 <= net.max_participant_index) {
+    return "";
+  }
+  return "a unicast swarm on one host holds at most " + std::to_string(net.max_participant_index - 5) +
+         " robots (Cyclone numbers 2 ports per participant within 250 per domain), not " +
+         std::to_string(robots) + "; run it with multicast (--multicast, or launch/swarm_launch.sh --netns)";
+}
+
+bool set_security_identity(const char* program, const std::string& identity, NetworkDef* net, std::ostream& err) {
+  if (net->security.dir.empty()) return true;
+  net->security.identity = identity;
+  if (auto why = check_security(net->security); !why.empty()) {
+    err << program << ": --secure: " << why << "\n";
+    return false;
+  }
+  err << program << ": DDS Security on, presenting " << identity << " (" << net->security.dir << ")\n";
+  return true;
+}
+
+std::string parse_gossip_flags(const util::Flags& flags, uint32_t robots, uint32_t cache_size,
+                               GossipAddressing* def) {
+  if (!parse_gossip_writers(flags.get("gossip-writers", "groups"), &def->writers)) {
+    return "--gossip-writers must be all, cache or groups, got '" + flags.get("gossip-writers") + "'";
+  }
+  def->max_writers = def->writers == GossipWriters::kCache ? 2ull * cache_size : 64;
+  def->groups = cache_size;
+  uint64_t v = 0;
+  if (flags.has("gossip-groups")) {
+    if (!util::parse_u64(flags.get("gossip-groups"), &v) || v == 0 || v > robots) {
+      return "--gossip-groups must be in [1, " + std::to_string(robots) + "], got '" +
+             flags.get("gossip-groups") + "'";
+    }
+    def->groups = static_cast<uint32_t>(v);
+  }
+  if (flags.has("max-gossip-writers")) {
+    if (!util::parse_u64(flags.get("max-gossip-writers"), &v) || v == 0) {
+      return "--max-gossip-writers must be >= 1, got '" + flags.get("max-gossip-writers") + "'";
+    }
+    def->max_writers = v;
+  }
+  return "";
+}
+
+}  // namespace swarm::dds
