@@ -12,7 +12,7 @@
 #include "dds/dds_bus.h"
 #include "dds/network_flags.h"
 #include "experiment/experiment.h"
-#include "experiment/run_summary.h"
+#include "experiment/process_defs.h"
 #include "monitor/monitor_process.h"
 #include "util/logging.h"
 #include "util/stop.h"
@@ -87,27 +87,12 @@ int main(int argc, char** argv) {
   swarm::util::log_to_file(flags.get("log", setup.out_dir + "/monitor.log"), "monitor");
   swarm::util::install_stop_handlers();
 
-  swarm::monitor::MonitorProcessDef def;
-  def.robots = robots;
-  def.ticks = setup.ticks;
-  def.metrics = setup.metrics;
-  def.phases = setup.world.schedule;
-  def.outputs = setup.outputs;
-  def.out_dir = setup.out_dir;
-  def.experiment = exp::effective_experiment(setup);
-  def.limits = exp::report_limits(setup);
-  def.faults = setup.faults.any();
+  swarm::monitor::MonitorProcessDef def = exp::monitor_process_def(setup);
   def.wait_reports_s = static_cast<double>(wait_ms) / 1000.0;
   def.idle_s = static_cast<double>(idle_s);
   def.start_s = static_cast<double>(start_s);
-  const auto summarize = [&setup](const swarm::monitor::MonitorResult& r) {
-    auto s = exp::make_summary(setup, *r.metrics, r.ticks_done, r.wall_s, r.wall_s > 0 ? r.ticks_done / r.wall_s : 0,
-                               r.plants_eaten, r.collisions);
-    if (r.faults) exp::set_radio_faults(*r.faults, &s);
-    return s;
-  };
   try {
-    swarm::monitor::MonitorProcess monitor(def, summarize, swarm::util::stop_flag(), std::cerr);
+    swarm::monitor::MonitorProcess monitor(def, exp::summarize(setup), swarm::util::stop_flag(), std::cerr);
     if (const int status = monitor.open(swarm::util::steady_s); status != 0) return status;
     dds::DdsBus bus(swarm::Role::kMonitor, {dds::body_domain(domain), net, robots, true,
                                             swarm::format_identity(swarm::this_process("monitor"))});

@@ -17,6 +17,7 @@
 #include "dds/dds_radio.h"
 #include "dds/network_flags.h"
 #include "experiment/experiment.h"
+#include "experiment/process_defs.h"
 #include "robot_node/robot_flags.h"
 #include "robot_node/robot_process.h"
 #include "util/logging.h"
@@ -50,7 +51,7 @@ int main(int argc, char** argv) {
   dds::NetworkDef net;
   std::string why = dds::load_network_flags(flags, &domain, &net);
   if (why.empty()) why = dds::check_unicast_capacity(robots, net);
-  swarm::robot::RobotProcessDef def;
+  swarm::robot::RobotProcessDef def = swarm::experiment::robot_process_def(setup);
   uint64_t loss = 0;
   dds::RadioDef radio;
   if (why.empty()) why = swarm::robot::parse_robot_flags(flags, robots, &def, &loss);
@@ -64,14 +65,6 @@ int main(int argc, char** argv) {
   const std::string identity = def.id == Joiner::kAnyId ? std::string("robot") : "robot-" + std::to_string(def.id);
   if (!dds::set_security_identity("robot_node", identity, &net, std::cerr)) return 2;
   swarm::util::install_stop_handlers();
-  def.robots = robots;
-  def.ticks = setup.ticks;
-  def.seed = setup.seed;
-  def.robot = setup.robot;
-  def.gossip = setup.gossip;
-  def.faults = setup.faults;
-  def.out_dir = setup.out_dir;
-  swarm::plan_crashes(setup.crashes, robots, setup.seed, &def.crashes);  // make_setup checked it
 
   try {
     dds::DdsBus bus(swarm::Role::kRobot, {dds::body_domain(domain), net, robots, true,

@@ -11,6 +11,7 @@
 #include "dds/dds_bus.h"
 #include "dds/network_flags.h"
 #include "experiment/experiment.h"
+#include "experiment/process_defs.h"
 #include "util/logging.h"
 #include "util/stop.h"
 #include "util/text.h"
@@ -76,9 +77,7 @@ int main(int argc, char** argv) {
   swarm::util::log_to_file(flags.get("log", setup.out_dir + "/world_server.log"), "world_server");
   swarm::util::install_stop_handlers();
 
-  swarm::world::WorldProcessDef def;
-  def.world = setup.world;
-  def.ticks = setup.ticks;
+  swarm::world::WorldProcessDef def = swarm::experiment::world_process_def(setup);
   def.deadline_ns = static_cast<int64_t>(deadline_ms) * 1'000'000;
   def.start_timeout_s = static_cast<double>(start_timeout);
   try {

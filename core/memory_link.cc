@@ -10,7 +10,7 @@ namespace swarm {
 // other way: the delivery thread takes a link's mutex only with the net's
 // released, and actors take the net's inside their own.
 
-MemoryNet::MemoryNet() : thread_([this] { schedule(); }) {}
+MemoryNet::MemoryNet(int64_t latency_ns) : latency_ns_(latency_ns), thread_([this] { schedule(); }) {}
 
 MemoryNet::~MemoryNet() {
   {
@@ -72,21 +72,18 @@ bool MemoryNet::block(size_t a, Actor::State s, std::unique_lock<std::mutex>& lo
 
 void MemoryNet::send(MemoryLink* from, Role to, const Sample& s) {
   for (MemoryLink* l : links_) {
-    if (l != from && l->role_ == to) queue_.push_back({l, s});
+    if (l != from && l->role_ == to) queue_.push_back({l, now_ns_ + latency_ns_, s});
   }
   cv_.notify_all();
 }
 
 std::vector<MemoryNet::Actor*> MemoryNet::advance() {
-  int64_t earliest = INT64_MAX;
-  bool any = false;
+  int64_t earliest = queue_.empty() ? INT64_MAX : queue_.front().due_ns;
   for (const Actor& a : actors_) {
     if (a.state == Actor::State::kRunning) return {};
-    if (a.state == Actor::State::kGone) continue;
-    any = true;
-    earliest = std::min(earliest, a.deadline_ns);
+    if (a.state != Actor::State::kGone) earliest = std::min(earliest, a.deadline_ns);
   }
-  if (!any) return {};
+  if (earliest == INT64_MAX) return {};
   now_ns_ = std::max(now_ns_, earliest);
   std::vector<Actor*> woken;
   for (Actor& a : actors_) {
@@ -101,7 +98,7 @@ std::vector<MemoryNet::Actor*> MemoryNet::advance() {
 void MemoryNet::schedule() {
   std::unique_lock<std::mutex> g(mu_);
   while (!stopping_) {
-    if (!queue_.empty()) {
+    if (!queue_.empty() && queue_.front().due_ns <= now_ns_) {
       Delivery d = std::move(queue_.front());
       queue_.pop_front();
       delivering_ = d.to;
@@ -116,7 +113,9 @@ void MemoryNet::schedule() {
       cv_.notify_all();  // a close() may wait for it
       continue;
     }
+    const int64_t before = now_ns_;
     const std::vector<Actor*> woken = advance();
+    if (now_ns_ != before && woken.empty()) continue;  // a delivery is due now
     if (!woken.empty()) {
       waking_ = true;
       g.unlock();
@@ -181,7 +180,7 @@ MemoryLink::MemoryLink(MemoryNet& net, Role role, uint32_t robots)
   // robots alive still hold.
   if (role_ == Role::kMonitor) {
     for (MemoryLink* l : net_.links_) {
-      for (const auto& r : l->history_) net_.queue_.push_back({this, r});
+      for (const auto& r : l->history_) net_.queue_.push_back({this, net_.now_ns_ + net_.latency_ns_, r});
     }
   }
   net_.cv_.notify_all();
@@ -208,12 +207,17 @@ void MemoryLink::sever() {
   std::erase(net_.links_, this);
   std::erase_if(net_.queue_, [this](const MemoryNet::Delivery& d) { return d.to == this; });
   history_.clear();
-  // Its thread, wherever it waits, wakes to throw.
-  MemoryNet::Actor& a = net_.actors_[actor_];
-  if (a.state != MemoryNet::Actor::State::kGone) a.state = MemoryNet::Actor::State::kRunning;
+  // Its thread, wherever it waits, wakes to throw; the time no longer
+  // waits for it.
+  net_.actors_[actor_].state = MemoryNet::Actor::State::kGone;
   cv_.notify_all();
   poll_cv_.notify_all();
   net_.cv_.notify_all();
+}
+
+bool MemoryLink::severed() const {
+  std::lock_guard<std::mutex> g(net_.mu_);
+  return severed_;
 }
 
 void MemoryLink::publish(const Frame& f) {
@@ -260,10 +264,6 @@ void MemoryLink::publish(const LockstepWindow&) {}  // for watchers; no process 
 
 int MemoryLink::poll(int64_t timeout_ns) {
   std::unique_lock<std::mutex> lock(mu_);
-  const auto severed = [this] {
-    std::lock_guard<std::mutex> g(net_.mu_);
-    return severed_;
-  };
   if (timeout_ns > 0) {
     net_.block(actor_, MemoryNet::Actor::State::kPolling, lock, poll_cv_, timeout_ns,
                [&] { return !inbox_.empty() || severed(); });
@@ -293,10 +293,6 @@ int MemoryLink::poll(int64_t timeout_ns) {
 
 bool MemoryLink::wait_until(std::unique_lock<std::mutex>& lock, const std::function<bool()>& done,
                             int64_t timeout_ns) {
-  const auto severed = [this] {
-    std::lock_guard<std::mutex> g(net_.mu_);
-    return severed_;
-  };
   const bool ok = net_.block(actor_, MemoryNet::Actor::State::kWaiting, lock, cv_, timeout_ns,
                              [&] { return done() || severed(); });
   if (severed()) throw LinkSevered{};

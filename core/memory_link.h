@@ -8,21 +8,25 @@
 //    listener), under the receiving link's mutex; reports, statuses, joins
 //    and stats wait in the receiver's inbox for its poll(); the final status
 //    goes to the robots too (swarm_control);
-//  - nothing is lost, and a sample reaches only links that exist when it is
-//    sent (volatile), but for reports: a monitor that joins late is sent
-//    the last 1000 reports of every robot alive (transient-local);
+//  - nothing is lost, every sample takes the net's latency (50 us by
+//    default), in the order sent, and a sample reaches only links that
+//    exist when it is sent (volatile), but for reports: a monitor that joins
+//    late is sent the last 1000 reports of every robot alive
+//    (transient-local);
 //  - lockstep_matched(): the world counts the robots' links, a robot the
 //    world's; a link that closes or is severed is unmatched at once.
-// Time is virtual: it stands still while any process's thread runs or a
-// sample is on its way, and when every thread waits (in poll, wait_until
-// or sleep_for) it jumps to the earliest of their deadlines. A lockstep of
-// thousands of ticks takes no virtual time; a 30 s timeout takes no real
-// time. Tests of the processes' protocols (tests/protocol/) run in
-// milliseconds and do not depend on the machine's speed.
+// Time is virtual: it stands still while any process's thread runs, and
+// when every thread waits (in poll, wait_until or sleep_for) it jumps to
+// the next event: a sample's arrival or the earliest deadline. So what
+// happens, and when, does not depend on the machine's speed or load: a
+// tick of the lockstep takes two latencies, a 30 s timeout no real time,
+// and the tests of the processes' protocols (tests/protocol/) run in
+// milliseconds to seconds.
 //
-// Every link, and every Sleeper, must be made before the threads that use
-// them start waiting (the test's own thread holds the time still while it
-// sets them up), and closed when its thread is done.
+// Each link belongs to one thread, which must close it when it is done
+// with it: an open link whose thread does not wait holds the time still.
+// Make every link before the threads that use them start waiting (the
+// thread that makes it holds the time until it waits).
 
 #include <condition_variable>
 #include <cstdint>
@@ -45,7 +49,7 @@ struct LinkSevered {};
 
 class MemoryNet {
  public:
-  MemoryNet();
+  explicit MemoryNet(int64_t latency_ns = 50'000);
   ~MemoryNet();  // REQUIRES: every link closed
   MemoryNet(const MemoryNet&) = delete;
   MemoryNet& operator=(const MemoryNet&) = delete;
@@ -84,6 +88,7 @@ class MemoryNet {
   using Sample = std::variant<Frame, MotorCommand, EvaluationReport, WorldStatus, Join, JoinReply, RobotStats>;
   struct Delivery {
     MemoryLink* to;
+    int64_t due_ns;  // when it arrives
     Sample sample;
   };
   // A thread that may wait: a link's or a Sleeper's.
@@ -106,14 +111,15 @@ class MemoryNet {
   void send(MemoryLink* from, Role to, const Sample& s);
   void schedule();  // the delivery thread
   void deliver(Delivery& d);
-  // With mu_ held: every actor waits; jumps to the earliest deadline and
-  // returns those it wakes.
+  // With mu_ held: when every actor waits, moves the time on to the next
+  // event (a delivery or a deadline) and returns the actors it wakes.
   std::vector<Actor*> advance();
 
+  const int64_t latency_ns_;
   mutable std::mutex mu_;
   std::condition_variable cv_;
   int64_t now_ns_ = 0;
-  std::deque<Delivery> queue_;
+  std::deque<Delivery> queue_;  // in the order sent, so by arrival
   std::vector<MemoryLink*> links_;
   std::deque<Actor> actors_;  // stable addresses; by index
   MemoryLink* delivering_ = nullptr;  // the link a delivery is under way to
@@ -135,6 +141,7 @@ class MemoryLink : public NodeLink {
   // wait_until() throws LinkSevered. REQUIRES: the link's mutex held, as in
   // a handler (the crash plan's kill happens in a frame's dispatch).
   void sever();
+  bool severed() const;
 
   void publish(const Frame& f) override;
   void publish(const MotorCommand& m) override;

@@ -17,6 +17,7 @@ add_library(swarm_experiment STATIC
   config.cc
   experiment.cc
   run_summary.cc
+  process_defs.cc
 )
 add_library(swarm::experiment ALIAS swarm_experiment)
 target_link_libraries(swarm_experiment PUBLIC swarm::world swarm::robot swarm::monitor swarm::core swarm::util swarm::proto)

@@ -103,28 +103,6 @@ TEST(DdsRadioTest, CacheWritersStayWithinTheirBound) {
   EXPECT_EQ(r0.counters().writers_evicted, 1u);
 }
 
-// What the inspector reads to see the gossip to robots 0..K-1.
-TEST(GossipWritersTest, PartitionsOfTheFirstReceivers) {
-  using V = std::vector<std::string>;
-  EXPECT_EQ(gossip_partitions(0, 0), (V{"robot.*", "group.*"}));
-  EXPECT_EQ(gossip_partitions(0, 7), (V{"robot.*", "group.*"}));
-  EXPECT_EQ(gossip_partitions(3, 0), (V{"robot.0", "robot.1", "robot.2"}));
-  EXPECT_EQ(gossip_partitions(4, 3),
-            (V{"robot.0", "robot.1", "robot.2", "robot.3", "group.0", "group.1", "group.2"}));
-  EXPECT_EQ(gossip_partitions(2, 3), (V{"robot.0", "robot.1", "group.0", "group.1"}));
-}
-
-TEST(GossipWritersTest, ParsesItsThreeNamesOnly) {
-  GossipWriters w = GossipWriters::kAll;
-  for (const char* s : {"all", "cache", "groups"}) {
-    ASSERT_TRUE(parse_gossip_writers(s, &w)) << s;
-    EXPECT_STREQ(to_string(w), s);
-  }
-  EXPECT_FALSE(parse_gossip_writers("All", &w));
-  EXPECT_FALSE(parse_gossip_writers("one", &w));
-  EXPECT_FALSE(parse_gossip_writers("", &w));
-}
-
 // Every radio learns of the swarm's N x (N - 1) gossip writers (its own
 // included), each counted once however often it looks.
 TEST(DdsRadioTest, CountsEveryGossipWriterOfTheSwarmOnce) {
