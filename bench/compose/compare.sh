@@ -7,24 +7,24 @@
 #   bash bench/compose/compare.sh [--robots 50] [--ticks 4000] [--rounds 1]
 # Needs build/ (scripts/build.sh) and the image (docker/build-image.sh).
 set -euo pipefail
-root="$(cd "$(dirname "$0")/../.." && pwd)"
+# (--help prints lines 2-9 above: keep the help text there.)
+# shellcheck source=SCRIPTDIR/../lib.sh
+. "$(dirname "$0")/../lib.sh"
+root="$(bench_root)"
 robots=50; ticks=4000; rounds=1
 while [ $# -gt 0 ]; do
   case "$1" in
-    --robots) robots="$2"; shift 2 ;;
-    --ticks) ticks="$2"; shift 2 ;;
-    --rounds) rounds="$2"; shift 2 ;;
+    --robots) bench_value "$@"; robots="$2"; shift 2 ;;
+    --ticks) bench_value "$@"; ticks="$2"; shift 2 ;;
+    --rounds) bench_value "$@"; rounds="$2"; shift 2 ;;
     --help|-h) sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    *) echo "compare: unknown option $1" >&2; exit 2 ;;
+    *) bench_die 2 "compare: unknown option $1" ;;
   esac
 done
-work="$(mktemp -d /tmp/swarm-compare.XXXXXX)"
 project="swarmcompare$$"
-cleanup() {
-  "$root/docker/compose.sh" -p "$project" down --timeout 5 >/dev/null 2>&1 || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
+compose_down() { "$root/docker/compose.sh" -p "$project" down --timeout 5 >/dev/null 2>&1; }
+bench_work swarm-compare
+bench_on_exit compose_down
 
 # report NAME LAUNCH_EPOCH WORLD_LOG: prints start-up and ticks/s
 report() {
@@ -39,15 +39,15 @@ report() {
 for r in $(seq "$rounds"); do
   out="$work/script-$r"
   t0="$(date +%s.%N)"
-  "$root/launch/swarm_launch.sh" --robots "$robots" --out "$out" -- --ticks "$ticks" >/dev/null 2>&1
+  bench_launch --robots "$robots" --out "$out" -- --ticks "$ticks" >/dev/null 2>&1
   report script "$t0" "$out/world_server.log"
 
   out="$work/compose-$r"
   mkdir -p "$out"
   [ "$(id -u)" -eq 0 ] && chown 1000:1000 "$out"
   t0="$(date +%s.%N)"
-  SWARM_OUT="$out" SWARM_ROBOTS="$robots" SWARM_TICKS="$ticks" SWARM_DOMAIN=$(( (RANDOM % 100) * 2 + 20 )) \
+  bench_run env SWARM_OUT="$out" SWARM_ROBOTS="$robots" SWARM_TICKS="$ticks" SWARM_DOMAIN="$(bench_domain 100)" \
     "$root/docker/compose.sh" -p "$project" up --scale robot="$robots" --exit-code-from world >"$work/up-$r.log" 2>&1
   report compose "$t0" "$out/world_server.log"
-  "$root/docker/compose.sh" -p "$project" down --timeout 5 >/dev/null 2>&1
+  compose_down
 done

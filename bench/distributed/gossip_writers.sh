@@ -9,28 +9,27 @@
 # `secure` is the default addressing with DDS Security (swarm_launch.sh
 # --secure): its cost, side by side.
 set -uo pipefail
-here="$(cd "$(dirname "$0")" && pwd)"
-root="$(cd "$here/../.." && pwd)"
+# shellcheck source=SCRIPTDIR/../lib.sh
+. "$(dirname "$0")/../lib.sh"
+root="$(bench_root)"
 robots=50; ticks=8000; repeat=3; bin="$root/build"; modes="all groups:20 groups:10"; launch=(); extra=()
 while [ $# -gt 0 ]; do
   case "$1" in
-    --robots) robots="$2"; shift 2 ;;
-    --ticks) ticks="$2"; shift 2 ;;
-    --repeat) repeat="$2"; shift 2 ;;
-    --bin) bin="$2"; shift 2 ;;
-    --modes) modes="$2"; shift 2 ;;
+    --robots) bench_value "$@"; robots="$2"; shift 2 ;;
+    --ticks) bench_value "$@"; ticks="$2"; shift 2 ;;
+    --repeat) bench_value "$@"; repeat="$2"; shift 2 ;;
+    --bin) bench_value "$@"; bin="$2"; shift 2 ;;
+    --modes) bench_value "$@"; modes="$2"; shift 2 ;;
     --netns) launch+=(--netns); shift ;;
     --help|-h) echo "usage: $0 [--robots N] [--ticks N] [--repeat K] [--bin BUILD] [--modes 'all cache groups:G secure ...'] [--netns] [-- experiment flags]"; exit 0 ;;
     --) shift; extra=("$@"); break ;;
-    *) echo "unknown option $1" >&2; exit 2 ;;
+    *) bench_die 2 "unknown option $1" ;;
   esac
 done
 for m in $modes; do
-  case "$m" in all|cache|groups:[1-9]*|secure) ;; *) echo "unknown mode $m (all, cache, groups:G, secure)" >&2; exit 2 ;; esac
+  case "$m" in all|cache|groups:[1-9]*|secure) ;; *) bench_die 2 "unknown mode $m (all, cache, groups:G, secure)" ;; esac
 done
-work="$(mktemp -d /tmp/swarm-writers.XXXXXX)"
-trap 'rm -rf "$work"' EXIT
-median() { sort -n | awk '{a[NR]=$1} END {if (NR) print a[int((NR+1)/2)]; else print "?"}'; }
+bench_work swarm-writers
 # Sums field $2 (a word before which a number stands) over the robots' final radio lines.
 radio_sum() { cat "$1"/robots/robot-*.log 2>/dev/null | grep 'radio: .* sent, ' |
   grep -o "[0-9]* $2" | awk '{s += $1} END {print s + 0}'; }
@@ -39,7 +38,7 @@ echo "robots=$robots ticks=$ticks repetitions=$repeat modes: $modes"
 declare -A tps start
 for k in $(seq "$repeat"); do
   for m in $modes; do
-    base=$(( (RANDOM % 100) * 2 + 20 ))
+    base=$(bench_domain 100)
     out="$work/$m.$k"
     if [ "$m" = secure ]; then
       how=(--secure)
@@ -47,13 +46,13 @@ for k in $(seq "$repeat"); do
       how=(--gossip-writers "${m%%:*}")
       [ "${m#groups:}" != "$m" ] && how+=(--gossip-groups "${m#groups:}")
     fi
-    "$root/launch/swarm_launch.sh" --bin "$bin" --robots "$robots" --domain "$base" --out "$out" \
+    bench_launch --bin "$bin" --robots "$robots" --domain "$base" --out "$out" \
         "${how[@]}" "${launch[@]}" -- --ticks "$ticks" --seasons 2 "${extra[@]}" >/dev/null 2>&1
     rc=$?
-    t=$(grep "ticks in" "$out/logs/world_server.stderr" | tail -1 | grep -o '([0-9]* ticks/s)' | grep -o '[0-9]*')
-    s=$(grep -o "robots after [0-9.]*s" "$out/world_server.log" | grep -o "[0-9.]*s$")
+    t=$(bench_tps "$out")
+    s=$(bench_startup "$out")
     disc=$(cat "$out"/robots/robot-*.log 2>/dev/null | grep -o 'known ([0-9]* expected) after [0-9.]* s' |
-      grep -o '[0-9.]* s$' | grep -o '[0-9.]*' | median)
+      grep -o '[0-9.]* s$' | grep -o '[0-9.]*' | bench_median)
     echo "run $k $m: ${t:-?} ticks/s, start ${s:-?} (median robot's discovery ${disc} s);" \
          "gossip $(radio_sum "$out" sent) sent, $(radio_sum "$out" received) received;" \
          "writers $(radio_sum "$out" 'writers made') made, $(radio_sum "$out" evicted) evicted; launch exit $rc"
@@ -62,11 +61,11 @@ for k in $(seq "$repeat"); do
 done
 first="${modes%% *}"
 for m in $modes; do
-  line="median $m: $(for k in $(seq "$repeat"); do echo "${tps[$m.$k]}"; done | median) ticks/s, start-up"
-  line+=" $(for k in $(seq "$repeat"); do echo "${start[$m.$k]}"; done | median) s"
+  line="median $m: $(for k in $(seq "$repeat"); do echo "${tps[$m.$k]}"; done | bench_median) ticks/s, start-up"
+  line+=" $(for k in $(seq "$repeat"); do echo "${start[$m.$k]}"; done | bench_median) s"
   if [ "$m" != "$first" ]; then
-    r=$(for k in $(seq "$repeat"); do awk -v a="${tps[$m.$k]}" -v b="${tps[$first.$k]}" 'BEGIN {if (b > 0) printf "%.3f\n", a / b}'; done | median)
-    q=$(for k in $(seq "$repeat"); do awk -v a="${start[$m.$k]}" -v b="${start[$first.$k]}" 'BEGIN {if (b > 0) printf "%.3f\n", a / b}'; done | median)
+    r=$(for k in $(seq "$repeat"); do bench_ratio "${tps[$m.$k]}" "${tps[$first.$k]}"; done | bench_median)
+    q=$(for k in $(seq "$repeat"); do bench_ratio "${start[$m.$k]}" "${start[$first.$k]}"; done | bench_median)
     line+="; over $first pair by pair: ticks/s $r, start-up $q"
   fi
   echo "$line"

@@ -7,20 +7,21 @@
 # run's end, and the mean F_W over the 200,000 ticks before FROM, the last
 # 200,000 before TO and the run's last 200,000.
 set -uo pipefail
-[ $# -ge 1 ] || { echo "usage: $0 GRID_DIR [FROM TO]" >&2; exit 2; }
+# shellcheck source=SCRIPTDIR/../lib.sh
+. "$(dirname "$0")/../lib.sh"
+bench_positional 1 "usage: $0 GRID_DIR [FROM TO]" "$@"
 grid="$1"; from="${2:-1200000}"; to="${3:-1800000}"; span="${SPAN:-200000}"
-echo "| scenario | seeds | present (dead window) | largest component (dead window) | present (end) | largest component (end) | F_W before | F_W before TO | F_W at the run's end |"
-echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+bench_table_head scenario seeds: "present (dead window):" "largest component (dead window):" "present (end):" \
+  "largest component (end):" "F_W before:" "F_W before TO:" "F_W at the run's end:"
 for dir in "$grid"/*/; do
   name=$(basename "$dir")
   runs=()
   for run in "$dir"tau-adaptive/seed-*/; do
-    grep -q '"complete": true' "$run/summary.json" 2>/dev/null && runs+=("$run/timeseries.csv")
+    bench_complete "$run" && runs+=("$run/timeseries.csv")
   done
   [ ${#runs[@]} -gt 0 ] || continue
   ts="${runs[0]}"
-  colnum() { head -1 "$ts" | tr ',' '\n' | grep -nx "$1" | cut -d: -f1; }
-  awk -F, -v p="$(colnum robots_present)" -v l="$(colnum overlay_largest)" -v w="$(colnum fitness_w)" \
+  awk -F, -v p="$(bench_col "$ts" robots_present)" -v l="$(bench_col "$ts" overlay_largest)" -v w="$(bench_col "$ts" fitness_w)" \
       -v a="$from" -v b="$to" -v span="$span" -v name="$name" -v seeds="${#runs[@]}" '
     FNR == 1 { next }
     { if ($1 > last) last = $1; t[++n] = $1; fw[n] = $w; pr[n] = $p; lg[n] = $l }

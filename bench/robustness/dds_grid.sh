@@ -12,7 +12,9 @@
 # bench/robustness/grid_table.sh and crash_table.sh read them). Resumable:
 # a complete run is skipped, any other is run again from the start.
 set -uo pipefail
-here="$(cd "$(dirname "$0")" && pwd)"; root="$(cd "$here/../.." && pwd)"
+# shellcheck source=SCRIPTDIR/../lib.sh
+. "$(dirname "$0")/../lib.sh"
+root="$(bench_root)"
 usage() {
   echo "usage: $0 --out DIR [--robots N] [--ticks T] [--seeds 'S...'] [--cells 'loss00 loss50 burst50 crash10 ...'] [--bin BUILD]" >&2
   exit 2
@@ -20,12 +22,12 @@ usage() {
 out=""; robots=50; ticks=100000; seeds="1"; cells="loss00 loss10 loss20 loss30 loss50 loss70 loss90"; bin="$root/build"
 while [ $# -gt 0 ]; do
   case "$1" in
-    --out) out="$2"; shift 2 ;;
-    --robots) robots="$2"; shift 2 ;;
-    --ticks) ticks="$2"; shift 2 ;;
-    --seeds) seeds="$2"; shift 2 ;;
-    --cells) cells="$2"; shift 2 ;;
-    --bin) bin="$2"; shift 2 ;;
+    --out) bench_value "$@"; out="$2"; shift 2 ;;
+    --robots) bench_value "$@"; robots="$2"; shift 2 ;;
+    --ticks) bench_value "$@"; ticks="$2"; shift 2 ;;
+    --seeds) bench_value "$@"; seeds="$2"; shift 2 ;;
+    --cells) bench_value "$@"; cells="$2"; shift 2 ;;
+    --bin) bench_value "$@"; bin="$2"; shift 2 ;;
     --help|-h) usage ;;
     *) echo "dds_grid: unknown option $1" >&2; usage ;;
   esac
@@ -52,13 +54,13 @@ for cell in $cells; do
   for seed in $seeds; do
     k=$((k + 1))
     run="$out/$cell/tau-adaptive/seed-$seed"
-    if grep -q '"complete": true' "$run/summary.json" 2>/dev/null; then
+    if bench_complete "$run"; then
       echo "[$k/$total] $cell seed $seed: complete (skipped)" >&2; continue
     fi
     mkdir -p "$run"
     log="$out/$cell/seed-$seed.launch.log"  # beside the run: --force empties the run folder
     t0=$(date +%s)
-    bash "$root/launch/swarm_launch.sh" --bin "$bin" --robots "$robots" --out "$run" --force "${netns[@]}" \
+    bench_launch --bin "$bin" --robots "$robots" --out "$run" --force "${netns[@]}" \
         --radio-loss "$loss" --start-timeout 300 \
         -- --config "$config" --ticks "$ticks" --seed "$seed" >"$log" 2>&1
     rc=$?

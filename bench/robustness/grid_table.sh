@@ -10,36 +10,37 @@
 # item age of the last sample, and the plateau F_W (mean and 95% confidence
 # half-width, Student t). Complete runs only (summary.json "complete": true).
 set -uo pipefail
-[ $# -ge 1 ] || { echo "usage: $0 GRID_DIR [FROM_TICK]" >&2; exit 2; }
+# shellcheck source=SCRIPTDIR/../lib.sh
+. "$(dirname "$0")/../lib.sh"
+bench_positional 1 "usage: $0 GRID_DIR [FROM_TICK]" "$@"
 grid="$1"; from="${2:-100000}"
-# mawk has no asort: insertion sort of a[1..n], numerically.
-ISORT='function isort(a, n,   i, j, x) { for (i = 2; i <= n; i++) { x = a[i]; for (j = i - 1; j >= 1 && a[j] > x; j--) a[j + 1] = a[j]; a[j + 1] = x } }'
+ISORT="$(bench_awk_isort)"
 tq() {  # two-sided 95% t quantile for n-1 degrees of freedom
   awk -v d="$1" 'BEGIN { split("12.706 4.303 3.182 2.776 2.571 2.447 2.365 2.306 2.262 2.228", t, " ");
     print (d >= 1 && d <= 10) ? t[d] : 1.96 }'
 }
-echo "| scenario | seeds | loss measured | connected | median components | largest component | least in-degree | item age | plateau F_W (mean ± 95% CI) |"
-echo "|---|---:|---:|---:|---:|---:|---:|---:|---|"
+bench_table_head scenario seeds: "loss measured:" connected: "median components:" "largest component:" \
+  "least in-degree:" "item age:" "plateau F_W (mean ± 95% CI)"
 for sc in "$grid"/*/; do
   name=$(basename "$sc")
   rows=""
   for run in "$sc"tau-adaptive/seed-*/; do
     sum="$run/summary.json"; ts="$run/timeseries.csv"
-    grep -q '"complete": true' "$sum" 2>/dev/null || continue
+    bench_complete "$run" || continue
     plateau=$(grep -o '"plateau": [0-9.e-]*' "$sum" | head -1 | awk '{print $2}')
     faults=$(sed -n '/"radio_faults"/,/}/p' "$sum")
     sent=$(grep -o '"sent": "*[0-9]*' <<<"$faults" | grep -o '[0-9]*$')
     lost=$(grep -o '"dropped_loss": "*[0-9]*' <<<"$faults" | grep -o '[0-9]*$')
     if [ -z "${sent:-}" ] || [ "${sent:-0}" -eq 0 ]; then  # no wrapper: what the robots counted
-      gs=$(head -1 "$ts" | tr ',' '\n' | grep -nx gossip_sent | cut -d: -f1)
-      gr=$(head -1 "$ts" | tr ',' '\n' | grep -nx gossip_received | cut -d: -f1)
+      gs=$(bench_col "$ts" gossip_sent)
+      gr=$(bench_col "$ts" gossip_received)
       read -r sent lost < <(tail -n 1 "$ts" | awk -F, -v s="$gs" -v r="$gr" '{ print $s, $s - $r }')
       [ "${lost:-0}" -gt 0 ] || { sent=0; lost=0; }
     fi
-    c=$(head -1 "$ts" | tr ',' '\n' | grep -nx overlay_components | cut -d: -f1)
-    d=$(head -1 "$ts" | tr ',' '\n' | grep -nx overlay_min_in_degree | cut -d: -f1)
-    l=$(head -1 "$ts" | tr ',' '\n' | grep -nx overlay_largest | cut -d: -f1)
-    a=$(head -1 "$ts" | tr ',' '\n' | grep -nx mean_item_age | cut -d: -f1)
+    c=$(bench_col "$ts" overlay_components)
+    d=$(bench_col "$ts" overlay_min_in_degree)
+    l=$(bench_col "$ts" overlay_largest)
+    a=$(bench_col "$ts" mean_item_age)
     stats=$(awk -F, -v c="$c" -v d="$d" -v l="$l" -v a="$a" -v f="$from" "$ISORT"'
       NR > 1 && $1 >= f {
         n++; k += ($c == 1); comp[n] = $c; big += $l; if (n == 1 || $d < mind) mind = $d; age = $a }

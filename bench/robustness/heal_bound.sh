@@ -8,22 +8,22 @@
 # with one component (and in exchange periods of 100 ticks), then the median
 # and the largest. "never" when it does not heal within the run.
 set -uo pipefail
-here="$(cd "$(dirname "$0")" && pwd)"
-root="$(cd "$here/../.." && pwd)"
+# shellcheck source=SCRIPTDIR/../lib.sh
+. "$(dirname "$0")/../lib.sh"
+root="$(bench_root)"
 robots=10; seeds=20; bin="$root/build"; ticks=24000; seed_contact=0
 while [ $# -gt 0 ]; do
   case "$1" in
-    --robots) robots="$2"; shift 2 ;;
-    --seeds) seeds="$2"; shift 2 ;;
-    --ticks) ticks="$2"; shift 2 ;;
-    --bin) bin="$2"; shift 2 ;;
-    --seed-contact) seed_contact="$2"; shift 2 ;;
+    --robots) bench_value "$@"; robots="$2"; shift 2 ;;
+    --seeds) bench_value "$@"; seeds="$2"; shift 2 ;;
+    --ticks) bench_value "$@"; ticks="$2"; shift 2 ;;
+    --bin) bench_value "$@"; bin="$2"; shift 2 ;;
+    --seed-contact) bench_value "$@"; seed_contact="$2"; shift 2 ;;
     --help|-h) echo "usage: $0 [--robots N] [--seeds K] [--ticks T] [--seed-contact P] [--bin BUILD]"; exit 0 ;;
-    *) echo "unknown option $1" >&2; exit 2 ;;
+    *) bench_die 2 "unknown option $1" ;;
   esac
 done
-work="$(mktemp -d /tmp/swarm-heal.XXXXXX)"
-trap 'rm -rf "$work"' EXIT
+bench_work swarm-heal
 cat >"$work/exp.txtpb" <<CFG
 robots: $robots
 ticks: $ticks
@@ -34,10 +34,10 @@ newscast { seed_contact: $seed_contact }
 CFG
 : >"$work/heals"
 for s in $(seq "$seeds"); do
-  "$bin/bin/swarm_run" --config "$work/exp.txtpb" --seed "$s" --out "$work/run-$s" --quiet >/dev/null 2>&1 ||
+  bench_run "$bin/bin/swarm_run" --config "$work/exp.txtpb" --seed "$s" --out "$work/run-$s" --quiet >/dev/null 2>&1 ||
     { echo "seed $s: swarm_run failed" >&2; exit 1; }
   ts="$work/run-$s/timeseries.csv"
-  c=$(head -1 "$ts" | tr ',' '\n' | grep -nx overlay_components | cut -d: -f1)
+  c=$(bench_col "$ts" overlay_components)
   split=$(awk -F, -v c="$c" 'NR > 1 && $1 >= 6000 && $1 < 12000 && $c > 1 { n++ } END { print n + 0 }' "$ts")
   heal=$(awk -F, -v c="$c" 'NR > 1 && $1 >= 12000 && $c == 1 { print $1 - 12000; exit }' "$ts")
   echo "seed $s: split in $split samples during the partition; one component ${heal:-never} ticks after the heal${heal:+ ($(awk -v h="$heal" 'BEGIN { printf "%.1f", h / 100 }') periods)}"

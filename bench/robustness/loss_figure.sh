@@ -6,11 +6,13 @@
 # as a CSV beside it.
 # usage: bench/robustness/loss_figure.sh GRID_DIR OUT.png
 set -uo pipefail
-here="$(cd "$(dirname "$0")" && pwd)"
-grid="${1:?usage: $0 GRID_DIR OUT.png}"; png="${2:?usage: $0 GRID_DIR OUT.png}"
-command -v gnuplot >/dev/null || { echo "gnuplot not found (apt-get install gnuplot-nox)" >&2; exit 2; }
+# shellcheck source=SCRIPTDIR/../lib.sh
+. "$(dirname "$0")/../lib.sh"
+bench_positional 2 "usage: $0 GRID_DIR OUT.png" "$@"
+grid="$1"; png="$2"
+bench_need_command gnuplot "apt-get install gnuplot-nox"
 csv="${png%.png}.csv"
-table=$(bash "$here/grid_table.sh" "$grid") || exit 2
+table=$(bash "$(bench_root)/bench/robustness/grid_table.sh" "$grid") || exit 2
 # | season1-loss50 | 5 | 50.0% | 0.98 | 1 | 0 | 419 | 0.254 ± 0.016 |
 echo "kind,loss_percent,connected,plateau_fw,ci95" >"$csv"
 awk -F'|' '$2 ~ /season1-(loss|burst)[0-9]+/ {

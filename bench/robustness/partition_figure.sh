@@ -6,13 +6,15 @@
 # the crash grid's figure uses the same script, WINDOW=dead.
 # usage: bench/robustness/partition_figure.sh RUNS OUT.png [FROM_TICK TO_TICK] [SCENARIO...]
 set -uo pipefail
-runs="${1:?usage: $0 RUNS OUT.png [FROM TO] [SCENARIO...]}"
-png="${2:?usage: $0 RUNS OUT.png [FROM TO] [SCENARIO...]}"
+# shellcheck source=SCRIPTDIR/../lib.sh
+. "$(dirname "$0")/../lib.sh"
+bench_positional 2 "usage: $0 RUNS OUT.png [FROM TO] [SCENARIO...]" "$@"
+runs="$1"; png="$2"
 from="${3:-1200000}"; to="${4:-1800000}"
 shift $(( $# < 4 ? $# : 4 ))
 scenarios=("$@")
 [ ${#scenarios[@]} -eq 0 ] && scenarios=(season1-partition season1-partition-seed-contact)
-command -v gnuplot >/dev/null || { echo "gnuplot not found (apt-get install gnuplot-nox)" >&2; exit 2; }
+bench_need_command gnuplot "apt-get install gnuplot-nox"
 csv="${png%.png}.csv"
 echo "scenario,tick,fitness_w,overlay_components,seeds" >"$csv"
 for s in "${scenarios[@]}"; do

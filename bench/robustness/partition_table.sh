@@ -7,16 +7,18 @@
 # ("never" within the run), and the mean F_W over the 200,000 ticks before
 # the partition, its last 200,000 ticks and the run's last 200,000.
 set -uo pipefail
-[ $# -ge 1 ] || { echo "usage: $0 GRID_DIR [FROM TO]" >&2; exit 2; }
+# shellcheck source=SCRIPTDIR/../lib.sh
+. "$(dirname "$0")/../lib.sh"
+bench_positional 1 "usage: $0 GRID_DIR [FROM TO]" "$@"
 grid="$1"; from="${2:-1200000}"; to="${3:-1800000}"
-echo "| scenario | seed | split (2nd half) | one component again after | F_W before | F_W at its end | F_W at the run's end |"
-echo "|---|---:|---:|---|---:|---:|---:|"
+bench_table_head scenario seed: "split (2nd half):" "one component again after" "F_W before:" "F_W at its end:" \
+  "F_W at the run's end:"
 for run in "$grid"/*/tau-adaptive/seed-*/; do
-  grep -q '"complete": true' "$run/summary.json" 2>/dev/null || continue
+  bench_complete "$run" || continue
   ts="$run/timeseries.csv"
   name=$(basename "$(dirname "$(dirname "$run")")"); seed=$(basename "$run"); seed=${seed#seed-}
-  c=$(head -1 "$ts" | tr ',' '\n' | grep -nx overlay_components | cut -d: -f1)
-  w=$(head -1 "$ts" | tr ',' '\n' | grep -nx fitness_w | cut -d: -f1)
+  c=$(bench_col "$ts" overlay_components)
+  w=$(bench_col "$ts" fitness_w)
   awk -F, -v c="$c" -v w="$w" -v a="$from" -v b="$to" -v name="$name" -v seed="$seed" '
     NR == 1 { next }
     { last = $1; t[NR] = $1; fw[NR] = $w }

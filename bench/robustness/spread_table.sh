@@ -7,24 +7,25 @@
 # seeds: how many, the share whose lineage reached 50% and 90% of the
 # robots, and the median and 90th percentile of the ticks it took.
 set -uo pipefail
-[ $# -ge 1 ] || { echo "usage: $0 GRID_DIR [EVERY_TICKS] [FROM_TICK] [BUILD]" >&2; exit 2; }
+# shellcheck source=SCRIPTDIR/../lib.sh
+. "$(dirname "$0")/../lib.sh"
+bench_positional 1 "usage: $0 GRID_DIR [EVERY_TICKS] [FROM_TICK] [BUILD]" "$@"
 grid="$1"; every="${2:-2000}"; from="${3:-100000}"
-report="${4:-$(cd "$(dirname "$0")/../.." && pwd)/build}/bin/swarm_report"
-echo "| scenario | seeds | founders | reached 50% | ticks to 50%: median, 90th pct | reached 90% | ticks to 90%: median, 90th pct |"
-echo "|---|---:|---:|---:|---|---:|---|"
+report="${4:-$(bench_root)/build}/bin/swarm_report"
+bench_table_head scenario seeds: founders: "reached 50%:" "ticks to 50%: median, 90th pct" "reached 90%:" \
+  "ticks to 90%: median, 90th pct"
 for sc in "$grid"/*/; do
   name=$(basename "$sc")
   seeds=0
   all=""
   for run in "$sc"tau-adaptive/seed-*/; do
-    grep -q '"complete": true' "$run/summary.json" 2>/dev/null || continue
+    bench_complete "$run" || continue
     [ -f "$run/evaluations.csv" ] || [ -f "$run/evaluations.csv.zst" ] || continue
     seeds=$((seeds + 1))
     all+=$("$report" --spread "$run" --every-ticks "$every" --csv | awk -F, -v f="$from" 'NR > 1 && $1 >= f')$'\n'
   done
   [ $seeds -gt 0 ] || continue
-  printf '%s' "$all" | awk -F, -v name="$name" -v seeds="$seeds" '
-    function isort(v, k,   i, j, x) { for (i = 2; i <= k; i++) { x = v[i]; for (j = i - 1; j >= 1 && v[j] > x; j--) v[j + 1] = v[j]; v[j + 1] = x } }
+  printf '%s' "$all" | awk -F, -v name="$name" -v seeds="$seeds" "$(bench_awk_isort)"'
     function q(v, k, p) { return k ? v[int((k - 1) * p) + 1] : "-" }
     NF >= 6 { n++; if ($5 != "") h[++nh] = $5; if ($6 != "") g[++ng] = $6 }
     END { isort(h, nh); isort(g, ng)
