@@ -1,6 +1,6 @@
 // swarm_inspect: a DDS traffic inspector that knows the swarm (issue 15,
 // docs/inspect.md). A passive participant on a live swarm's body and radio
-// domains (dds/dds_inspect.h) that feeds the views (inspect/views.h) and
+// domains (dds/dds_inspector.h) that feeds the views (inspect/views.h) and
 // prints them (inspect/print.h); here: flags, the watch loop, record and
 // replay.
 #include <spawn.h>
@@ -14,7 +14,9 @@
 #include <thread>
 
 #include "apps/process.h"
-#include "dds/dds_inspect.h"
+#include "dds/dds_inspector.h"
+#include "dds/dds_replayer.h"
+#include "dds/dds_topics.h"
 #include "util/file_io.h"
 #include "util/stop.h"
 #include "util/wall_clock.h"

@@ -1,7 +1,7 @@
 #pragma once
 // What swarm_inspect sees of a live swarm (issue 15), as plain data: the
 // participants and endpoints that discovery announced, and each sample
-// decoded with the swarm's own checks. dds/dds_inspect.h fills these
+// decoded with the swarm's own checks. dds/dds_inspector.h fills these
 // from Cyclone; inspect/ makes the views from them without DDS.
 
 #include <cstdint>

@@ -1,12 +1,15 @@
 # The Cyclone DDS edge (namespace swarm::dds): the only library that includes
 # a Cyclone header. RAII over the C API, the domains' configuration, wire
-# conversion, the DDS bus and radio, the inspector's participant.
+# conversion, the DDS bus and radio, the inspector's topics, participant and
+# replayer.
 add_library(swarm_dds STATIC
   dds_config.cc
   dds_convert.cc
   dds_bus.cc
   dds_radio.cc
-  dds_inspect.cc
+  dds_topics.cc
+  dds_inspector.cc
+  dds_replayer.cc
 )
 add_library(swarm::dds ALIAS swarm_dds)
 target_link_libraries(swarm_dds PUBLIC swarm::core swarm::util swarm_dds_idl CycloneDDS::ddsc Threads::Threads)

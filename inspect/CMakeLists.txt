@@ -1,6 +1,6 @@
 # swarm_inspect's pure part: samples as JSON, topic rates, endpoint checks,
 # the views and their printing.
-# No DDS here; common/dds_inspect is its edge, apps/swarm_inspect.cpp its main.
+# No DDS here; dds/dds_inspector and dds/dds_replayer are its edge, apps/swarm_inspect.cpp its main.
 find_package(nlohmann_json REQUIRED)
 add_library(swarm_inspect_lib STATIC
   sample_json.cc

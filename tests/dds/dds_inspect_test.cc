@@ -1,7 +1,8 @@
 // The inspector's DDS edge in one process: it flags what fails the swarm's
 // checks instead of dropping it, sees the radio's stamps, and a replayed
 // sample decodes to what was recorded. Each test has domains of its own.
-#include "dds/dds_inspect.h"
+#include "dds/dds_inspector.h"
+#include "dds/dds_replayer.h"
 
 #include <gtest/gtest.h>
 

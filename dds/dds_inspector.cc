@@ -1,58 +1,17 @@
-#include "dds/dds_inspect.h"
-
-#include "dds/dds_radio.h"
+#include "dds/dds_inspector.h"
 
 #include <dds/ddsi/ddsi_serdata.h>
 
-#include <unistd.h>
-
-#include <chrono>
 #include <cstring>
 #include <map>
 
 #include "dds/dds_bus.h"
+#include "dds/dds_radio.h"
+#include "dds/dds_topics.h"
 #include "util/wall_clock.h"
-#include "dds/dds_convert.h"
-#include "util/stop.h"
-#include "swarm_dds.h"
 
 namespace swarm::dds {
 namespace {
-
-// Generous bounds: the inspector shows a swarm of any size, and flags
-// what no swarm of ours would send rather than refusing to look.
-constexpr uint32_t kMaxRobots = 1u << 16;
-constexpr GossipLimits kInspectLimits{1024, 64, 1u << 16};
-
-struct TopicDef {
-  const char* name;
-  const dds_topic_descriptor_t* desc;
-  bool radio;
-};
-
-const std::vector<TopicDef>& topic_defs() {
-  static const std::vector<TopicDef> defs = {
-      {"swarm_frame", &swarm_dds_Frame_desc, false},
-      {"swarm_motor", &swarm_dds_Motor_desc, false},
-      {"swarm_status", &swarm_dds_WorldStatus_desc, false},
-      {"swarm_control", &swarm_dds_WorldStatus_desc, false},
-      {"swarm_report", &swarm_dds_EvaluationReport_desc, false},
-      {"swarm_robot_stats", &swarm_dds_RobotStats_desc, false},
-      {"swarm_lockstep", &swarm_dds_LockstepWindow_desc, false},
-      {"swarm_join", &swarm_dds_Join_desc, false},
-      {"swarm_join_reply", &swarm_dds_JoinReply_desc, false},
-      {"swarm_gossip", &swarm_dds_Gossip_desc, true},
-  };
-  return defs;
-}
-
-// Throws std::invalid_argument for a topic not of the swarm.
-const TopicDef* find_topic(const std::string& name) {
-  for (const auto& t : topic_defs()) {
-    if (name == t.name) return &t;
-  }
-  throw std::invalid_argument("unknown topic " + name);
-}
 
 std::string guid_text(const dds_guid_t& g) {
   static const char* hex = "0123456789abcdef";
@@ -65,102 +24,7 @@ std::string guid_text(const dds_guid_t& g) {
   return s;
 }
 
-
-// The wire sample, decoded by Cyclone, then through the swarm's checks.
-template <class W, class F>
-void decode(const ddsi_serdata* sd, const dds_topic_descriptor_t* desc, InspectedSample* out,
-            F&& convert) {
-  W w;
-  std::memset(&w, 0, sizeof w);
-  if (!ddsi_serdata_to_sample(sd, &w, nullptr, nullptr)) {
-    out->why = "the serialized sample does not decode";
-    return;
-  }
-  out->why = convert(w, &out->message);
-  if (!out->why.empty()) out->message = std::monostate{};
-  dds_sample_free(&w, desc, DDS_FREE_CONTENTS);
-}
-
-void decode_sample(const std::string& topic, const ddsi_serdata* sd, const dds_topic_descriptor_t* desc,
-                   InspectedSample* out) {
-  if (topic == "swarm_frame") {
-    decode<swarm_dds_Frame>(sd, desc, out, [](const swarm_dds_Frame& w, Decoded* m) {
-      if (w.robots > kMaxRobots) return std::string("frame for ") + std::to_string(w.robots) + " robots";
-      Frame f;
-      auto why = from_wire(w, w.robots, &f);
-      *m = std::move(f);
-      return why;
-    });
-  } else if (topic == "swarm_motor") {
-    decode<swarm_dds_Motor>(sd, desc, out, [](const swarm_dds_Motor& w, Decoded* m) {
-      MotorCommand c;
-      auto why = from_wire(w, &c);
-      *m = c;
-      return why;
-    });
-  } else if (topic == "swarm_status" || topic == "swarm_control") {
-    decode<swarm_dds_WorldStatus>(sd, desc, out, [](const swarm_dds_WorldStatus& w, Decoded* m) {
-      WorldStatus s;
-      auto why = from_wire(w, &s);
-      *m = s;
-      return why;
-    });
-  } else if (topic == "swarm_report") {
-    decode<swarm_dds_EvaluationReport>(sd, desc, out, [](const swarm_dds_EvaluationReport& w, Decoded* m) {
-      EvaluationReport r;
-      auto why = from_wire(w, kMaxRobots, &r);
-      *m = std::move(r);
-      return why;
-    });
-  } else if (topic == "swarm_robot_stats") {
-    decode<swarm_dds_RobotStats>(sd, desc, out, [](const swarm_dds_RobotStats& w, Decoded* m) {
-      RobotStats s;
-      auto why = from_wire(w, kMaxRobots, &s);
-      *m = std::move(s);
-      return why;
-    });
-  } else if (topic == "swarm_lockstep") {
-    decode<swarm_dds_LockstepWindow>(sd, desc, out, [](const swarm_dds_LockstepWindow& w, Decoded* m) {
-      LockstepWindow l;
-      auto why = from_wire(w, kMaxRobots, &l);
-      *m = std::move(l);
-      return why;
-    });
-  } else if (topic == "swarm_join") {
-    decode<swarm_dds_Join>(sd, desc, out, [](const swarm_dds_Join& w, Decoded* m) {
-      *m = JoinSample{w.nonce, w.robot_id, w.ready};
-      return std::string();
-    });
-  } else if (topic == "swarm_join_reply") {
-    decode<swarm_dds_JoinReply>(sd, desc, out, [](const swarm_dds_JoinReply& w, Decoded* m) {
-      *m = JoinSample{w.nonce, w.robot_id, w.ready};
-      return std::string();
-    });
-  } else if (topic == "swarm_gossip") {
-    decode<swarm_dds_Gossip>(sd, desc, out, [](const swarm_dds_Gossip& w, Decoded* m) {
-      GossipSample g;
-      auto why = from_wire(w, kInspectLimits, &g.msg);
-      g.incarnation = w.incarnation;
-      g.seq = w.seq;
-      g.sent_ns = w.sent_ns;
-      *m = std::move(g);
-      return why;
-    });
-  }
-}
-
 }  // namespace
-
-const std::vector<std::string>& swarm_topics() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> v;
-    for (const auto& t : topic_defs()) v.push_back(t.name);
-    return v;
-  }();
-  return names;
-}
-
-bool is_radio_topic(const std::string& topic) { return topic == "swarm_gossip"; }
 
 struct DdsInspector::Impl {
   struct Reader {
@@ -398,7 +262,7 @@ int DdsInspector::poll(int64_t timeout_ns, const std::function<void(const Inspec
             s.cdr.resize(s.bytes);
             ddsi_serdata_to_ser(sds[i], 0, s.bytes, s.cdr.data());
           }
-          decode_sample(r.topic, sds[i], r.def->desc, &s);
+          decode_sample(*r.def, sds[i], &s);
           f(s);
           ++total;
         }
@@ -408,98 +272,6 @@ int DdsInspector::poll(int64_t timeout_ns, const std::function<void(const Inspec
     }
   }
   return total;
-}
-
-struct DdsReplayer::Impl {
-  struct Out {
-    Entity topic, publisher, writer;
-    const ddsi_sertype* type = nullptr;  // the topic's, learnt by the probe
-  };
-  std::shared_ptr<Entity> body_dom, radio_dom;
-  Entity body, radio;
-  std::map<std::string, Out> out;
-};
-
-DdsReplayer::DdsReplayer(uint32_t domain, const NetworkDef& net, const std::vector<std::string>& topics)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
-  m.body_dom = acquire_domain(body_domain(domain), domain_config(body_domain(domain), net));
-  m.radio_dom = acquire_domain(radio_domain(domain), domain_config(radio_domain(domain), radio_network(net)));
-  Qos pq;
-  pq.user_data(format_identity(this_process("replay")));
-  m.body = create_participant(body_domain(domain), &pq);
-  m.radio = create_participant(radio_domain(domain), &pq);
-  for (const std::string& name : topics) {
-    const TopicDef* td = find_topic(name);
-    Entity& part = td->radio ? m.radio : m.body;
-    Impl::Out o;
-    Qos tq;
-    tq.reliable().volatile_durability();
-    if (td->radio) tq.best_effort();
-    o.topic = create_topic(part, td->desc, name, &tq);
-    Qos gq;
-    if (td->radio) gq.partition("robot.replay");
-    o.publisher = create_publisher(part, &gq);
-    Qos wq;
-    if (td->radio) {
-      wq.best_effort().keep_last(64);
-    } else {
-      wq.reliable().keep_all();
-    }
-    o.writer = create_writer(o.publisher, o.topic, wq);
-    // The public API hands out no sertype; a sample written to a reader of
-    // our own, in a partition nobody else reads, brings one back with it.
-    const std::string probe = "swarm_inspect.probe." + std::to_string(getpid());
-    Qos probe_q;
-    probe_q.partition(probe);
-    Entity ppub = create_publisher(part, &probe_q);
-    Entity psub = create_subscriber(part, &probe_q);
-    Qos rq;
-    rq.reliable().keep_last(1);
-    Entity pw = create_writer(ppub, o.topic, rq);
-    Entity pr = create_reader(psub, o.topic, rq);
-    std::vector<unsigned char> zero(td->desc->m_size, 0);
-    check(dds_write(pw.get(), zero.data()), "dds_write(probe)");
-    ddsi_serdata* sd = nullptr;
-    dds_sample_info_t info;
-    const dds_return_t n = dds_takecdr(pr.get(), &sd, 1, &info, 0);
-    if (n != 1 || !sd) throw DdsError("dds_takecdr(probe " + name + ")", n < 0 ? n : DDS_RETCODE_ERROR);
-    o.type = sd->type;  // the topic holds it for as long as we live
-    ddsi_serdata_unref(sd);
-    m.out.emplace(name, std::move(o));
-  }
-}
-
-DdsReplayer::~DdsReplayer() = default;
-
-uint32_t DdsReplayer::matched(const std::string& topic) const {
-  const auto it = impl_->out.find(topic);
-  if (it == impl_->out.end()) return 0;
-  dds_publication_matched_status_t st{};
-  if (dds_get_publication_matched_status(it->second.writer.get(), &st) < 0) return 0;
-  return st.current_count;
-}
-
-std::string DdsReplayer::write(const std::string& topic, const std::string& cdr, int64_t patience_ns) {
-  const auto it = impl_->out.find(topic);
-  if (it == impl_->out.end()) return "topic " + topic + " is not being replayed";
-  ddsrt_iovec_t iov;
-  iov.iov_base = const_cast<char*>(cdr.data());
-  iov.iov_len = static_cast<ddsrt_iov_len_t>(cdr.size());
-  const int64_t t0 = util::wall_ns();
-  for (;;) {
-    ddsi_serdata* sd = ddsi_serdata_from_ser_iov(it->second.type, SDK_DATA, 1, &iov, cdr.size());
-    if (!sd) return "a " + topic + " sample that does not deserialize";
-    const dds_return_t rc = dds_writecdr(it->second.writer.get(), sd);  // takes our reference
-    if (rc == DDS_RETCODE_OK) return "";
-    if (rc != DDS_RETCODE_TIMEOUT || util::stop_requested() || util::wall_ns() - t0 >= patience_ns) {
-      return std::string("dds_writecdr(") + topic + "): " + dds_strretcode(rc);
-    }
-  }
-}
-
-void DdsReplayer::wait_for_acks(int64_t timeout_ns) {
-  for (auto& [name, o] : impl_->out) dds_wait_for_acks(o.writer.get(), timeout_ns);
 }
 
 }  // namespace swarm::dds

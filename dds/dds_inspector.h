@@ -6,7 +6,7 @@
 // not wait on the inspector. Discovery (participants with their identity,
 // readers and writers with their QoS) comes from Cyclone's built-in topics.
 // Samples are taken as serialized data (their size is what bw reports) and
-// decoded with the swarm's own checks (dds/dds_convert.h): a sample that
+// decoded with the swarm's own checks (dds/dds_topics.h): a sample that
 // fails them is handed on with the reason, not dropped.
 
 #include <cstdint>
@@ -15,16 +15,11 @@
 #include <string>
 #include <vector>
 
-#include "dds/dds_config.h"
-#include "dds/dds_entities.h"
 #include "core/gossip.h"
 #include "core/inspected.h"
+#include "dds/dds_config.h"
 
 namespace swarm::dds {
-
-// The swarm's topics, in the order the inspector lists them.
-const std::vector<std::string>& swarm_topics();
-bool is_radio_topic(const std::string& topic);
 
 struct InspectDef {
   uint32_t domain = 0;              // the swarm's domain: body D, radio D+1
@@ -64,34 +59,6 @@ class DdsInspector {
   // Waits up to `timeout_ns` for samples, then hands each one to `f`.
   // Returns how many.
   int poll(int64_t timeout_ns, const std::function<void(const InspectedSample&)>& f);
-
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
-};
-
-// Puts recorded samples (their CDR bytes) back onto a domain: body topics
-// on D, gossip on D+1 in partition "robot.replay" (which an inspector's
-// "robot.*" reads; the robots' own partitions are not reproduced).
-class DdsReplayer {
- public:
-  DdsReplayer(uint32_t domain, const NetworkDef& net, const std::vector<std::string>& topics);
-  ~DdsReplayer();
-  DdsReplayer(const DdsReplayer&) = delete;
-  DdsReplayer& operator=(const DdsReplayer&) = delete;
-
-  // Readers our writer of `topic` has matched.
-  uint32_t matched(const std::string& topic) const;
-  // "" or the reason (unknown topic, bytes that do not make a sample, a
-  // reliable reader that took nothing for `patience_ns`). A reliable
-  // writer whose readers lag blocks for its max_blocking_time (100 ms) and
-  // then fails; write() tries again, so a slow reader (a sanitized echo)
-  // is waited for instead of its sample being lost. Gives up early when a
-  // stop is requested.
-  std::string write(const std::string& topic, const std::string& cdr, int64_t patience_ns);
-  // Waits (bounded) until every sample written is acknowledged by reliable
-  // readers (best-effort ones, like an inspector's, need no wait).
-  void wait_for_acks(int64_t timeout_ns);
 
  private:
   struct Impl;

@@ -1,0 +1,108 @@
+#include "dds/dds_replayer.h"
+
+#include <dds/ddsi/ddsi_serdata.h>
+
+#include <unistd.h>
+
+#include <map>
+
+#include "dds/dds_bus.h"
+#include "dds/dds_topics.h"
+#include "util/stop.h"
+#include "util/wall_clock.h"
+
+namespace swarm::dds {
+
+struct DdsReplayer::Impl {
+  struct Out {
+    Entity topic, publisher, writer;
+    const ddsi_sertype* type = nullptr;  // the topic's, learnt by the probe
+  };
+  std::shared_ptr<Entity> body_dom, radio_dom;
+  Entity body, radio;
+  std::map<std::string, Out> out;
+};
+
+DdsReplayer::DdsReplayer(uint32_t domain, const NetworkDef& net, const std::vector<std::string>& topics)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.body_dom = acquire_domain(body_domain(domain), domain_config(body_domain(domain), net));
+  m.radio_dom = acquire_domain(radio_domain(domain), domain_config(radio_domain(domain), radio_network(net)));
+  Qos pq;
+  pq.user_data(format_identity(this_process("replay")));
+  m.body = create_participant(body_domain(domain), &pq);
+  m.radio = create_participant(radio_domain(domain), &pq);
+  for (const std::string& name : topics) {
+    const TopicDef* td = find_topic(name);
+    Entity& part = td->radio ? m.radio : m.body;
+    Impl::Out o;
+    Qos tq;
+    tq.reliable().volatile_durability();
+    if (td->radio) tq.best_effort();
+    o.topic = create_topic(part, td->desc, name, &tq);
+    Qos gq;
+    if (td->radio) gq.partition("robot.replay");
+    o.publisher = create_publisher(part, &gq);
+    Qos wq;
+    if (td->radio) {
+      wq.best_effort().keep_last(64);
+    } else {
+      wq.reliable().keep_all();
+    }
+    o.writer = create_writer(o.publisher, o.topic, wq);
+    // The public API hands out no sertype; a sample written to a reader of
+    // our own, in a partition nobody else reads, brings one back with it.
+    const std::string probe = "swarm_inspect.probe." + std::to_string(getpid());
+    Qos probe_q;
+    probe_q.partition(probe);
+    Entity ppub = create_publisher(part, &probe_q);
+    Entity psub = create_subscriber(part, &probe_q);
+    Qos rq;
+    rq.reliable().keep_last(1);
+    Entity pw = create_writer(ppub, o.topic, rq);
+    Entity pr = create_reader(psub, o.topic, rq);
+    std::vector<unsigned char> zero(td->desc->m_size, 0);
+    check(dds_write(pw.get(), zero.data()), "dds_write(probe)");
+    ddsi_serdata* sd = nullptr;
+    dds_sample_info_t info;
+    const dds_return_t n = dds_takecdr(pr.get(), &sd, 1, &info, 0);
+    if (n != 1 || !sd) throw DdsError("dds_takecdr(probe " + name + ")", n < 0 ? n : DDS_RETCODE_ERROR);
+    o.type = sd->type;  // the topic holds it for as long as we live
+    ddsi_serdata_unref(sd);
+    m.out.emplace(name, std::move(o));
+  }
+}
+
+DdsReplayer::~DdsReplayer() = default;
+
+uint32_t DdsReplayer::matched(const std::string& topic) const {
+  const auto it = impl_->out.find(topic);
+  if (it == impl_->out.end()) return 0;
+  dds_publication_matched_status_t st{};
+  if (dds_get_publication_matched_status(it->second.writer.get(), &st) < 0) return 0;
+  return st.current_count;
+}
+
+std::string DdsReplayer::write(const std::string& topic, const std::string& cdr, int64_t patience_ns) {
+  const auto it = impl_->out.find(topic);
+  if (it == impl_->out.end()) return "topic " + topic + " is not being replayed";
+  ddsrt_iovec_t iov;
+  iov.iov_base = const_cast<char*>(cdr.data());
+  iov.iov_len = static_cast<ddsrt_iov_len_t>(cdr.size());
+  const int64_t t0 = util::wall_ns();
+  for (;;) {
+    ddsi_serdata* sd = ddsi_serdata_from_ser_iov(it->second.type, SDK_DATA, 1, &iov, cdr.size());
+    if (!sd) return "a " + topic + " sample that does not deserialize";
+    const dds_return_t rc = dds_writecdr(it->second.writer.get(), sd);  // takes our reference
+    if (rc == DDS_RETCODE_OK) return "";
+    if (rc != DDS_RETCODE_TIMEOUT || util::stop_requested() || util::wall_ns() - t0 >= patience_ns) {
+      return std::string("dds_writecdr(") + topic + "): " + dds_strretcode(rc);
+    }
+  }
+}
+
+void DdsReplayer::wait_for_acks(int64_t timeout_ns) {
+  for (auto& [name, o] : impl_->out) dds_wait_for_acks(o.writer.get(), timeout_ns);
+}
+
+}  // namespace swarm::dds
