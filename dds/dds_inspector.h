@@ -17,6 +17,7 @@
 
 #include "core/gossip.h"
 #include "core/inspected.h"
+#include "core/sample_source.h"
 #include "dds/dds_config.h"
 
 namespace swarm::dds {
@@ -40,25 +41,25 @@ struct InspectDef {
   uint32_t gossip_groups = kDefaultCacheSize;
 };
 
-class DdsInspector {
+class DdsInspector : public SampleSource {
  public:
   // Throws DdsError (e.g. a bad configuration).
   explicit DdsInspector(const InspectDef& def);
-  ~DdsInspector();
+  ~DdsInspector() override;
   DdsInspector(const DdsInspector&) = delete;
   DdsInspector& operator=(const DdsInspector&) = delete;
 
   // Participants alive now on both domains, ourselves excluded.
-  std::vector<ParticipantInfo> participants();
+  std::vector<ParticipantInfo> participants() override;
   // Readers and writers alive now on both domains, ours excluded.
-  std::vector<EndpointInfo> endpoints();
+  std::vector<EndpointInfo> endpoints() override;
   // Starts or stops reading one of InspectDef::topics (all start on):
   // while stopped, its reader is gone and the swarm sends it nothing.
   // False for a topic not in InspectDef::topics.
-  bool listen(const std::string& topic, bool on);
+  bool listen(const std::string& topic, bool on) override;
   // Waits up to `timeout_ns` for samples, then hands each one to `f`.
   // Returns how many.
-  int poll(int64_t timeout_ns, const std::function<void(const InspectedSample&)>& f);
+  int poll(int64_t timeout_ns, const std::function<void(const InspectedSample&)>& f) override;
 
  private:
   struct Impl;

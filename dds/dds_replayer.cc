@@ -8,7 +8,6 @@
 
 #include "dds/dds_bus.h"
 #include "dds/dds_topics.h"
-#include "util/stop.h"
 #include "util/wall_clock.h"
 
 namespace swarm::dds {
@@ -21,11 +20,14 @@ struct DdsReplayer::Impl {
   std::shared_ptr<Entity> body_dom, radio_dom;
   Entity body, radio;
   std::map<std::string, Out> out;
+  const std::atomic<bool>* stop = nullptr;
 };
 
-DdsReplayer::DdsReplayer(uint32_t domain, const NetworkDef& net, const std::vector<std::string>& topics)
+DdsReplayer::DdsReplayer(uint32_t domain, const NetworkDef& net, const std::vector<std::string>& topics,
+                         const std::atomic<bool>& stop)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
+  m.stop = &stop;
   m.body_dom = acquire_domain(body_domain(domain), domain_config(body_domain(domain), net));
   m.radio_dom = acquire_domain(radio_domain(domain), domain_config(radio_domain(domain), radio_network(net)));
   Qos pq;
@@ -95,7 +97,8 @@ std::string DdsReplayer::write(const std::string& topic, const std::string& cdr,
     if (!sd) return "a " + topic + " sample that does not deserialize";
     const dds_return_t rc = dds_writecdr(it->second.writer.get(), sd);  // takes our reference
     if (rc == DDS_RETCODE_OK) return "";
-    if (rc != DDS_RETCODE_TIMEOUT || util::stop_requested() || util::wall_ns() - t0 >= patience_ns) {
+    const bool stopped = impl_->stop->load(std::memory_order_relaxed);
+    if (rc != DDS_RETCODE_TIMEOUT || stopped || util::wall_ns() - t0 >= patience_ns) {
       return std::string("dds_writecdr(") + topic + "): " + dds_strretcode(rc);
     }
   }
