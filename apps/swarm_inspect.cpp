@@ -52,17 +52,17 @@ int main(int argc, char** argv) {
   const std::atomic<bool>& stop = swarm::util::stop_flag();
 
   if (o.command == "replay") {
-    const inspect::ReplayDef replay{o.file, def.domain, o.rate, o.wait_readers};
+    const inspect::ReplayDef replay_def{o.file, def.domain, o.rate, o.wait_readers};
     const auto make_sink = [&](const std::vector<std::string>& recorded) {
       return std::make_unique<swarm::dds::DdsReplayer>(def.domain, def.net, recorded, stop);
     };
-    return inspect::replay(replay, topics, make_sink, inspect::system_clock(), stop, std::cerr);
+    return inspect::replay(replay_def, topics, make_sink, inspect::system_clock(), stop, std::cerr);
   }
   try {
     swarm::dds::DdsInspector source(def);
-    const inspect::WatchDef watch{o, def.domain, def.topics, def.gossip_receivers,
-                                  isatty(STDOUT_FILENO) != 0, isatty(STDERR_FILENO) != 0};
-    return inspect::watch(watch, source, inspect::system_clock(), stop, std::cout, std::cerr);
+    const inspect::WatchDef watch_def{o, def.domain, def.topics, def.gossip_receivers,
+                                      isatty(STDOUT_FILENO) != 0, isatty(STDERR_FILENO) != 0};
+    return inspect::watch(watch_def, source, inspect::system_clock(), stop, std::cout, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "swarm_inspect: " << e.what() << "\n";
     return 1;
