@@ -6,7 +6,7 @@
 // not wait on the inspector. Discovery (participants with their identity,
 // readers and writers with their QoS) comes from Cyclone's built-in topics.
 // Samples are taken as serialized data (their size is what bw reports) and
-// decoded with the swarm's own checks (dds/dds_convert.h): a sample that
+// decoded with the swarm's own checks (dds/dds_topics.h): a sample that
 // fails them is handed on with the reason, not dropped.
 
 #include <cstdint>
@@ -15,16 +15,12 @@
 #include <string>
 #include <vector>
 
-#include "dds/dds_config.h"
-#include "dds/dds_entities.h"
 #include "core/gossip.h"
 #include "core/inspected.h"
+#include "core/sample_source.h"
+#include "dds/dds_config.h"
 
 namespace swarm::dds {
-
-// The swarm's topics, in the order the inspector lists them.
-const std::vector<std::string>& swarm_topics();
-bool is_radio_topic(const std::string& topic);
 
 struct InspectDef {
   uint32_t domain = 0;              // the swarm's domain: body D, radio D+1
@@ -45,53 +41,25 @@ struct InspectDef {
   uint32_t gossip_groups = kDefaultCacheSize;
 };
 
-class DdsInspector {
+class DdsInspector : public SampleSource {
  public:
   // Throws DdsError (e.g. a bad configuration).
   explicit DdsInspector(const InspectDef& def);
-  ~DdsInspector();
+  ~DdsInspector() override;
   DdsInspector(const DdsInspector&) = delete;
   DdsInspector& operator=(const DdsInspector&) = delete;
 
   // Participants alive now on both domains, ourselves excluded.
-  std::vector<ParticipantInfo> participants();
+  std::vector<ParticipantInfo> participants() override;
   // Readers and writers alive now on both domains, ours excluded.
-  std::vector<EndpointInfo> endpoints();
+  std::vector<EndpointInfo> endpoints() override;
   // Starts or stops reading one of InspectDef::topics (all start on):
   // while stopped, its reader is gone and the swarm sends it nothing.
   // False for a topic not in InspectDef::topics.
-  bool listen(const std::string& topic, bool on);
+  bool listen(const std::string& topic, bool on) override;
   // Waits up to `timeout_ns` for samples, then hands each one to `f`.
   // Returns how many.
-  int poll(int64_t timeout_ns, const std::function<void(const InspectedSample&)>& f);
-
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
-};
-
-// Puts recorded samples (their CDR bytes) back onto a domain: body topics
-// on D, gossip on D+1 in partition "robot.replay" (which an inspector's
-// "robot.*" reads; the robots' own partitions are not reproduced).
-class DdsReplayer {
- public:
-  DdsReplayer(uint32_t domain, const NetworkDef& net, const std::vector<std::string>& topics);
-  ~DdsReplayer();
-  DdsReplayer(const DdsReplayer&) = delete;
-  DdsReplayer& operator=(const DdsReplayer&) = delete;
-
-  // Readers our writer of `topic` has matched.
-  uint32_t matched(const std::string& topic) const;
-  // "" or the reason (unknown topic, bytes that do not make a sample, a
-  // reliable reader that took nothing for `patience_ns`). A reliable
-  // writer whose readers lag blocks for its max_blocking_time (100 ms) and
-  // then fails; write() tries again, so a slow reader (a sanitized echo)
-  // is waited for instead of its sample being lost. Gives up early when a
-  // stop is requested.
-  std::string write(const std::string& topic, const std::string& cdr, int64_t patience_ns);
-  // Waits (bounded) until every sample written is acknowledged by reliable
-  // readers (best-effort ones, like an inspector's, need no wait).
-  void wait_for_acks(int64_t timeout_ns);
+  int poll(int64_t timeout_ns, const std::function<void(const InspectedSample&)>& f) override;
 
  private:
   struct Impl;
