@@ -1,9 +1,16 @@
 # The Cyclone DDS edge (namespace swarm::dds): the only library that includes
 # a Cyclone header. RAII over the C API, the domains' configuration, wire
-# conversion, the DDS bus and radio, the inspector's participant.
+# conversion (wire_*.cc, one message each; dds_convert.h includes them all),
+# the DDS bus and radio, the inspector's participant.
 add_library(swarm_dds STATIC
   dds_config.cc
-  dds_convert.cc
+  wire_frame.cc
+  wire_motor.cc
+  wire_report.cc
+  wire_status.cc
+  wire_lockstep.cc
+  wire_stats.cc
+  wire_gossip.cc
   dds_bus.cc
   dds_radio.cc
   dds_inspect.cc

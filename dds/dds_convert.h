@@ -1,70 +1,37 @@
 #pragma once
-// Plain C++ messages <-> the DDS wire types of idl/swarm_dds.idl. Only the
-// DDS edge uses this. Decoding a received sample is where untrusted data
-// enters: each from_wire checks shapes and ranges and returns "" or the
-// reason the sample is dropped (the caller counts and logs it).
+// Plain C++ messages <-> the DDS wire types of idl/swarm_dds.idl, one
+// header per message; this one includes them all. Only the DDS edge uses
+// them. Decoding a received sample is where untrusted data enters: each
+// from_wire checks shapes and ranges and returns "" or the reason the sample
+// is dropped (the caller counts and logs it).
+//
+// Where each message's codecs live (the layering keeps protobuf and JSON out
+// of dds/, and Cyclone out of robot_node/ and inspect/):
+//
+//   message           plain (core/)         wire (dds/)       protobuf (robot_node/state_codec)  JSON (inspect/sample_json)
+//   Frame             messages.h            wire_frame        -                                  to_json(Frame)
+//   MotorCommand      messages.h            wire_motor        -                                  to_json(MotorCommand)
+//   EvaluationReport  messages.h            wire_report       save_report / load_report          to_json(EvaluationReport)
+//   WorldStatus       messages.h            wire_status       -                                  to_json(WorldStatus)
+//   LockstepWindow    messages.h            wire_lockstep     -                                  to_json(LockstepWindow)
+//   RobotStats        messages.h, link_stats.h (LinkCount), fault_counters.h
+//                                           wire_stats        -                                  to_json(RobotStats)
+//   GossipMessage     gossip.h              wire_gossip       save_message / load_message,       gossip_json
+//                                                             save_item, save_genome (+ loads)
+//
+// Adding a field to a message: the plain struct, idl/swarm_dds.idl, both
+// directions of its wire_*.cc (with a check in from_wire if a value can be
+// hostile), the .proto and both state_codec functions if it is stored, and
+// sample_json.cc. Then the test fillers in tests/filled_messages.h (and the
+// wire tests' field counts): their static_asserts fail the build until the
+// new field is filled, and the round-trip tests (tests/dds/wire_*_test.cc,
+// tests/robot_node/state_codec_test.cc, tests/inspect/sample_json_fields_test.cc)
+// fail for every codec that forgets it.
 
-#include <string>
-
-#include "core/gossip.h"
-#include "core/messages.h"
-#include "swarm_dds.h"
-
-namespace swarm::dds {
-
-// Encoders fill `out`, whose sequences point into `storage`-like members of
-// the Wire* holders below, so no dds_alloc/free is needed for writing.
-struct WireFrame {
-  swarm_dds_Frame msg{};
-  std::vector<float> sensors;
-  std::vector<int32_t> plants;
-};
-void to_wire(const Frame& f, WireFrame* out);
-// `only`: a robot reads its own slot of the frame only, so only that slot is
-// checked and copied (the shape is checked whole); the other slots of `out`
-// keep what they held. kAllSlots: every slot.
-constexpr uint32_t kAllSlots = 0xFFFFFFFFu;
-std::string from_wire(const swarm_dds_Frame& in, uint32_t expected_robots, Frame* out,
-                      uint32_t only = kAllSlots);
-
-void to_wire(const MotorCommand& m, swarm_dds_Motor* out);
-std::string from_wire(const swarm_dds_Motor& in, MotorCommand* out);
-
-void to_wire(const EvaluationReport& r, swarm_dds_EvaluationReport* out);
-std::string from_wire(const swarm_dds_EvaluationReport& in, uint32_t robots, EvaluationReport* out);
-
-void to_wire(const WorldStatus& s, swarm_dds_WorldStatus* out);
-std::string from_wire(const swarm_dds_WorldStatus& in, WorldStatus* out);
-
-struct WireLockstep {
-  swarm_dds_LockstepWindow msg{};
-  std::vector<uint64_t> histogram, last_count;
-  std::vector<uint32_t> last_robot;
-};
-void to_wire(const LockstepWindow& w, WireLockstep* out);
-std::string from_wire(const swarm_dds_LockstepWindow& in, uint32_t robots, LockstepWindow* out);
-
-struct WireRobotStats {
-  swarm_dds_RobotStats msg{};
-  std::vector<swarm_dds_Link> links;
-  std::vector<swarm_dds_Count> rejected;
-};
-void to_wire(const RobotStats& r, WireRobotStats* out);
-std::string from_wire(const swarm_dds_RobotStats& in, uint32_t robots, RobotStats* out);
-
-struct WireGossip {
-  swarm_dds_Gossip msg{};
-  std::vector<swarm_dds_CacheItem> items;
-  std::vector<swarm_dds_Genome> genomes;
-};
-void to_wire(const GossipMessage& m, WireGossip* out);
-// Limits guard against samples that would make us allocate absurdly; the
-// newscast validates the content (genes, fitness, ids) afterwards.
-struct GossipLimits {
-  uint32_t max_items = 64;
-  uint32_t max_population = 16;
-  uint32_t max_genes = 1024;
-};
-std::string from_wire(const swarm_dds_Gossip& in, const GossipLimits& lim, GossipMessage* out);
-
-}  // namespace swarm::dds
+#include "dds/wire_frame.h"
+#include "dds/wire_gossip.h"
+#include "dds/wire_lockstep.h"
+#include "dds/wire_motor.h"
+#include "dds/wire_report.h"
+#include "dds/wire_stats.h"
+#include "dds/wire_status.h"
