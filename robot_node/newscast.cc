@@ -324,12 +324,7 @@ void Newscast::tick(uint64_t now, const Population& own, std::vector<GossipMessa
 
 void Newscast::save(proto::NewscastState* out) const {
   out->Clear();
-  for (const CacheItem& c : cache_) {
-    proto::CacheItemState* s = out->add_cache();
-    s->set_robot_id(c.robot_id);
-    s->set_timestamp(c.timestamp);
-    for (const GenomeRecord& g : c.population) save_genome(g, s->add_population());
-  }
+  for (const CacheItem& c : cache_) save_item(c, out->add_cache());
   for (uint64_t w : rng_.state()) out->add_rng(w);
   out->set_scheduled(scheduled_);
   out->set_next_exchange_tick(next_exchange_tick_);
@@ -360,12 +355,7 @@ std::string Newscast::restore(const proto::NewscastState& in) {
   if (in.cache_size() > static_cast<int>(def_.cache_size)) return "newscast: cache larger than cache_size";
   std::vector<CacheItem> cache;
   for (const proto::CacheItemState& s : in.cache()) {
-    CacheItem c;
-    c.robot_id = s.robot_id();
-    c.timestamp = s.timestamp();
-    std::vector<GenomeRecord> pop;
-    for (const proto::GenomeState& g : s.population()) pop.push_back(load_genome(g));
-    c.population = Population(std::move(pop));
+    CacheItem c = load_item(s);
     if (c.robot_id == self_) return "newscast: cache holds an item about this robot";
     if (c.robot_id > def_.max_robot_id) return "newscast: cache item robot id out of range";
     if (check_population(c) != kOk) {

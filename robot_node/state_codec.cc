@@ -25,18 +25,29 @@ GenomeRecord load_genome(const proto::GenomeState& in) {
   return g;
 }
 
+void save_item(const CacheItem& c, proto::CacheItemState* out) {
+  out->set_robot_id(c.robot_id);
+  out->set_timestamp(c.timestamp);
+  for (const GenomeRecord& g : c.population) save_genome(g, out->add_population());
+}
+
+CacheItem load_item(const proto::CacheItemState& in) {
+  CacheItem c;
+  c.robot_id = in.robot_id();
+  c.timestamp = in.timestamp();
+  std::vector<GenomeRecord> genomes;
+  for (const auto& pg : in.population()) genomes.push_back(load_genome(pg));
+  c.population = Population(std::move(genomes));
+  return c;
+}
+
 void save_message(const GossipMessage& m, proto::GossipMessageState* out) {
   out->set_kind(static_cast<uint32_t>(m.kind));
   out->set_sender(m.sender);
   out->set_destination(m.destination);
   out->set_exchange_id(m.exchange_id);
   out->set_sent_tick(m.sent_tick);
-  for (const auto& item : m.items) {
-    auto* pi = out->add_items();
-    pi->set_robot_id(item.robot_id);
-    pi->set_timestamp(item.timestamp);
-    for (const auto& g : item.population) save_genome(g, pi->add_population());
-  }
+  for (const auto& item : m.items) save_item(item, out->add_items());
 }
 
 GossipMessage load_message(const proto::GossipMessageState& in) {
@@ -46,15 +57,7 @@ GossipMessage load_message(const proto::GossipMessageState& in) {
   m.destination = in.destination();
   m.exchange_id = in.exchange_id();
   m.sent_tick = in.sent_tick();
-  for (const auto& pi : in.items()) {
-    CacheItem item;
-    item.robot_id = pi.robot_id();
-    item.timestamp = pi.timestamp();
-    std::vector<GenomeRecord> genomes;
-    for (const auto& pg : pi.population()) genomes.push_back(load_genome(pg));
-    item.population = Population(std::move(genomes));
-    m.items.push_back(std::move(item));
-  }
+  for (const auto& pi : in.items()) m.items.push_back(load_item(pi));
   return m;
 }
 

@@ -226,7 +226,7 @@ inline RobotStats filled_stats() {
   s.tau = 513;
   s.cache_fill = 18;
   s.radio_dropped = 0x1'0000'0603;
-  s.links = {filled_link(0, 1), filled_link(4, 2)};
+  s.links = {filled_link(1, 1), filled_link(4, 2)};
   s.rejected = {{"genes out of range", 0x1'0000'0604}, {"stale item", 0x1'0000'0605}};
   s.faults = filled_faults();
   return s;
@@ -280,7 +280,7 @@ inline GossipMessage filled_gossip() {
   // Two items of different sizes, so that genomes landing in the wrong
   // item show.
   m.items.push_back(CacheItem{3, 0x7'0000'0900, Population({filled_genome(1), filled_genome(2)})});
-  m.items.push_back(CacheItem{0, 0x7'0000'0800, Population({filled_genome(3)})});
+  m.items.push_back(CacheItem{2, 0x7'0000'0800, Population({filled_genome(3)})});
   return m;
 }
 inline void expect_same(const CacheItem& got, const CacheItem& want) {

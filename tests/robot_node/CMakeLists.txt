@@ -11,4 +11,5 @@ swarm_add_test(robot_tests
     world_watch_test.cc
     robot_node_test.cc
     robot_checkpoint_test.cc
+    state_codec_test.cc
   LIBS swarm::robot GTest::gmock)
