@@ -1,3 +1,3 @@
 swarm_add_test(inspect_tests
-  SOURCES sample_json_test.cc topic_rates_test.cc endpoint_check_test.cc recording_test.cc spread_watch_test.cc views_test.cc print_test.cc command_test.cc
+  SOURCES sample_json_test.cc sample_json_fields_test.cc topic_rates_test.cc endpoint_check_test.cc recording_test.cc spread_watch_test.cc views_test.cc print_test.cc command_test.cc
   LIBS swarm::inspect)
