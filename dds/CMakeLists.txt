@@ -11,6 +11,7 @@ add_library(swarm_dds STATIC
   wire_lockstep.cc
   wire_stats.cc
   wire_gossip.cc
+  wire_join.cc
   dds_bus.cc
   dds_radio.cc
   dds_inspect.cc

@@ -221,12 +221,14 @@ void DdsBus::publish(const WorldStatus& s) {
 }
 
 void DdsBus::publish_join(uint64_t nonce, uint32_t robot_id, bool ready) {
-  swarm_dds_Join w{nonce, robot_id, ready};
+  swarm_dds_Join w{};
+  to_wire(JoinSample{nonce, robot_id, ready}, &w);
   check(dds_write(w_join_.get(), &w), "dds_write(join)");
 }
 
 void DdsBus::publish_join_reply(uint64_t nonce, uint32_t robot_id, bool ready) {
-  swarm_dds_JoinReply w{nonce, robot_id, ready};
+  swarm_dds_JoinReply w{};
+  to_wire(JoinSample{nonce, robot_id, ready}, &w);
   check(dds_write(w_join_reply_.get(), &w), "dds_write(join reply)");
 }
 
@@ -308,17 +310,17 @@ int DdsBus::poll(int64_t timeout_ns) {
   }
   if (r_join_) {
     n += take_all<swarm_dds_Join>(r_join_, [&](const swarm_dds_Join& w, const dds_sample_info_t&) {
-      if (w.robot_id != kAnyId && w.robot_id >= def_.robots) {
-        return drop(Drop::kJoin, "join as robot " + std::to_string(w.robot_id) + " of " +
-                                     std::to_string(def_.robots));
-      }
-      if (on_join) on_join(w.nonce, w.robot_id, w.ready);
+      JoinSample j;
+      if (auto why = from_wire(w, def_.robots, &j); !why.empty()) return drop(Drop::kJoin, why);
+      if (on_join) on_join(j.nonce, j.robot_id, j.ready);
     });
   }
   if (r_join_reply_) {
     n += take_all<swarm_dds_JoinReply>(
         r_join_reply_, [&](const swarm_dds_JoinReply& w, const dds_sample_info_t&) {
-          if (on_join_reply) on_join_reply(w.nonce, w.robot_id, w.ready);
+          JoinSample j;
+          if (auto why = from_wire(w, &j); !why.empty()) return drop(Drop::kJoin, why);
+          if (on_join_reply) on_join_reply(j.nonce, j.robot_id, j.ready);
         });
   }
   return n;

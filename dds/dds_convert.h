@@ -18,6 +18,7 @@
 //                                           wire_stats        -                                  to_json(RobotStats)
 //   GossipMessage     gossip.h              wire_gossip       save_message / load_message,       gossip_json
 //                                                             save_item, save_genome (+ loads)
+//   JoinSample        inspected.h           wire_join         -                                  join_json
 //
 // Adding a field to a message: the plain struct, idl/swarm_dds.idl, both
 // directions of its wire_*.cc (with a check in from_wire if a value can be
@@ -30,6 +31,7 @@
 
 #include "dds/wire_frame.h"
 #include "dds/wire_gossip.h"
+#include "dds/wire_join.h"
 #include "dds/wire_lockstep.h"
 #include "dds/wire_motor.h"
 #include "dds/wire_report.h"

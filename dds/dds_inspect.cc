@@ -128,13 +128,18 @@ void decode_sample(const std::string& topic, const ddsi_serdata* sd, const dds_t
     });
   } else if (topic == "swarm_join") {
     decode<swarm_dds_Join>(sd, desc, out, [](const swarm_dds_Join& w, Decoded* m) {
-      *m = JoinSample{w.nonce, w.robot_id, w.ready};
-      return std::string();
+      // The inspector does not know the swarm's size: any id passes.
+      JoinSample j;
+      auto why = from_wire(w, 0xFFFFFFFFu, &j);
+      *m = j;
+      return why;
     });
   } else if (topic == "swarm_join_reply") {
     decode<swarm_dds_JoinReply>(sd, desc, out, [](const swarm_dds_JoinReply& w, Decoded* m) {
-      *m = JoinSample{w.nonce, w.robot_id, w.ready};
-      return std::string();
+      JoinSample j;
+      auto why = from_wire(w, &j);
+      *m = j;
+      return why;
     });
   } else if (topic == "swarm_gossip") {
     decode<swarm_dds_Gossip>(sd, desc, out, [](const swarm_dds_Gossip& w, Decoded* m) {
