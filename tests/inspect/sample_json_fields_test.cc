@@ -1,8 +1,8 @@
 // Every field of every message appears in its JSON (inspect/sample_json.h,
-// what `swarm_inspect echo` prints) with its value, and nothing else does:
-// a field added to a message and forgotten here fails the key count.
-// Where the JSON shows a field derived (a link's mean latency, an item's
-// age), the test says so.
+// what `swarm_inspect echo` prints) with its value, and nothing else does.
+// The key counts follow the structs' field counts, so a field added to a
+// message and not printed fails here. Where the JSON shows a field derived
+// (a link's mean latency, an item's age) or adds one, the test says so.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -23,6 +23,7 @@ using swarm::test::filled_motor;
 using swarm::test::filled_report;
 using swarm::test::filled_stats;
 using swarm::test::filled_status;
+using swarm::test::field_count;
 
 // j[key], failing the test instead of throwing when there is none.
 Json field(const Json& j, const std::string& key) {
@@ -38,7 +39,7 @@ Json field(const Json& j, const std::string& key) {
 TEST(SampleJsonFieldsTest, AFrameShowsEveryField) {
   const Frame f = filled_frame();
   const Json j = to_json(f);
-  EXPECT_EQ(j.size(), 5u);  // its 4 fields and the robot count
+  EXPECT_EQ(j.size(), field_count<Frame>() + 1);  // and the robot count
   EXPECT_FIELD(j, "tick", f.tick);
   EXPECT_FIELD(j, "season", f.season);
   EXPECT_FIELD(j, "robots", f.sensors.size());
@@ -53,7 +54,7 @@ TEST(SampleJsonFieldsTest, AFrameShowsEveryField) {
 TEST(SampleJsonFieldsTest, AMotorShowsEveryField) {
   const MotorCommand m = filled_motor();
   const Json j = to_json(m);
-  EXPECT_EQ(j.size(), 5u);  // the motor's two wheels apart
+  EXPECT_EQ(j.size(), field_count<MotorCommand>() - 1 + field_count<Motor>());  // the wheels apart
   EXPECT_FIELD(j, "robot", m.robot_id);
   EXPECT_FIELD(j, "tick", m.tick);
   EXPECT_FIELD(j, "left", m.motor.left);
@@ -64,7 +65,7 @@ TEST(SampleJsonFieldsTest, AMotorShowsEveryField) {
 TEST(SampleJsonFieldsTest, AReportShowsEveryField) {
   const EvaluationReport r = filled_report();
   const Json j = to_json(r);
-  EXPECT_EQ(j.size(), 17u);
+  EXPECT_EQ(j.size(), field_count<EvaluationReport>());
   EXPECT_FIELD(j, "robot", r.robot_id);
   EXPECT_FIELD(j, "tick", r.tick);
   EXPECT_FIELD(j, "tau", r.tau);
@@ -87,7 +88,7 @@ TEST(SampleJsonFieldsTest, AReportShowsEveryField) {
 TEST(SampleJsonFieldsTest, AStatusShowsEveryField) {
   const WorldStatus s = filled_status();
   const Json j = to_json(s);
-  EXPECT_EQ(j.size(), 11u);
+  EXPECT_EQ(j.size(), field_count<WorldStatus>());
   EXPECT_FIELD(j, "tick", s.tick);
   EXPECT_FIELD(j, "season", s.season);
   EXPECT_FIELD(j, "robots", s.robots);
@@ -110,7 +111,7 @@ TEST(SampleJsonFieldsTest, AStatusWhoseTickEndedAtTheDeadlineNamesNoSlowestRobot
 TEST(SampleJsonFieldsTest, ALockstepWindowShowsEveryField) {
   const LockstepWindow w = filled_lockstep();
   const Json j = to_json(w);
-  EXPECT_EQ(j.size(), 11u);
+  EXPECT_EQ(j.size(), field_count<LockstepWindow>());
   EXPECT_FIELD(j, "tick", w.tick);
   EXPECT_FIELD(j, "ticks", w.ticks);
   EXPECT_FIELD(j, "sum_us", w.sum_us);
@@ -133,7 +134,7 @@ TEST(SampleJsonFieldsTest, ALockstepWindowShowsEveryField) {
 TEST(SampleJsonFieldsTest, RobotStatsShowEveryFieldOfTheirLinksAndFaults) {
   const RobotStats s = filled_stats();
   const Json j = to_json(s);
-  EXPECT_EQ(j.size(), 9u);
+  EXPECT_EQ(j.size(), field_count<RobotStats>());
   EXPECT_FIELD(j, "robot", s.robot_id);
   EXPECT_FIELD(j, "tick", s.tick);
   EXPECT_FIELD(j, "evaluations", s.evaluations);
@@ -146,7 +147,7 @@ TEST(SampleJsonFieldsTest, RobotStatsShowEveryFieldOfTheirLinksAndFaults) {
     SCOPED_TRACE("link " + std::to_string(i));
     const LinkCount& c = s.links[i];
     // latency_n and latency_sum_us show as their mean only.
-    EXPECT_EQ(links[i].size(), 8u);
+    EXPECT_EQ(links[i].size(), field_count<LinkCount>() - 1);
     EXPECT_FIELD(links[i], "peer", c.peer);
     EXPECT_FIELD(links[i], "sent", c.sent);
     EXPECT_FIELD(links[i], "received", c.received);
@@ -161,7 +162,7 @@ TEST(SampleJsonFieldsTest, RobotStatsShowEveryFieldOfTheirLinksAndFaults) {
   for (const auto& [name, n] : s.rejected) EXPECT_FIELD(rejected, name, n);
   const FaultCounters f = filled_faults();
   const Json faults = field(j, "faults");
-  EXPECT_EQ(faults.size(), 8u);
+  EXPECT_EQ(faults.size(), field_count<FaultCounters>());
   EXPECT_FIELD(faults, "sent", f.sent);
   EXPECT_FIELD(faults, "dropped_loss", f.dropped_loss);
   EXPECT_FIELD(faults, "dropped_down", f.dropped_down);
@@ -175,7 +176,7 @@ TEST(SampleJsonFieldsTest, RobotStatsShowEveryFieldOfTheirLinksAndFaults) {
 TEST(SampleJsonFieldsTest, AJoinShowsEveryFieldAndAskingForAnyIdSaysSo) {
   const JoinSample s = filled_join();
   const Json j = join_json(s.nonce, s.robot_id, s.ready);
-  EXPECT_EQ(j.size(), 3u);
+  EXPECT_EQ(j.size(), field_count<JoinSample>());
   EXPECT_FIELD(j, "nonce", s.nonce);
   EXPECT_FIELD(j, "robot", s.robot_id);
   EXPECT_FIELD(j, "ready", s.ready);
@@ -188,7 +189,7 @@ TEST(SampleJsonFieldsTest, GossipShowsEveryFieldOfItsItemsAndGenomes) {
   const uint64_t seq = 0x9'0000'0002;
   const int64_t sent_ns = 0x9'0000'0003;
   const Json j = gossip_json(m, incarnation, seq, sent_ns, true);
-  EXPECT_EQ(j.size(), 9u);  // the message's 6 fields and the radio's 3 stamps
+  EXPECT_EQ(j.size(), field_count<GossipMessage>() + 3);  // and the radio's 3 stamps
   EXPECT_FIELD(j, "kind", "reply");
   EXPECT_FIELD(j, "from", m.sender);
   EXPECT_FIELD(j, "to", m.destination);
@@ -202,7 +203,7 @@ TEST(SampleJsonFieldsTest, GossipShowsEveryFieldOfItsItemsAndGenomes) {
   for (size_t i = 0; i < m.items.size(); ++i) {
     SCOPED_TRACE("item " + std::to_string(i));
     const CacheItem& it = m.items[i];
-    EXPECT_EQ(items[i].size(), 3u);
+    EXPECT_EQ(items[i].size(), field_count<CacheItem>());
     EXPECT_FIELD(items[i], "robot", it.robot_id);
     // The timestamp shows as the item's age when sent.
     EXPECT_FIELD(items[i], "age", m.sent_tick - it.timestamp);
@@ -211,7 +212,7 @@ TEST(SampleJsonFieldsTest, GossipShowsEveryFieldOfItsItemsAndGenomes) {
     for (size_t k = 0; k < it.population.size(); ++k) {
       SCOPED_TRACE("genome " + std::to_string(k));
       const GenomeRecord& g = it.population[k];
-      EXPECT_EQ(genomes[k].size(), 6u);
+      EXPECT_EQ(genomes[k].size(), field_count<GenomeRecord>());
       EXPECT_FIELD(genomes[k], "id", g.id);
       EXPECT_FIELD(genomes[k], "parent_a", g.parent_a);
       EXPECT_FIELD(genomes[k], "parent_b", g.parent_b);
