@@ -1,6 +1,7 @@
 #pragma once
 // Newscast messages (DESIGN.md §5) as plain structs: what one robot's radio
-// sends to exactly one other robot. The DDS edge converts these to wire types.
+// sends to exactly one other robot. The DDS edge converts these to wire types
+// (dds/dds_convert.h lists every codec of each message).
 // Received messages are untrusted: the newscast code validates every field.
 
 #include <atomic>

@@ -1,6 +1,8 @@
 #pragma once
 // The messages of DESIGN.md §1 as plain structs, shared by the world, the
 // robots and the monitor; the bus carries them, the DDS edge converts them.
+// A field added here must reach every codec of its message: dds/dds_convert.h
+// lists them, and the round-trip tests fail for each one that forgets it.
 
 #include <cstdint>
 #include <string>
