@@ -5,6 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "core/node_link.h"
 #include "dds/dds_convert.h"
 #include "swarm_dds.h"
 
@@ -115,13 +116,18 @@ void decode_sample(const TopicDef& t, const ddsi_serdata* sd, InspectedSample* o
     });
   } else if (topic == "swarm_join") {
     decode<swarm_dds_Join>(sd, desc, out, [](const swarm_dds_Join& w, Decoded* m) {
-      *m = JoinSample{w.nonce, w.robot_id, w.ready};
-      return std::string();
+      // The inspector does not know the swarm's size: any id passes.
+      JoinSample j;
+      auto why = from_wire(w, NodeLink::kAnyId, &j);
+      *m = j;
+      return why;
     });
   } else if (topic == "swarm_join_reply") {
     decode<swarm_dds_JoinReply>(sd, desc, out, [](const swarm_dds_JoinReply& w, Decoded* m) {
-      *m = JoinSample{w.nonce, w.robot_id, w.ready};
-      return std::string();
+      JoinSample j;
+      auto why = from_wire(w, &j);
+      *m = j;
+      return why;
     });
   } else if (topic == "swarm_gossip") {
     decode<swarm_dds_Gossip>(sd, desc, out, [](const swarm_dds_Gossip& w, Decoded* m) {
