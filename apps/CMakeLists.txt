@@ -1,21 +1,22 @@
-# The programs: each main parses flags, builds the node, runs, reports. All of
-# them land in build/bin/. Nothing includes this folder.
+# The programs: each main parses flags, builds the process, runs it, exits
+# with its status. All of them land in build/bin/. Nothing includes this
+# folder. Each link writes a map (build/apps/<program>.map) of what it took
+# from each library: tests/layout checks that every library on a program's
+# link line gives it something.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+function(swarm_program name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_link_options(${name} PRIVATE "LINKER:-Map=${CMAKE_CURRENT_BINARY_DIR}/${name}.map")
+endfunction()
 
 # The one-process tools: no Cyclone here.
-add_executable(swarm_run swarm_run.cpp)
-target_link_libraries(swarm_run PRIVATE swarm::launch)
-add_executable(swarm_sweep swarm_sweep.cpp)
-target_link_libraries(swarm_sweep PRIVATE swarm::sweep)
-add_executable(swarm_report swarm_report.cpp)
-target_link_libraries(swarm_report PRIVATE swarm::report)
+swarm_program(swarm_run swarm::launch)
+swarm_program(swarm_sweep swarm::sweep)
+swarm_program(swarm_report swarm::report)
 
 # The distributed swarm's processes: the DDS edge around the same libraries.
-add_executable(world_server world_server.cpp)
-target_link_libraries(world_server PRIVATE swarm::experiment swarm::dds)
-add_executable(robot_node robot_node.cpp)
-target_link_libraries(robot_node PRIVATE swarm::experiment swarm::dds)
-add_executable(monitor monitor.cpp)
-target_link_libraries(monitor PRIVATE swarm::experiment swarm::dds)
-add_executable(swarm_inspect swarm_inspect.cpp)
-target_link_libraries(swarm_inspect PRIVATE swarm::inspect swarm::dds)
+swarm_program(world_server swarm::experiment swarm::dds)
+swarm_program(robot_node swarm::experiment swarm::dds)
+swarm_program(monitor swarm::experiment swarm::dds)
+swarm_program(swarm_inspect swarm::inspect swarm::dds)

@@ -1,17 +1,10 @@
 // swarm_report: tables and figures (paper Fig. 3 and 4) from a grid of run
 // folders written by swarm_sweep / swarm_run.
-#include <functional>
 #include <iostream>
-#include <string>
-#include <vector>
 
-#include "util/flags.h"
-#include "util/line_reader.h"
-#include "util/text.h"
-#include "report/lineage.h"
 #include "report/report.h"
-#include "monitor/run_folder.h"
-#include "report/spread.h"
+#include "report/run_commands.h"
+#include "util/flags.h"
 
 namespace {
 
@@ -63,61 +56,6 @@ Exit status: 0 report written, 1 no runs found or output not writable,
 2 bad arguments. Formulas: docs/tools.md.
 )";
 
-// Reads RUN_DIR's evaluations.csv (or .csv.zst) through `read`, which takes
-// the next-line function and the file's name and returns "" or why it
-// failed. False (said on stderr) if the file cannot be opened or read.
-bool read_evaluations(const std::string& run_dir,
-                      const std::function<std::string(const std::function<bool(std::string&)>&,
-                                                      const std::string&)>& read) {
-  swarm::util::LineReader in;
-  std::string err = in.open(run_dir + "/" + swarm::monitor::kEvaluationsFile);
-  if (err.empty()) err = read([&](std::string& line) { return in.next(&line); }, in.path());
-  if (err.empty()) err = in.error();
-  if (!err.empty()) std::cerr << "swarm_report: " << err << "\n";
-  return err.empty();
-}
-
-int tau_selection(const std::string& run_dir, const std::string& bin_text) {
-  uint64_t bin = 0;
-  if (!swarm::util::parse_u64(bin_text, &bin) || bin == 0) {
-    std::cerr << "swarm_report: --bin-ticks must be a whole number > 0, got '" << bin_text << "'\n";
-    return 2;
-  }
-  std::vector<swarm::report::TauSelectionBin> bins;
-  const auto read = [&](const std::function<bool(std::string&)>& next, const std::string& file) {
-    return swarm::report::tau_selection(next, file, bin, &bins);
-  };
-  if (!read_evaluations(run_dir, read)) return 1;
-  std::cout << swarm::report::tau_selection_table(bins);
-  return 0;
-}
-
-int spread(const std::string& run_dir, const swarm::util::Flags& flags) {
-  uint64_t every = 0, bin = 0, robots = 0;
-  if (!swarm::util::parse_u64(flags.get("every-ticks", "10000"), &every) || every == 0 ||
-      !swarm::util::parse_u64(flags.get("bin-ticks", "500000"), &bin) || bin == 0 ||
-      !swarm::util::parse_u64(flags.get("robots", "0"), &robots) || robots > 100000) {
-    std::cerr << "swarm_report: --every-ticks and --bin-ticks take whole numbers > 0, --robots a count\n";
-    return 2;
-  }
-  std::vector<swarm::report::SpreadFounder> founders;
-  const auto read = [&](const std::function<bool(std::string&)>& next, const std::string& file) {
-    return swarm::report::genome_spread(next, file, static_cast<uint32_t>(robots), every, &founders);
-  };
-  if (!read_evaluations(run_dir, read)) return 1;
-  if (!flags.has("csv")) {
-    std::cout << swarm::report::spread_table(founders, bin);
-    return 0;
-  }
-  const auto ticks = [](uint64_t t) { return t == swarm::report::SpreadFounder::kNever ? "" : std::to_string(t); };
-  std::cout << "tick,robot,genome_id,reached,ticks_to_50,ticks_to_90\n";
-  for (const auto& f : founders) {
-    std::cout << f.tick << "," << f.robot << "," << f.genome_id << "," << f.reached << "," << ticks(f.to_half) << ","
-              << ticks(f.to_90) << "\n";
-  }
-  return 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -136,9 +74,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (flags.has("tau-selection")) {
-    return tau_selection(flags.get("tau-selection"), flags.get("bin-ticks", "500000"));
+    return swarm::report::tau_selection_command(flags.get("tau-selection"), flags.get("bin-ticks", "500000"),
+                                                std::cout, std::cerr);
   }
-  if (flags.has("spread")) return spread(flags.get("spread"), flags);
+  if (flags.has("spread")) return swarm::report::spread_command(flags.get("spread"), flags, std::cout, std::cerr);
   if (!flags.has("runs") || !flags.has("out")) {
     std::cerr << "swarm_report: --runs DIR and --out DIR are required (see --help)\n";
     return 2;

@@ -1,4 +1,4 @@
-// swarm_run: one experiment, the whole swarm in one process (DESIGN.md §1 (b)).
+// swarm_run: one experiment, the whole swarm in one process (docs/design.md, "What runs": in one process).
 #include <iostream>
 
 #include "util/flags.h"
@@ -16,7 +16,7 @@ given seed. Writes timeseries.csv, evaluations.csv (or .csv.zst), summary.json
 and checkpoint.pb into the run folder. Ctrl-C stops cleanly (resumable).
 
   --config FILE     experiment file (protobuf text, idl/experiment.proto);
-                    without one, the embedded defaults (DESIGN.md section 7)
+                    without one, the embedded defaults (docs/design.md: Defaults for what the paper leaves open)
   --tau T           'adaptive' or a fixed evaluation time in ticks (64..2048)
   --seed S          random seed
   --ticks N         run length in ticks (default 15000000)

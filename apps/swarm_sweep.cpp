@@ -111,10 +111,7 @@ int main(int argc, char** argv) {
 
   swarm::util::install_stop_handlers();
 
-  std::cout << "swarm_sweep: " << plan.total << " runs in the grid: " << plan.skipped
-            << " complete (skipped), " << plan.resumed << " to resume, "
-            << plan.pending.size() - plan.resumed << " to start; " << def.jobs
-            << " at a time; runner " << def.runner << std::endl;
+  std::cout << "swarm_sweep: " << describe(def, plan) << std::endl;
   std::vector<std::string> args(argv, argv + argc);
   const SweepResult r = run_sweep(def, plan, swarm::util::stop_flag(), std::cout, shell_join(args));
   return r.exit_status();

@@ -1,5 +1,5 @@
 #pragma once
-// The robot body (paper §3.2, DESIGN.md §7): the world moves and senses it,
+// The robot body (paper §3.2, docs/design.md, "Defaults for what the paper leaves open"): the world moves and senses it,
 // the robot's controller drives it within its wheel speed limit. One
 // definition, so that both sides agree on the limits.
 

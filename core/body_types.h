@@ -1,6 +1,6 @@
 #pragma once
 // What travels on the "body" channel between the world and a robot's mind
-// (DESIGN.md §1): 11 sensor values one way, two wheel speeds the other.
+// (docs/design.md, "What runs"): 11 sensor values one way, two wheel speeds the other.
 // Plain structs; the DDS edge converts them to and from its wire types.
 
 #include <array>
@@ -8,7 +8,7 @@
 
 namespace swarm {
 
-// Sensor layout (DESIGN.md §3). Ray angles relative to the heading, counter-
+// Sensor layout (docs/design.md, "The robot and the world"). Ray angles relative to the heading, counter-
 // clockwise positive: -90, -45, 0, +45, +90 degrees. Each value in [0,1]:
 // 0 = object at minimum distance (touching), 1 = at range or nothing.
 inline constexpr int kRayCount = 5;

@@ -1,5 +1,5 @@
 #pragma once
-// The bus of DESIGN.md §1: the world, the robots and the monitor talk only
+// The bus of docs/design.md, "What runs": the world, the robots and the monitor talk only
 // through it. InMemoryBus (below) dispatches synchronously inside one
 // process; the DDS bus (dds/dds_bus.h) carries the same messages between
 // processes.

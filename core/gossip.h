@@ -1,5 +1,5 @@
 #pragma once
-// Newscast messages (DESIGN.md §5) as plain structs: what one robot's radio
+// Newscast messages (docs/design.md, "Newscast and how gossip is addressed") as plain structs: what one robot's radio
 // sends to exactly one other robot. The DDS edge converts these to wire types
 // (dds/dds_convert.h lists every codec of each message).
 // Received messages are untrusted: the newscast code validates every field.
@@ -11,7 +11,7 @@
 
 namespace swarm {
 
-// Newscast's cache size c (DESIGN.md §5, the paper's 20). Robots address
+// Newscast's cache size c (docs/design.md, "Defaults for what the paper leaves open": 20, after PeerSim's newscast example). Robots address
 // their gossip in c groups by default (dds/dds_radio.h), so the radio's
 // and the inspector's defaults follow it.
 constexpr uint32_t kDefaultCacheSize = 20;

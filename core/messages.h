@@ -1,5 +1,5 @@
 #pragma once
-// The messages of DESIGN.md §1 as plain structs, shared by the world, the
+// The messages of docs/design.md, "What runs" as plain structs, shared by the world, the
 // robots and the monitor; the bus carries them, the DDS edge converts them.
 // A field added here must reach every codec of its message: dds/dds_convert.h
 // lists them, and the round-trip tests fail for each one that forgets it.
@@ -16,13 +16,17 @@
 namespace swarm {
 
 // Frame(t): every robot's sensors after t world steps, and what each ate in
-// the step that led here. One sample for the whole swarm (DESIGN.md §1).
+// the step that led here. One sample for the whole swarm (docs/design.md, "The lockstep").
 struct Frame {
   uint64_t tick = 0;
   int season = 1;
   std::vector<Sensors> sensors;
   std::vector<int> plants_eaten;
 };
+
+// A robot joining the distributed swarm asks for this id to be given a
+// free one (robot_node/joiner.h, world_server/join_desk.h).
+inline constexpr uint32_t kAnyRobotId = 0xFFFFFFFFu;
 
 // Motor(t): one robot's answer to Frame(t).
 struct MotorCommand {

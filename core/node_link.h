@@ -29,7 +29,7 @@ enum class Role { kWorld, kRobot, kMonitor };
 
 class NodeLink : public Bus {
  public:
-  static constexpr uint32_t kAnyId = 0xFFFFFFFFu;  // a join asking for any free id
+  static constexpr uint32_t kAnyId = kAnyRobotId;  // a join asking for any free id
 
   // Safe while the transport's thread may dispatch.
   void add(FrameHandler* h);

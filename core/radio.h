@@ -1,5 +1,5 @@
 #pragma once
-// The robot-to-robot radio (DESIGN.md §1, §5): addressed, unreliable,
+// The robot-to-robot radio (docs/design.md, "What runs", "Newscast and how gossip is addressed"): addressed, unreliable,
 // fire-and-forget. Implementations: InMemoryRadio (tests, the one-process
 // swarm; deterministic), FaultyRadio (wraps any radio: loss, delay,
 // duplication, nodes down), and DdsRadio (dds/dds_radio.h) between

@@ -1,5 +1,5 @@
 #pragma once
-// FaultyRadio: wraps any Radio and injects seeded faults (DESIGN.md §1: the
+// FaultyRadio: wraps any Radio and injects seeded faults (docs/design.md, "What runs": the
 // application-level fault wrapper). It assumes nothing about the inner radio
 // (the one-process swarm wraps InMemoryRadio; a robot process's DdsRadio
 // gets its loss from Cyclone instead): faults are decided when a message is

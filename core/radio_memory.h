@@ -1,5 +1,5 @@
 #pragma once
-// InMemoryRadio: the radio of tests and of the one-process swarm (DESIGN.md §1b).
+// InMemoryRadio: the radio of tests and of the one-process swarm (docs/design.md, "What runs").
 //
 // Contract beyond Radio's:
 //  - A message sent with `now` = t becomes receivable at tick t+1 or later,

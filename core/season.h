@@ -1,5 +1,5 @@
 #pragma once
-// A scenario's seasons in succession (DESIGN.md §3): from start_tick on,
+// A scenario's seasons in succession (docs/design.md, "The robot and the world"): from start_tick on,
 // the world lays out plants as `season` (1, 2 or 3) says. The world steps
 // through them; the monitor splits its results by them.
 

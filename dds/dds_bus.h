@@ -1,5 +1,5 @@
 #pragma once
-// The bus over Cyclone DDS (DESIGN.md §1, transport (a)): the "body" domain,
+// The bus over Cyclone DDS (docs/design.md, "What runs": over DDS): the "body" domain,
 // reliable. The same world, robot and monitor classes publish and handle
 // the same plain messages as on InMemoryBus; this class converts at the edge,
 // drops samples that decode to nonsense (counted, logged once per reason and
@@ -51,8 +51,6 @@ enum class Drop : int { kFrame = 0, kMotor, kReport, kStatus, kJoin, kRobotStats
 
 class DdsBus : public NodeLink {
  public:
-  static constexpr uint32_t kAnyId = NodeLink::kAnyId;
-
   DdsBus(Role role, const BusDef& def);
   ~DdsBus() override;
 

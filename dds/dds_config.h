@@ -1,5 +1,5 @@
 #pragma once
-// Cyclone DDS configuration for the two domains of DESIGN.md §1, built as
+// Cyclone DDS configuration for the two domains of docs/design.md, "What runs", built as
 // XML so that one process can hold both with their own settings: "body"
 // (lossless: it stands for the robot's own wiring) and "radio" (gossip,
 // where RTPS-level loss can be injected with Internal/Test/XmitLossiness).

@@ -3,7 +3,7 @@
 // every return code is checked, and a failure names the call and Cyclone's
 // reason (dds_strretcode). Constructors that cannot succeed throw DdsError;
 // everything else returns values. Only common/dds_* and the mains include
-// this (DESIGN.md §2).
+// this (docs/design.md, "Layout and dependency rules").
 
 #include <dds/dds.h>
 
@@ -118,7 +118,7 @@ class Qos {
 };
 
 // A domain created with an explicit Cyclone XML configuration, so that one
-// process can hold two domains with different settings (DESIGN.md §1: the
+// process can hold two domains with different settings (docs/design.md, "What runs": the
 // lossless "body" and the lossy "radio"). Deleting it deletes everything in it.
 inline Entity create_domain(dds_domainid_t id, const std::string& config_xml) {
   const dds_entity_t d = dds_create_domain(id, config_xml.empty() ? nullptr : config_xml.c_str());

@@ -1,5 +1,5 @@
 #pragma once
-// The robot-to-robot radio over Cyclone DDS (DESIGN.md §1, §5): the "radio"
+// The robot-to-robot radio over Cyclone DDS (docs/design.md, "What runs", "Newscast and how gossip is addressed"): the "radio"
 // domain, best-effort. Addressed, not broadcast: robot k reads only the
 // partition "robot.<k>" of the gossip topic, and a message to robot d is
 // written into partition "robot.<d>", so it travels to d's process only.

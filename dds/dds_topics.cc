@@ -5,7 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "core/node_link.h"
+#include "core/messages.h"
 #include "dds/dds_convert.h"
 #include "swarm_dds.h"
 
@@ -118,7 +118,7 @@ void decode_sample(const TopicDef& t, const ddsi_serdata* sd, InspectedSample* o
     decode<swarm_dds_Join>(sd, desc, out, [](const swarm_dds_Join& w, Decoded* m) {
       // The inspector does not know the swarm's size: any id passes.
       JoinSample j;
-      auto why = from_wire(w, NodeLink::kAnyId, &j);
+      auto why = from_wire(w, kAnyRobotId, &j);
       *m = j;
       return why;
     });

@@ -1,9 +1,6 @@
 #include "dds/wire_join.h"
 
 namespace swarm::dds {
-namespace {
-constexpr uint32_t kAnyId = 0xFFFFFFFFu;  // DdsBus::kAnyId, robot_node's Joiner::kAnyId
-}  // namespace
 
 void to_wire(const JoinSample& j, swarm_dds_Join* out) {
   out->nonce = j.nonce;
@@ -18,7 +15,7 @@ void to_wire(const JoinSample& j, swarm_dds_JoinReply* out) {
 }
 
 std::string from_wire(const swarm_dds_Join& in, uint32_t robots, JoinSample* out) {
-  if (in.robot_id != kAnyId && in.robot_id >= robots) {
+  if (in.robot_id != kAnyRobotId && in.robot_id >= robots) {
     return "join as robot " + std::to_string(in.robot_id) + " of " + std::to_string(robots);
   }
   out->nonce = in.nonce;

@@ -14,7 +14,7 @@ namespace swarm::dds {
 void to_wire(const JoinSample& j, swarm_dds_Join* out);
 void to_wire(const JoinSample& j, swarm_dds_JoinReply* out);
 // Refuses a join announcing an id not below `robots`; asking for a free one
-// (robot id 0xFFFFFFFF, DdsBus::kAnyId) is always accepted.
+// (robot id kAnyRobotId, core/messages.h) is always accepted.
 std::string from_wire(const swarm_dds_Join& in, uint32_t robots, JoinSample* out);
 // Never refuses: a reply is matched by its nonce, and its id 0xFFFFFFFF
 // says no id was free.

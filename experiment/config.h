@@ -1,7 +1,7 @@
 #pragma once
 // Loading an experiment file (idl/experiment.proto, protobuf text format).
 // A bad file is refused with "file:line:column: field: reason" so a person
-// can fix it without reading the code (DESIGN.md §8).
+// can fix it without reading the code (docs/design.md, "Data at rest and on the wire").
 
 #include <memory>
 #include <string>

@@ -178,7 +178,7 @@ std::vector<ConfigError> make_setup(const ExperimentFile& f, Setup* out) {
     if (p.has_season2_count()) w.plants.count_season2 = static_cast<int>(p.season2_count());
     if (p.has_season3_count()) w.plants.count_season3 = static_cast<int>(p.season3_count());
   }
-  // Seasons in succession, an equal share of the run each (DESIGN.md §3).
+  // Seasons in succession, an equal share of the run each (docs/design.md, "The robot and the world").
   w.schedule.clear();
   if (e.seasons_size() == 0) {
     w.schedule.push_back({0, 1});

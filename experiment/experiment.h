@@ -1,7 +1,7 @@
 #pragma once
 // From an experiment file (idl/experiment.proto) to the Def structs of the
 // world, the robots, the radio and the monitor. Absent fields keep the Def
-// structs' defaults (DESIGN.md §7), so defaults live in one place; checks
+// structs' defaults (docs/design.md, "Defaults for what the paper leaves open"), so defaults live in one place; checks
 // that need those defaults (tau_min <= tau_max when only one is given, the
 // arena fitting the robots) happen here and still name file, line and field.
 

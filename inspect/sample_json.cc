@@ -104,7 +104,7 @@ Json to_json(const LockstepWindow& w) {
 
 Json join_json(uint64_t nonce, uint32_t robot_id, bool ready) {
   return Json{{"nonce", nonce},
-              {"robot", robot_id == 0xFFFFFFFFu ? Json("any") : Json(robot_id)},
+              {"robot", robot_id == kAnyRobotId ? Json("any") : Json(robot_id)},
               {"ready", ready}};
 }
 

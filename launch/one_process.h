@@ -1,6 +1,6 @@
 #pragma once
-// The whole swarm in one process (DESIGN.md §1 "one logic, two transports",
-// transport (b)): the world, every robot and the monitor as bus participants
+// The whole swarm in one process (docs/design.md, "What runs": one logic, two transports;
+// the in-memory one): the world, every robot and the monitor as bus participants
 // on an InMemoryBus, gossip over an InMemoryRadio (behind the fault wrapper
 // when the experiment injects faults). Deterministic for a given seed: the
 // bus dispatches synchronously and the radio delivers in a fixed order.

@@ -1,5 +1,5 @@
 #pragma once
-// The files of one run's folder (DESIGN.md §8): timeseries.csv (one row per
+// The files of one run's folder (docs/design.md, "Data at rest and on the wire"): timeseries.csv (one row per
 // sample), evaluations.csv (one row per evaluation report, or only the
 // children's, or none; plain or zstd-compressed: OutputDef). A resumed run
 // truncates each file back to the byte offset its checkpoint recorded, so no

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's performance measures (paper §4, DESIGN.md §6), computed online
+// The paper's performance measures (paper §4, docs/design.md, "Measuring"), computed online
 // from evaluation reports and world status, with no knowledge of transport.
 //
 //   f_i(T)  = fitness of robot i's most recently completed evaluation (0 before any)
@@ -21,8 +21,8 @@
 namespace swarm::monitor {
 
 struct MetricsDef {
-  uint64_t sample_step = 10000;  // DESIGN.md §7 (r)
-  uint64_t window = 100000;      // DESIGN.md §7 (r)
+  uint64_t sample_step = 10000;  // docs/design.md, "Defaults for what the paper leaves open" (r)
+  uint64_t window = 100000;      // docs/design.md, "Defaults for what the paper leaves open" (r)
   double convergence_fraction = 0.9;
 };
 

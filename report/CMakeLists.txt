@@ -11,6 +11,7 @@ add_library(swarm_report_lib STATIC
   report.cc
   lineage.cc
   spread.cc
+  run_commands.cc
 )
 add_library(swarm::report ALIAS swarm_report_lib)
 target_link_libraries(swarm_report_lib PUBLIC swarm::monitor swarm::util)

@@ -1,5 +1,5 @@
 #pragma once
-// The report over a grid of run folders (paper §4, DESIGN.md §6): per
+// The report over a grid of run folders (paper §4, docs/design.md, "Measuring"): per
 // scenario, F_W over time per tau setting as mean over seeds with a 95%
 // confidence band (the paper's Fig. 3), dynamic scenarios normalised per
 // season by the static plateau (Fig. 4), the distribution of tau in

@@ -1,5 +1,7 @@
-# A robot's mind: controller, genome, evolution, newscast. No DDS here
-# (DESIGN.md §2); apps/robot_node.cpp adds the DDS edge.
+# A robot (namespace swarm::robot): controller, genome, evolution, newscast,
+# the robot as a bus participant, its checkpoint, joining, and the robot_node
+# process. No DDS here
+# (docs/design.md, "Layout and dependency rules"); apps/robot_node.cpp adds the DDS edge.
 add_library(swarm_robot STATIC
   robot_def.cc
   genome.cc

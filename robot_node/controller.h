@@ -1,5 +1,5 @@
 #pragma once
-// The neural controller (paper §3.2, DESIGN.md §3): 11 sensors + bias ->
+// The neural controller (paper §3.2, docs/design.md, "The robot and the world"): 11 sensors + bias ->
 // 3 tanh hidden -> 2 tanh outputs, no output bias; 12*3 + 3*2 = 42 weights.
 //
 // Weight layout in the genome's x_1..x_42 (0-based gene index):

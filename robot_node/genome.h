@@ -1,5 +1,5 @@
 #pragma once
-// Genome operators (paper §3.3-3.4, DESIGN.md §4). A genome is a
+// Genome operators (paper §3.3-3.4, docs/design.md, "Evolution"). A genome is a
 // swarm::GenomeRecord whose genes are x_1..x_n, sigma_1..sigma_n, x_tau
 // (n = kWeightCount = 42). These functions are pure apart from the Rng.
 

@@ -11,11 +11,13 @@
 #include <optional>
 #include <string>
 
+#include "core/messages.h"
+
 namespace swarm::robot {
 
 class Joiner {
  public:
-  static constexpr uint32_t kAnyId = 0xFFFFFFFFu;
+  static constexpr uint32_t kAnyId = kAnyRobotId;
 
   struct Ask {
     uint64_t nonce;

@@ -1,5 +1,5 @@
 #pragma once
-// Newscast (Jelasity & van Steen; DESIGN.md §5) as a pure state machine: no
+// Newscast (Jelasity & van Steen; docs/design.md, "Newscast and how gossip is addressed") as a pure state machine: no
 // threads, no clock, no radio. The owner feeds it received messages and calls
 // tick() once per tick; both append the messages to send to `out`.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// One robot's mind (DESIGN.md §1, §4, §5): controller, local population of mu
+// One robot's mind (docs/design.md, "What runs", "Evolution", "Newscast and how gossip is addressed"): controller, local population of mu
 // genomes, self-adaptive evaluation time, newscast gossip. A pure core: it
 // knows the world only through step()'s arguments and its peers only through
 // a Radio. The same class runs inside the one-process swarm and behind a DDS

@@ -1,6 +1,6 @@
 #pragma once
 // Everything a robot's mind can be configured with, defaults in one place
-// (DESIGN.md §7, STYLE: one Def struct per thing). The experiment config
+// (docs/design.md, "Defaults for what the paper leaves open", STYLE: one Def struct per thing). The experiment config
 // fills these; validate() says what is wrong in words a person can act on.
 
 #include <cstdint>
@@ -13,12 +13,12 @@
 
 namespace swarm::robot {
 
-// Controller shape (DESIGN.md §3): 11 sensors + bias -> 3 tanh -> 2 tanh.
+// Controller shape (docs/design.md, "The robot and the world"): 11 sensors + bias -> 3 tanh -> 2 tanh.
 inline constexpr int kInputs = kSensorCount + 1;  // last input is the bias, 1
 inline constexpr int kHidden = 3;
 inline constexpr int kOutputs = 2;
 inline constexpr int kWeightCount = kInputs * kHidden + kHidden * kOutputs;  // n = 42
-// Genome (DESIGN.md §4): x_1..x_n, sigma_1..sigma_n, x_tau.
+// Genome (docs/design.md, "Evolution"): x_1..x_n, sigma_1..sigma_n, x_tau.
 inline constexpr int kGeneCount = 2 * kWeightCount + 1;  // 85
 inline constexpr int kSigmaFirst = kWeightCount;
 inline constexpr int kTauGene = 2 * kWeightCount;
@@ -77,7 +77,7 @@ struct NewscastDef {
 
 // The set of genes that evolution under an EvolutionDef can produce: the
 // limits every receiver checks, so that an honest genome is never rejected
-// (DESIGN.md §1, "validation agrees with evolution").
+// (docs/design.md, "Wire checks", validation agrees with evolution).
 struct GeneSpace {
   double weight_max = kGeneNumericLimit;  // |x_i| <= weight_max
   double sigma_min = 0.001;               // sigma_i in [sigma_min, sigma_max]

@@ -321,4 +321,10 @@ std::string load_sweep_def(const util::Flags& flags, const std::string& exe_dir,
   return check_scenarios(*def);
 }
 
+std::string describe(const SweepDef& def, const Plan& plan) {
+  return std::to_string(plan.total) + " runs in the grid: " + std::to_string(plan.skipped) + " complete (skipped), " +
+         std::to_string(plan.resumed) + " to resume, " + std::to_string(plan.pending.size() - plan.resumed) +
+         " to start; " + std::to_string(def.jobs) + " at a time; runner " + def.runner;
+}
+
 }  // namespace swarm::sweep

@@ -110,5 +110,8 @@ Plan plan_sweep(const SweepDef& def);
 std::string print_commands(const SweepDef& def, const Plan& plan);
 // --slurm: a batch script with #SBATCH --array=0-(n-1), one command per index.
 std::string slurm_script(const SweepDef& def, const Plan& plan);
+// "N runs in the grid: N complete (skipped), N to resume, N to start; J at
+// a time; runner R": what a sweep is about to do.
+std::string describe(const SweepDef& def, const Plan& plan);
 
 }  // namespace swarm::sweep

@@ -1,5 +1,7 @@
-# The world: arena, bodies, collisions, ray sensors, plants, seasons.
-# No DDS here (DESIGN.md §2): only common/ interfaces and the protobuf schemas.
+# The world (namespace swarm::world): arena, bodies, collisions, ray
+# sensors, plants, seasons; the world as a bus participant, the lockstep,
+# joining, and the world_server process. No DDS here (docs/design.md,
+# "Layout and dependency rules"): core/'s interfaces and the protobuf schemas.
 add_library(swarm_world STATIC
   world_def.cc
   world.cc

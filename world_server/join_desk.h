@@ -21,7 +21,7 @@ namespace swarm::world {
 
 class JoinDesk {
  public:
-  static constexpr uint32_t kAnyId = 0xFFFFFFFFu;
+  static constexpr uint32_t kAnyId = kAnyRobotId;
 
   struct Answer {
     uint32_t id = kAnyId;  // the id granted; kAnyId: refused (see why)

@@ -6,7 +6,7 @@
 //
 // The axle is taken as long as the body is wide. Without the clamp a full
 // differential (r - l = 4) would turn 4/9 rad = 25 degrees a tick; the
-// clamp to max_turn (8 degrees) is the body's turn limit of DESIGN.md §7.
+// clamp to max_turn (8 degrees) is the body's turn limit of docs/design.md, "Defaults for what the paper leaves open".
 // A robot without a command (motors shorter than the swarm) stands still.
 
 #include <algorithm>

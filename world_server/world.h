@@ -1,5 +1,5 @@
 #pragma once
-// The world server's simulation core (DESIGN.md §1, §3; paper §3.1-3.2):
+// The world server's simulation core (docs/design.md, "What runs", "The robot and the world"; paper §3.1-3.2):
 // arena, robot bodies, collisions, ray sensors, plants and seasons. Knows no
 // transport: the caller hands in every robot's Motor and reads back every
 // robot's Sensors and plants eaten, once per tick.

@@ -1,6 +1,6 @@
 #pragma once
 // Every number of the world in one place (Box2D's b2WorldDef habit): the step
-// code reads these fields and nothing else. Defaults are DESIGN.md §7.
+// code reads these fields and nothing else. Defaults are docs/design.md, "Defaults for what the paper leaves open".
 //
 // Units: one world unit is about a ninth of a robot diameter; time is in
 // ticks. Coordinates: x to the right in [0, width], y in [0, height], angles
@@ -89,7 +89,7 @@ struct WorldDef {
   BodyDef body;
   PlantDef plants;
   // Sorted by start_tick, the first at tick 0. A scenario of three seasons in
-  // succession is three phases (DESIGN.md §3).
+  // succession is three phases (docs/design.md, "The robot and the world").
   std::vector<SeasonPhase> schedule = {{0, 1}};
   // Side of the uniform grid that spatial queries use. Performance only:
   // results do not depend on it (WorldPropertyTest), so def_hash leaves it

@@ -1,5 +1,5 @@
 #pragma once
-// The world as a bus participant (DESIGN.md §1, lockstep tick): publish
+// The world as a bus participant (docs/design.md, "The lockstep"): publish
 // Frame(t), collect Motor(t) from every present robot, step to t+1, publish
 // WorldStatus(t). How long to wait for motors is the transport's business:
 // in one process every answer is in before publish() returns; over DDS the

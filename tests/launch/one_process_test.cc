@@ -36,7 +36,7 @@ TEST(OneProcessSwarmTest, GossipFillsCaches) {
   }
 }
 
-// DESIGN.md §1: an honest swarm never rejects its own genomes. A long run of
+// docs/design.md, "Wire checks": an honest swarm never rejects its own genomes. A long run of
 // short evaluations (tau 50, children only: the lineages that mutate most)
 // counts zero rejections and zero dropped items for every reason, in both
 // gene-space modes. (Floor-only runs used to pass newscast's fixed 1e6 gene

@@ -1,4 +1,4 @@
-// The robot's evolutionary loop (DESIGN.md §4) without a world: fake sensors,
+// The robot's evolutionary loop (docs/design.md, "Evolution") without a world: fake sensors,
 // a toy plant model, no radio.
 
 #include <gtest/gtest.h>

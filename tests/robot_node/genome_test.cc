@@ -205,7 +205,7 @@ EvolutionDef def_with(GeneBounds b) {
 
 class GeneSpaceTest : public ::testing::TestWithParam<GeneBounds> {};
 
-// DESIGN.md §1: an honest genome is never rejected. 10^6 generations along
+// docs/design.md, "Wire checks": an honest genome is never rejected. 10^6 generations along
 // one lineage (each child the previous one, crossed with itself: crossover of
 // equal parents is the identity) never leave the gene space that receivers
 // check, in either mode.

@@ -1,4 +1,4 @@
-// Newscast overlay behaviour (DESIGN.md §5) with N = 50 standalone Newscast
+// Newscast overlay behaviour (docs/design.md, "Newscast and how gossip is addressed") with N = 50 standalone Newscast
 // state machines over InMemoryRadio, optionally behind a FaultyRadio.
 
 #include "robot_node/newscast.h"

@@ -1,4 +1,4 @@
-// Checkpoints (DESIGN.md §8): a robot restored from its saved state continues
+// Checkpoints (docs/design.md, "Data at rest and on the wire"): a robot restored from its saved state continues
 // bit-identically, in motors, reports and the gossip it sends.
 
 #include <gtest/gtest.h>

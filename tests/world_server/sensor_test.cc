@@ -1,4 +1,4 @@
-// Ray and smell sensors against hand-worked cases (DESIGN.md §3: values in
+// Ray and smell sensors against hand-worked cases (docs/design.md, "The robot and the world": values in
 // [0, 1], 0 = touching, 1 = nothing within range; distances from the body's
 // surface). Robot radius 4.5, ray range 14, plant radius 4, smell range 128.
 
