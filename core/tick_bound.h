@@ -14,8 +14,9 @@ namespace swarm {
 
 class TickBound {
  public:
-  // The fastest lockstep over DDS runs ~2,500 ticks/s on this machine; the
-  // one-process swarm ~65,000. 100,000 a second bounds both.
+  // The fastest lockstep over DDS runs ~5,000 ticks/s on this machine (10
+  // robots); only the processes over DDS bound ticks, and 100,000 a second
+  // is far above any of them.
   static constexpr double kMaxRate = 100'000.0;
   static constexpr uint64_t kSlack = 100;  // as newscast's future_tolerance
 

@@ -2,8 +2,8 @@
 // Thin RAII over the Cyclone DDS C API: every handle is deleted exactly once,
 // every return code is checked, and a failure names the call and Cyclone's
 // reason (dds_strretcode). Constructors that cannot succeed throw DdsError;
-// everything else returns values. Only common/dds_* and the mains include
-// this (docs/design.md, "Layout and dependency rules").
+// everything else returns values. Only dds/ (and the benchmarks and tests of
+// the DDS edge) include this (docs/design.md, "Layout and dependency rules").
 
 #include <dds/dds.h>
 

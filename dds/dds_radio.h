@@ -1,8 +1,9 @@
 #pragma once
-// The robot-to-robot radio over Cyclone DDS (docs/design.md, "What runs", "Newscast and how gossip is addressed"): the "radio"
-// domain, best-effort. Addressed, not broadcast: robot k reads only the
-// partition "robot.<k>" of the gossip topic, and a message to robot d is
-// written into partition "robot.<d>", so it travels to d's process only.
+// The robot-to-robot radio over Cyclone DDS (docs/design.md, "What runs",
+// "Newscast and how gossip is addressed"): the "radio" domain, best-effort.
+// Addressed, not broadcast: a message to robot d is written into the
+// partition of d's group (or d's own, core/gossip_addressing.h), which only
+// the robots of that group read, and each keeps only what is addressed to it.
 //
 // send() converts and writes on the caller's thread (a best-effort write
 // never blocks); Cyclone's receive thread of the radio domain takes,

@@ -1,6 +1,6 @@
 #pragma once
 // Everything a robot's mind can be configured with, defaults in one place
-// (docs/design.md, "Defaults for what the paper leaves open", STYLE: one Def struct per thing). The experiment config
+// (docs/design.md, "Defaults for what the paper leaves open": one Def struct per thing). The experiment config
 // fills these; validate() says what is wrong in words a person can act on.
 
 #include <cstdint>

@@ -2,7 +2,7 @@
 # Every repository path that a doc or a comment cites exists: README.md,
 # docs/*.md, bench/results/*.md and the sources, scripts and build files.
 # A candidate is a token with a slash whose first part is a top-level entry
-# of the repository, or a former one (common/, apps/process.h's old homes).
+# of the repository, or one it had before ($former).
 # It exists if the path does, or, for a stem such as dds/dds_bus, if a
 # file stem.h/.cc/.cpp/.sh/.md/.txtpb does; "x.{h,cc}" and "x.h/.cc" check
 # both. Build outputs (build/...), run folders (runs/...), absolute paths,
@@ -14,7 +14,8 @@ cd "${1:?usage: cited_paths.sh SOURCE_DIR}" || exit 2
 mapfile -t files < <(git ls-files 2>/dev/null | grep -E '(\.(md|h|cc|cpp|sh|proto|idl|txt|txtpb|yaml|xml)|Dockerfile)$' |
                      grep -v '^docs/results/data/' || true)
 [ ${#files[@]} -gt 0 ] || mapfile -t files < <(find . -path ./build -prune -o -type f \( -name '*.md' -o -name '*.h' -o -name '*.cc' -o -name '*.cpp' -o -name '*.sh' \) -print | sed 's|^\./||')
-tops=" $(ls -A | tr "\n" " ") common "
+former="common"
+tops=" $(ls -A | tr "\n" " ") $former "
 exists() {
   local p=$1 e
   [ -e "$p" ] && return 0
@@ -51,6 +52,14 @@ for f in "${files[@]}"; do
     echo "$f:$line cites $tok, which is not in the repository"
     missing=$((missing + 1))
   done < <(grep -noE '[A-Za-z0-9_.-]+(/[A-Za-z0-9_.<>*{},-]*)+' "$f")
+  # A document named without a folder (README.md) is one of the tree's.
+  while IFS=: read -r line tok; do
+    name=${tok##*[^A-Za-z0-9_.-]}
+    paths=$((paths + 1))
+    printf '%s\n' "${files[@]}" | grep -qE "(^|/)${name//./\\.}\$" && continue
+    echo "$f:$line cites $name, which is not in the repository"
+    missing=$((missing + 1))
+  done < <(grep -noE '(^|[^A-Za-z0-9_./-])[A-Za-z0-9_-]+\.md\b' "$f")
   case "$f" in *.md) ;; *) continue;; esac
   d=$(dirname "$f")
   while IFS=: read -r line link; do

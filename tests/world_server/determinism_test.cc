@@ -1,5 +1,5 @@
 // Same seed and motors -> bit-identical state; save/restore continues
-// bit-identically (STYLE.md: determinism is tested, not hoped for).
+// bit-identically: determinism is tested, not hoped for.
 
 #include <gtest/gtest.h>
 
