@@ -7,7 +7,7 @@
 // milliseconds.
 
 #include <gtest/gtest.h>
-#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/sinks/base_sink.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -76,24 +76,37 @@ class Process {
 };
 
 // The processes' log lines while it lives (spdlog's default logger is a
-// program's log), kept for the test to read instead of printed.
+// program's log), kept for the test to read instead of printed. The
+// processes log from their threads while the test reads: one mutex for both.
 class LogCapture {
  public:
-  LogCapture() : previous_(spdlog::default_logger()) {
-    auto logger = std::make_shared<spdlog::logger>("test", std::make_shared<spdlog::sinks::ostream_sink_mt>(out_));
+  LogCapture() : sink_(std::make_shared<Sink>()), previous_(spdlog::default_logger()) {
+    auto logger = std::make_shared<spdlog::logger>("test", sink_);
     logger->set_level(spdlog::level::info);
     spdlog::set_default_logger(logger);
   }
   ~LogCapture() { spdlog::set_default_logger(previous_); }
-  bool has(const std::string& s) {
-    spdlog::default_logger()->flush();
-    std::lock_guard<std::mutex> l(mu_);
-    return out_.str().find(s) != std::string::npos;
-  }
+  bool has(const std::string& s) { return sink_->has(s); }
 
  private:
-  std::mutex mu_;
-  std::ostringstream out_;
+  class Sink : public spdlog::sinks::base_sink<std::mutex> {
+   public:
+    bool has(const std::string& s) {
+      std::lock_guard<std::mutex> l(mutex_);
+      return text_.find(s) != std::string::npos;
+    }
+
+   protected:
+    void sink_it_(const spdlog::details::log_msg& m) override {
+      text_.append(m.payload.data(), m.payload.size());
+      text_ += '\n';
+    }
+    void flush_() override {}
+
+   private:
+    std::string text_;
+  };
+  std::shared_ptr<Sink> sink_;
   std::shared_ptr<spdlog::logger> previous_;
 };
 
