@@ -3,7 +3,8 @@
 // without DDS, in virtual time.
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <cctype>
+#include <set>
 #include <sstream>
 
 #include "launch/run_loop.h"
@@ -43,9 +44,11 @@ size_t duplicated_evaluations(const std::string& csv) {
 
 // "robot_node: robot 3: 468 evaluations published; ..." -> 468.
 uint64_t published(const std::string& err) {
-  std::smatch m;
-  if (!std::regex_search(err, m, std::regex(R"(: (\d+) evaluations published)"))) return UINT64_MAX;
-  return std::stoull(m[1]);
+  const size_t end = err.find(" evaluations published");
+  size_t begin = end;
+  while (begin != std::string::npos && begin > 0 && std::isdigit(static_cast<unsigned char>(err[begin - 1]))) --begin;
+  if (end == std::string::npos || begin == end) return UINT64_MAX;
+  return std::stoull(err.substr(begin, end - begin));
 }
 
 // GossipOffMatchesOneProcessBitForBit: with gossip off and the same seed,
