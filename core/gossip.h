@@ -22,6 +22,9 @@ struct GenomeRecord {
   uint64_t id = 0;         // unique per genome: (robot id << 40) | serial
   uint64_t parent_a = 0;   // 0 = none (initial genome)
   uint64_t parent_b = 0;
+  // The root ancestor by first parents (an initial genome is its own), for
+  // watchers to colour lineages by; evolution never reads it.
+  uint64_t lineage = 0;
   std::vector<double> genes;
   double fitness = 0.0;
   uint32_t evaluations = 0;

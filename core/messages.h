@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/arena_view.h"
 #include "core/body_types.h"
 #include "core/fault_counters.h"
 #include "core/link_stats.h"
@@ -107,7 +108,7 @@ struct RobotStats {
   uint32_t robot_id = 0;
   uint64_t tick = 0;          // the last frame answered
   uint64_t evaluations = 0;   // reports published
-  uint32_t tau = 0;           // of the genome being evaluated
+  MindInView mind;            // the evaluation under way, its genome, its lineage
   uint32_t cache_fill = 0;
   uint64_t radio_dropped = 0; // a radio queue was full, or a sample undecodable
   std::vector<LinkCount> links;

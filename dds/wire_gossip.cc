@@ -25,6 +25,7 @@ void to_wire(const GossipMessage& m, WireGossip* out) {
       wg.id = r.id;
       wg.parent_a = r.parent_a;
       wg.parent_b = r.parent_b;
+      wg.lineage = r.lineage;
       // Pointing at our genes avoids a copy (dds_write serialises before
       // returning).
       detail::borrow(wg.genes, r.genes);
@@ -65,6 +66,7 @@ std::string from_wire(const swarm_dds_Gossip& in, const GossipLimits& lim, Gossi
       r.id = wg.id;
       r.parent_a = wg.parent_a;
       r.parent_b = wg.parent_b;
+      r.lineage = wg.lineage;
       r.genes.assign(wg.genes._buffer, wg.genes._buffer + wg.genes._length);
       r.fitness = wg.fitness;
       r.evaluations = wg.evaluations;

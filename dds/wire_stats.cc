@@ -10,7 +10,8 @@ void to_wire(const RobotStats& r, WireRobotStats* out) {
   out->msg.robot_id = r.robot_id;
   out->msg.tick = r.tick;
   out->msg.evaluations = r.evaluations;
-  out->msg.tau = r.tau;
+  const MindInView& m = r.mind;
+  out->msg.mind = {m.tau, m.evaluation_ticks, m.evaluation_plants, m.fitness, m.sigma, m.genome_id, m.lineage};
   out->msg.cache_fill = r.cache_fill;
   out->msg.radio_dropped = r.radio_dropped;
   out->links.assign(r.links.size(), swarm_dds_Link{});
@@ -44,10 +45,14 @@ std::string from_wire(const swarm_dds_RobotStats& in, uint32_t robots, RobotStat
   if (in.robot_id >= robots) return "robot stats from robot " + std::to_string(in.robot_id);
   if (in.links._length > robots) return "robot stats with more links than robots";
   if (in.rejected._length > 64) return "robot stats with too many reject reasons";
+  if (!std::isfinite(in.mind.fitness) || !std::isfinite(in.mind.sigma) || in.mind.sigma < 0) {
+    return "robot stats with a non-finite fitness or sigma";
+  }
   out->robot_id = in.robot_id;
   out->tick = in.tick;
   out->evaluations = in.evaluations;
-  out->tau = in.tau;
+  const swarm_dds_Mind& m = in.mind;
+  out->mind = {m.tau, m.evaluation_ticks, m.evaluation_plants, m.fitness, m.sigma, m.genome_id, m.lineage};
   out->cache_fill = in.cache_fill;
   out->radio_dropped = in.radio_dropped;
   out->links.clear();

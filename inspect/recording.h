@@ -21,10 +21,11 @@ class FileInputStream;
 namespace swarm::inspect {
 
 // The samples' CDR is as the wire types of idl/swarm_dds.idl were when
-// recorded, so a change of their layout is a new format: 2 since
-// swarm_gossip's destination became its first field (a recording of 1
-// would replay its gossip garbled, so it is refused).
-inline constexpr const char* kRecordingFormat = "swarm_inspect recording 2";
+// recorded, so a change of their layout is a new format (an older
+// recording would replay garbled, so it is refused): 2 when swarm_gossip's
+// destination became its first field, 3 when genomes carried their
+// lineage, robot stats the robot's mind, and swarm_view the arena.
+inline constexpr const char* kRecordingFormat = "swarm_inspect recording 3";
 
 class RecordWriter {
  public:

@@ -71,7 +71,13 @@ Json to_json(const RobotStats& s) {
   return Json{{"robot", s.robot_id},
               {"tick", s.tick},
               {"evaluations", s.evaluations},
-              {"tau", s.tau},
+              {"mind", Json{{"tau", s.mind.tau},
+                            {"evaluation_ticks", s.mind.evaluation_ticks},
+                            {"evaluation_plants", s.mind.evaluation_plants},
+                            {"fitness", s.mind.fitness},
+                            {"sigma", s.mind.sigma},
+                            {"genome_id", s.mind.genome_id},
+                            {"lineage", s.mind.lineage}}},
               {"cache_fill", s.cache_fill},
               {"radio_dropped", s.radio_dropped},
               {"links", links},
@@ -117,6 +123,7 @@ Json gossip_json(const GossipMessage& m, uint32_t incarnation, uint64_t seq, int
       Json gj{{"id", g.id},
               {"parent_a", g.parent_a},
               {"parent_b", g.parent_b},
+              {"lineage", g.lineage},
               {"fitness", g.fitness},
               {"evaluations", g.evaluations}};
       if (genes) gj["genes"] = g.genes;

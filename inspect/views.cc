@@ -217,7 +217,7 @@ std::vector<Json> robot_rows(const Views& v, double now) {
       r["tick"] = s.tick;
       r["behind"] = v.have_status && v.world_tick >= s.tick ? Json(v.world_tick - s.tick) : Json(nullptr);
       r["evaluations"] = s.evaluations;
-      r["tau"] = s.tau;
+      r["tau"] = s.mind.tau;
       r["cache_fill"] = s.cache_fill;
       Json rej = Json::object();
       for (const auto& [name, n] : s.rejected) rej[name] = n;

@@ -14,6 +14,7 @@ add_library(swarm_robot STATIC
   robot_checkpoint.cc
   robot_process.cc
   robot_flags.cc
+  mind_view.cc
 )
 add_library(swarm::robot ALIAS swarm_robot)
 target_link_libraries(swarm_robot PUBLIC swarm::core swarm::util swarm::proto Eigen3::Eigen spdlog::spdlog)

@@ -52,6 +52,7 @@ Robot::Robot(uint32_t id, const RobotDef& def, uint64_t seed, Radio* radio,
   for (uint32_t i = 0; i < def_.evolution.mu; ++i) {
     GenomeRecord g;
     g.id = next_genome_id();
+    g.lineage = g.id;
     g.genes = random_genes(def_.evolution, rng_);
     population_.push_back(std::move(g));
   }
@@ -140,6 +141,7 @@ void Robot::make_child() {
   child_.id = next_genome_id();
   child_.parent_a = pa->id;
   child_.parent_b = pb->id;
+  child_.lineage = pa->lineage != 0 ? pa->lineage : pa->id;  // 0: a genome of a checkpoint from before lineages
   average_crossover(pa->genes, pb->genes, child_.genes);
   mutate(def_.evolution, rng_, child_.genes);
   child_.fitness = 0.0;

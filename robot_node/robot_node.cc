@@ -1,9 +1,10 @@
 #include "robot_node/robot_node.h"
 
-#include <optional>
-
 #include <spdlog/spdlog.h>
 
+#include <optional>
+
+#include "robot_node/mind_view.h"
 #include "util/text.h"
 
 namespace swarm::robot {
@@ -89,7 +90,7 @@ RobotStats RobotNode::stats(uint64_t evaluations) const {
   s.robot_id = robot_->id();
   s.tick = last_tick_ == UINT64_MAX ? 0 : last_tick_;
   s.evaluations = evaluations;
-  s.tau = robot_->tau();
+  s.mind = mind_of(*robot_);
   s.cache_fill = static_cast<uint32_t>(robot_->cache_fill());
   const NewscastStats& n = robot_->newscast_stats();
   for (int r = 0; r < kRejectCount; ++r) {

@@ -9,6 +9,7 @@ void save_genome(const GenomeRecord& g, proto::GenomeState* out) {
   out->set_id(g.id);
   out->set_parent_a(g.parent_a);
   out->set_parent_b(g.parent_b);
+  out->set_lineage(g.lineage);
   out->mutable_genes()->Assign(g.genes.begin(), g.genes.end());
   out->set_fitness(g.fitness);
   out->set_evaluations(g.evaluations);
@@ -19,6 +20,7 @@ GenomeRecord load_genome(const proto::GenomeState& in) {
   g.id = in.id();
   g.parent_a = in.parent_a();
   g.parent_b = in.parent_b();
+  g.lineage = in.lineage();
   g.genes.assign(in.genes().begin(), in.genes().end());
   g.fitness = in.fitness();
   g.evaluations = in.evaluations();

@@ -217,13 +217,35 @@ inline void expect_same(const FaultCounters& got, const FaultCounters& want) {
   EXPECT_EQ(got.reordered, want.reordered);
 }
 
+SWARM_EXPECT_FIELDS(MindInView, 7);
+inline MindInView filled_mind() {
+  MindInView m;
+  m.tau = 513;
+  m.evaluation_ticks = 511;
+  m.evaluation_plants = 7;
+  m.fitness = 9.375;
+  m.sigma = 0.0625;
+  m.genome_id = (uint64_t{2} << 40) | 0x606;
+  m.lineage = (uint64_t{4} << 40) | 0x607;
+  return m;
+}
+inline void expect_same(const MindInView& got, const MindInView& want) {
+  EXPECT_EQ(got.tau, want.tau);
+  EXPECT_EQ(got.evaluation_ticks, want.evaluation_ticks);
+  EXPECT_EQ(got.evaluation_plants, want.evaluation_plants);
+  EXPECT_EQ(got.fitness, want.fitness);
+  EXPECT_EQ(got.sigma, want.sigma);
+  EXPECT_EQ(got.genome_id, want.genome_id);
+  EXPECT_EQ(got.lineage, want.lineage);
+}
+
 SWARM_EXPECT_FIELDS(RobotStats, 9);
 inline RobotStats filled_stats() {
   RobotStats s;
   s.robot_id = 2;
   s.tick = 0x6'0000'0061;
   s.evaluations = 0x1'0000'0602;
-  s.tau = 513;
+  s.mind = filled_mind();
   s.cache_fill = 18;
   s.radio_dropped = 0x1'0000'0603;
   s.links = {filled_link(1, 1), filled_link(4, 2)};
@@ -235,7 +257,7 @@ inline void expect_same(const RobotStats& got, const RobotStats& want) {
   EXPECT_EQ(got.robot_id, want.robot_id);
   EXPECT_EQ(got.tick, want.tick);
   EXPECT_EQ(got.evaluations, want.evaluations);
-  EXPECT_EQ(got.tau, want.tau);
+  expect_same(got.mind, want.mind);
   EXPECT_EQ(got.cache_fill, want.cache_fill);
   EXPECT_EQ(got.radio_dropped, want.radio_dropped);
   ASSERT_EQ(got.links.size(), want.links.size());
@@ -247,13 +269,14 @@ inline void expect_same(const RobotStats& got, const RobotStats& want) {
   expect_same(got.faults, want.faults);
 }
 
-SWARM_EXPECT_FIELDS(GenomeRecord, 6);
+SWARM_EXPECT_FIELDS(GenomeRecord, 7);
 // Genome `k` of a message: ids, parents, genes and fitness its own.
 inline GenomeRecord filled_genome(uint64_t k) {
   GenomeRecord g;
   g.id = (k << 40) | 0x801;
   g.parent_a = (k << 40) | 0x802;
   g.parent_b = (k << 40) | 0x803;
+  g.lineage = (k << 40) | 0x804;
   g.genes = {0.5 + k, -1.25 - k, 0.0078125 * (k + 1), 3.75 + k, 0.125 * (k + 2)};
   g.fitness = 7.5 + k;
   g.evaluations = static_cast<uint32_t>(10 + k);
@@ -263,6 +286,7 @@ inline void expect_same(const GenomeRecord& got, const GenomeRecord& want) {
   EXPECT_EQ(got.id, want.id);
   EXPECT_EQ(got.parent_a, want.parent_a);
   EXPECT_EQ(got.parent_b, want.parent_b);
+  EXPECT_EQ(got.lineage, want.lineage);
   EXPECT_EQ(got.genes, want.genes);
   EXPECT_EQ(got.fitness, want.fitness);
   EXPECT_EQ(got.evaluations, want.evaluations);

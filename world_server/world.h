@@ -62,6 +62,9 @@ class World {
   const std::vector<Vec2>& plants() const;         // plant centres
   const std::vector<Vec2>& patch_centres() const;  // season 2's patches
   const std::vector<uint64_t>& collisions() const;           // per robot, since start
+  // The wheel speeds the last step applied to robot i (clamped, and the
+  // turn limit taken back into them); 0 before the first step.
+  Motor applied_wheels(size_t i) const;
   const std::vector<uint64_t>& plants_eaten_total() const;   // per robot, since start
   uint64_t total_plants_eaten() const;
   uint64_t total_collisions() const;

@@ -23,7 +23,7 @@ using testing::values_of;
 // (DdsRadio::send), not the codec's.
 SWARM_EXPECT_FIELDS(swarm_dds_Gossip, 9);
 SWARM_EXPECT_FIELDS(swarm_dds_CacheItem, 3);
-SWARM_EXPECT_FIELDS(swarm_dds_Genome, 6);
+SWARM_EXPECT_FIELDS(swarm_dds_Genome, 7);
 
 class WireGossipTest : public ::testing::Test {
  protected:
@@ -47,6 +47,7 @@ class WireGossipTest : public ::testing::Test {
         wg.id = g.id;
         wg.parent_a = g.parent_a;
         wg.parent_b = g.parent_b;
+        wg.lineage = g.lineage;
         point_at(wg.genes, genes_.back());
         wg.fitness = g.fitness;
         wg.evaluations = g.evaluations;
@@ -101,6 +102,7 @@ TEST_F(WireGossipTest, EncodingFillsEveryWireFieldButTheRadiosStamps) {
       EXPECT_EQ(g.id, want.id);
       EXPECT_EQ(g.parent_a, want.parent_a);
       EXPECT_EQ(g.parent_b, want.parent_b);
+      EXPECT_EQ(g.lineage, want.lineage);
       EXPECT_EQ(values_of(g.genes), values_of(want.genes));
       EXPECT_EQ(g.fitness, want.fitness);
       EXPECT_EQ(g.evaluations, want.evaluations);

@@ -24,6 +24,7 @@ SWARM_EXPECT_FIELDS(swarm_dds_RobotStats, 9);
 SWARM_EXPECT_FIELDS(swarm_dds_Link, 9);
 SWARM_EXPECT_FIELDS(swarm_dds_Count, 2);
 SWARM_EXPECT_FIELDS(swarm_dds_FaultCounts, 8);
+SWARM_EXPECT_FIELDS(swarm_dds_Mind, 7);
 
 swarm_dds_Link wire_link(const LinkCount& c) {
   swarm_dds_Link w{};
@@ -61,7 +62,14 @@ class WireStatsTest : public ::testing::Test {
     w_.robot_id = want_.robot_id;
     w_.tick = want_.tick;
     w_.evaluations = want_.evaluations;
-    w_.tau = want_.tau;
+    const MindInView& m = want_.mind;
+    w_.mind.tau = m.tau;
+    w_.mind.evaluation_ticks = m.evaluation_ticks;
+    w_.mind.evaluation_plants = m.evaluation_plants;
+    w_.mind.fitness = m.fitness;
+    w_.mind.sigma = m.sigma;
+    w_.mind.genome_id = m.genome_id;
+    w_.mind.lineage = m.lineage;
     w_.cache_fill = want_.cache_fill;
     w_.radio_dropped = want_.radio_dropped;
     const FaultCounters& f = want_.faults;
@@ -98,7 +106,13 @@ TEST_F(WireStatsTest, EncodingFillsEveryWireField) {
   EXPECT_EQ(out.msg.robot_id, w_.robot_id);
   EXPECT_EQ(out.msg.tick, w_.tick);
   EXPECT_EQ(out.msg.evaluations, w_.evaluations);
-  EXPECT_EQ(out.msg.tau, w_.tau);
+  EXPECT_EQ(out.msg.mind.tau, w_.mind.tau);
+  EXPECT_EQ(out.msg.mind.evaluation_ticks, w_.mind.evaluation_ticks);
+  EXPECT_EQ(out.msg.mind.evaluation_plants, w_.mind.evaluation_plants);
+  EXPECT_EQ(out.msg.mind.fitness, w_.mind.fitness);
+  EXPECT_EQ(out.msg.mind.sigma, w_.mind.sigma);
+  EXPECT_EQ(out.msg.mind.genome_id, w_.mind.genome_id);
+  EXPECT_EQ(out.msg.mind.lineage, w_.mind.lineage);
   EXPECT_EQ(out.msg.cache_fill, w_.cache_fill);
   EXPECT_EQ(out.msg.radio_dropped, w_.radio_dropped);
   ASSERT_EQ(out.msg.links._length, links_.size());
@@ -174,6 +188,16 @@ TEST_F(WireStatsTest, StatsWithANonFiniteLatencyAreRefused) {
   links_.back().latency_sum_us = 1.0;
   links_.back().latency_max_us = std::numeric_limits<double>::infinity();
   EXPECT_EQ(decode(), "robot stats with a non-finite latency");
+}
+
+TEST_F(WireStatsTest, StatsWithANonFiniteFitnessOrABadSigmaAreRefused) {
+  w_.mind.fitness = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(decode(), "robot stats with a non-finite fitness or sigma");
+  w_.mind.fitness = 1.0;
+  w_.mind.sigma = -0.5;
+  EXPECT_EQ(decode(), "robot stats with a non-finite fitness or sigma");
+  w_.mind.sigma = 0.0;
+  EXPECT_EQ(decode(), "");
 }
 
 }  // namespace

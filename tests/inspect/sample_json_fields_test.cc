@@ -138,7 +138,15 @@ TEST(SampleJsonFieldsTest, RobotStatsShowEveryFieldOfTheirLinksAndFaults) {
   EXPECT_FIELD(j, "robot", s.robot_id);
   EXPECT_FIELD(j, "tick", s.tick);
   EXPECT_FIELD(j, "evaluations", s.evaluations);
-  EXPECT_FIELD(j, "tau", s.tau);
+  const Json mind = field(j, "mind");
+  EXPECT_EQ(mind.size(), field_count<MindInView>());
+  EXPECT_FIELD(mind, "tau", s.mind.tau);
+  EXPECT_FIELD(mind, "evaluation_ticks", s.mind.evaluation_ticks);
+  EXPECT_FIELD(mind, "evaluation_plants", s.mind.evaluation_plants);
+  EXPECT_FIELD(mind, "fitness", s.mind.fitness);
+  EXPECT_FIELD(mind, "sigma", s.mind.sigma);
+  EXPECT_FIELD(mind, "genome_id", s.mind.genome_id);
+  EXPECT_FIELD(mind, "lineage", s.mind.lineage);
   EXPECT_FIELD(j, "cache_fill", s.cache_fill);
   EXPECT_FIELD(j, "radio_dropped", s.radio_dropped);
   const Json links = field(j, "links");
@@ -216,6 +224,7 @@ TEST(SampleJsonFieldsTest, GossipShowsEveryFieldOfItsItemsAndGenomes) {
       EXPECT_FIELD(genomes[k], "id", g.id);
       EXPECT_FIELD(genomes[k], "parent_a", g.parent_a);
       EXPECT_FIELD(genomes[k], "parent_b", g.parent_b);
+      EXPECT_FIELD(genomes[k], "lineage", g.lineage);
       EXPECT_FIELD(genomes[k], "fitness", g.fitness);
       EXPECT_FIELD(genomes[k], "evaluations", g.evaluations);
       EXPECT_FIELD(genomes[k], "genes", g.genes);

@@ -34,7 +34,7 @@ TEST(SampleJsonTest, GossipShowsGenesOnlyWhenAsked) {
   m.sender = 1;
   m.destination = 2;
   m.sent_tick = 100;
-  m.items.push_back(CacheItem{4, 90, Population({GenomeRecord{5, 0, 0, {0.5, 0.25}, 1.5, 2}})});
+  m.items.push_back(CacheItem{4, 90, Population({GenomeRecord{5, 0, 0, 5, {0.5, 0.25}, 1.5, 2}})});
   const Json without = gossip_json(m, 9, 3, 0, false);
   EXPECT_EQ(without["items"][0]["age"], 10);
   EXPECT_EQ(without["items"][0]["genomes"][0]["id"], 5);

@@ -50,7 +50,7 @@ TEST(ViewsTest, RobotRowsJoinStatsReportsAndLinks) {
   st.robot_id = 3;
   st.tick = 990;
   st.evaluations = 7;
-  st.tau = 256;
+  st.mind.tau = 256;
   st.links = {LinkCount{.peer = 5, .sent = 1, .received = 2}};
   v.on_sample(sample("swarm_robot_stats", st), 0.2);  // counts during the watch: from here on
   st.links = {LinkCount{.peer = 5, .sent = 5, .received = 11, .lost = 1}};
