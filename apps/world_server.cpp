@@ -31,6 +31,8 @@ constexpr const char* kUsageTail = R"(  --deadline-ms MS  how long a tick waits 
                     with those present (default 120: a robot takes up
                     to its --discovery-timeout, 90 s, to learn the swarm);
                     none present then: exit 1
+  --view-hz HZ      publish the arena for watchers (swarm_view, swarm_inspect
+                    echo swarm_view) HZ times a second (default 10; 0: never)
   --quiet           no progress line
   --help            this text
 Exit status: 0 done, 1 failed, 2 bad input, 130 stopped by SIGINT/SIGTERM
@@ -43,7 +45,7 @@ int main(int argc, char** argv) {
   namespace dds = swarm::dds;
   swarm::util::Flags flags(
       swarm::util::flag_names({swarm::experiment::experiment_flag_names(), dds::network_flag_names(),
-                               {"log", "deadline-ms", "start-timeout"}}),
+                               {"log", "deadline-ms", "start-timeout", "view-hz"}}),
       swarm::util::flag_names({dds::network_bool_flag_names(), {"quiet"}}));
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "world_server: " << err << "\n";
@@ -64,10 +66,11 @@ int main(int argc, char** argv) {
   dds::NetworkDef net;
   std::string why = dds::load_network_flags(flags, &domain, &net);
   if (why.empty()) why = dds::check_unicast_capacity(robots, net);
-  uint64_t deadline_ms = 200, start_timeout = 120;
+  uint64_t deadline_ms = 200, start_timeout = 120, view_hz = 10;
   if (why.empty() && (!swarm::util::parse_u64(flags.get("deadline-ms", "200"), &deadline_ms) || deadline_ms == 0 ||
-                      !swarm::util::parse_u64(flags.get("start-timeout", "120"), &start_timeout))) {
-    why = "--deadline-ms and --start-timeout take whole numbers (ms >= 1)";
+                      !swarm::util::parse_u64(flags.get("start-timeout", "120"), &start_timeout) ||
+                      !swarm::util::parse_u64(flags.get("view-hz", "10"), &view_hz) || view_hz > 1000)) {
+    why = "--deadline-ms, --start-timeout and --view-hz take whole numbers (ms >= 1, at most 1000 views/s)";
   }
   if (!why.empty()) {
     std::cerr << "world_server: " << why << "\n";
@@ -80,6 +83,7 @@ int main(int argc, char** argv) {
   swarm::world::WorldProcessDef def = swarm::experiment::world_process_def(setup);
   def.deadline_ns = static_cast<int64_t>(deadline_ms) * 1'000'000;
   def.start_timeout_s = static_cast<double>(start_timeout);
+  def.view_hz = static_cast<double>(view_hz);
   try {
     swarm::world::World world(setup.world);
     dds::DdsBus bus(swarm::Role::kWorld, {dds::body_domain(domain), net, robots, true,

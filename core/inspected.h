@@ -49,7 +49,7 @@ struct GossipSample {
 };
 
 using Decoded = std::variant<std::monostate, Frame, MotorCommand, EvaluationReport, WorldStatus,
-                             JoinSample, RobotStats, GossipSample, LockstepWindow>;
+                             JoinSample, RobotStats, GossipSample, LockstepWindow, ArenaView>;
 
 struct InspectedSample {
   std::string topic;

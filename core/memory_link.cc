@@ -261,6 +261,7 @@ void MemoryLink::publish(const RobotStats& s) {
 }
 
 void MemoryLink::publish(const LockstepWindow&) {}  // for watchers; no process reads it
+void MemoryLink::publish(const ArenaView&) {}       // likewise
 
 int MemoryLink::poll(int64_t timeout_ns) {
   std::unique_lock<std::mutex> lock(mu_);

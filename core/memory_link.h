@@ -151,6 +151,7 @@ class MemoryLink : public NodeLink {
   void publish_join_reply(uint64_t nonce, uint32_t robot_id, bool ready) override;
   void publish(const RobotStats& s) override;
   void publish(const LockstepWindow& w) override;
+  void publish(const ArenaView& v) override;
 
   int poll(int64_t timeout_ns) override;
   bool wait_until(std::unique_lock<std::mutex>& lock, const std::function<bool()>& done, int64_t timeout_ns) override;

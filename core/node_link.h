@@ -66,6 +66,7 @@ class NodeLink : public Bus {
   virtual void publish_join_reply(uint64_t nonce, uint32_t robot_id, bool ready) = 0;  // world
   virtual void publish(const RobotStats& s) = 0;                                        // robot
   virtual void publish(const LockstepWindow& w) = 0;                                    // world
+  virtual void publish(const ArenaView& v) = 0;                                         // world
 
   // Waits up to `timeout_ns` for samples of the second kind, then
   // dispatches every one that is there. Returns how many.

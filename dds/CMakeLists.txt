@@ -12,6 +12,7 @@ add_library(swarm_dds STATIC
   wire_stats.cc
   wire_gossip.cc
   wire_join.cc
+  wire_view.cc
   dds_bus.cc
   dds_radio.cc
   dds_topics.cc

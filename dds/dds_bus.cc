@@ -65,6 +65,10 @@ DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
   t_join_reply_ = create_topic(participant_, &swarm_dds_JoinReply_desc, "swarm_join_reply", &topic_qos);
   t_stats_ = create_topic(participant_, &swarm_dds_RobotStats_desc, "swarm_robot_stats", &topic_qos);
   t_lockstep_ = create_topic(participant_, &swarm_dds_LockstepWindow_desc, "swarm_lockstep", &topic_qos);
+  // The arena for watchers: the latest only, lost samples are no loss.
+  Qos view_topic_qos;
+  view_topic_qos.best_effort();
+  t_view_ = create_topic(participant_, &swarm_dds_ArenaView_desc, "swarm_view", &view_topic_qos);
 
   const BodyQos body;
   const Qos& frame_qos = body.frame;
@@ -97,6 +101,11 @@ DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
       w_join_reply_ = create_writer(participant_, t_join_reply_, join_qos);
       // For watchers (swarm_inspect ticks); nobody in the swarm reads it.
       w_lockstep_ = create_writer(participant_, t_lockstep_, join_qos);
+      {
+        Qos view_qos;
+        view_qos.best_effort().keep_last(1);
+        w_view_ = create_writer(participant_, t_view_, view_qos);
+      }
       if (def.listeners) {
         r_motor_ = listened(t_motor_, motor_qos);
       } else {
@@ -246,6 +255,11 @@ void DdsBus::publish(const LockstepWindow& w) {
   WireLockstep wire;
   to_wire(w, &wire);
   check(dds_write(w_lockstep_.get(), &wire.msg), "dds_write(lockstep)");
+}
+
+void DdsBus::publish(const ArenaView& v) {
+  to_wire(v, &wire_view_);
+  check(dds_write(w_view_.get(), &wire_view_.msg), "dds_write(view)");
 }
 
 void DdsBus::wait_for_acks(int64_t timeout_ns) {

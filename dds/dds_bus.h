@@ -62,6 +62,7 @@ class DdsBus : public NodeLink {
   void publish_join_reply(uint64_t nonce, uint32_t robot_id, bool ready) override;
   void publish(const RobotStats& s) override;
   void publish(const LockstepWindow& w) override;
+  void publish(const ArenaView& v) override;
 
   int poll(int64_t timeout_ns) override;
   bool wait_until(std::unique_lock<std::mutex>& lock, const std::function<bool()>& done,
@@ -104,12 +105,13 @@ class DdsBus : public NodeLink {
   std::shared_ptr<Entity> domain_;  // declared first: destroyed last
   Entity participant_;
   Entity t_frame_, t_motor_, t_report_, t_status_, t_control_, t_join_, t_join_reply_, t_stats_,
-      t_lockstep_;
+      t_lockstep_, t_view_;
   Entity w_frame_, w_motor_, w_report_, w_status_, w_control_, w_join_, w_join_reply_, w_stats_,
-      w_lockstep_;
+      w_lockstep_, w_view_;
   Entity r_frame_, r_motor_, r_report_, r_status_, r_join_, r_join_reply_, r_stats_;
   std::unique_ptr<WaitSet> waitset_;
   WireFrame wire_frame_;
+  WireView wire_view_;
   Frame frame_in_;
   uint32_t frame_slot_ = kAllSlots;
   std::array<uint64_t, static_cast<int>(Drop::kCount)> dropped_{};

@@ -20,6 +20,8 @@
 //   GossipMessage (gossip.h), with   wire_gossip    save_message, save_item,   gossip_json
 //     CacheItem and GenomeRecord                    save_genome (and loads)
 //   JoinSample (inspected.h)         wire_join      -                          join_json
+//   ArenaView (arena_view.h), with   wire_view      view file (not yet)        to_json
+//     ArenaShape and BodyInView (MindInView travels in RobotStats)
 //
 // Adding a field to a message: its plain struct; idl/swarm_dds.idl; both
 // directions of its wire_*.cc (and a check in from_wire if a hostile value
@@ -40,3 +42,4 @@
 #include "dds/wire_report.h"
 #include "dds/wire_stats.h"
 #include "dds/wire_status.h"
+#include "dds/wire_view.h"

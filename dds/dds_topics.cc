@@ -46,6 +46,7 @@ const std::vector<TopicDef>& topic_defs() {
       {"swarm_join", &swarm_dds_Join_desc, false},
       {"swarm_join_reply", &swarm_dds_JoinReply_desc, false},
       {"swarm_gossip", &swarm_dds_Gossip_desc, true},
+      {"swarm_view", &swarm_dds_ArenaView_desc, false},
   };
   return defs;
 }
@@ -127,6 +128,13 @@ void decode_sample(const TopicDef& t, const ddsi_serdata* sd, InspectedSample* o
       JoinSample j;
       auto why = from_wire(w, &j);
       *m = j;
+      return why;
+    });
+  } else if (topic == "swarm_view") {
+    decode<swarm_dds_ArenaView>(sd, desc, out, [](const swarm_dds_ArenaView& w, Decoded* m) {
+      ArenaView v;
+      auto why = from_wire(w, kMaxRobots, &v);
+      *m = std::move(v);
       return why;
     });
   } else if (topic == "swarm_gossip") {

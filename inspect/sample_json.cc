@@ -108,6 +108,45 @@ Json to_json(const LockstepWindow& w) {
               {"present_last", w.present_last}};
 }
 
+Json to_json(const ArenaView& v) {
+  const ArenaShape& s = v.shape;
+  Json bodies = Json::array();
+  for (const BodyInView& b : v.bodies) {
+    bodies.push_back(Json{{"x", b.x},
+                          {"y", b.y},
+                          {"heading", b.heading},
+                          {"left", b.left},
+                          {"right", b.right},
+                          {"collided", b.collided},
+                          {"collisions", b.collisions},
+                          {"plants_eaten", b.plants_eaten}});
+  }
+  Json minds = Json::array();
+  for (const MindInView& m : v.minds) {
+    minds.push_back(Json{{"tau", m.tau},
+                         {"evaluation_ticks", m.evaluation_ticks},
+                         {"evaluation_plants", m.evaluation_plants},
+                         {"fitness", m.fitness},
+                         {"sigma", m.sigma},
+                         {"genome_id", m.genome_id},
+                         {"lineage", m.lineage}});
+  }
+  return Json{{"tick", v.tick},
+              {"season", v.season},
+              {"shape", Json{{"width", s.width},
+                             {"height", s.height},
+                             {"boxes", s.boxes},
+                             {"walls", s.walls},
+                             {"robot_diameter", s.robot_diameter},
+                             {"plant_radius", s.plant_radius},
+                             {"proximity_range", s.proximity_range},
+                             {"plant_ray_range", s.plant_ray_range},
+                             {"smell_range", s.smell_range}}},
+              {"bodies", bodies},
+              {"plants", v.plants},
+              {"minds", minds}};
+}
+
 Json join_json(uint64_t nonce, uint32_t robot_id, bool ready) {
   return Json{{"nonce", nonce},
               {"robot", robot_id == kAnyRobotId ? Json("any") : Json(robot_id)},

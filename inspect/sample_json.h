@@ -22,6 +22,7 @@ Json to_json(const WorldStatus& s);
 Json to_json(const EvaluationReport& r);
 Json to_json(const RobotStats& s);
 Json to_json(const LockstepWindow& w);
+Json to_json(const ArenaView& v);
 Json join_json(uint64_t nonce, uint32_t robot_id, bool ready);
 Json gossip_json(const GossipMessage& m, uint32_t incarnation, uint64_t seq, int64_t sent_ns,
                  bool genes);

@@ -27,6 +27,7 @@ Json to_json(const InspectedSample& s, bool genes) {
   if (auto* v = std::get_if<EvaluationReport>(&s.message)) return to_json(*v);
   if (auto* v = std::get_if<RobotStats>(&s.message)) return to_json(*v);
   if (auto* v = std::get_if<LockstepWindow>(&s.message)) return to_json(*v);
+  if (auto* v = std::get_if<ArenaView>(&s.message)) return to_json(*v);
   if (auto* v = std::get_if<JoinSample>(&s.message)) return join_json(v->nonce, v->robot_id, v->ready);
   if (auto* v = std::get_if<GossipSample>(&s.message)) {
     return gossip_json(v->msg, v->incarnation, v->seq, v->sent_ns, genes);
@@ -121,7 +122,7 @@ std::vector<Json> ls_rows(std::vector<ParticipantInfo> parts, const std::vector<
     }
     rows.push_back(std::move(r));
     check.push_back({e.guid, e.writer, e.topic, e.type, e.reliable, e.transient_local, e.partitions, false,
-                     e.topic == "swarm_lockstep"});
+                     e.topic == "swarm_lockstep" || e.topic == "swarm_view"});
   }
   for (const auto& [k, n] : topics) {
     rows.push_back(Json{{"kind", "topic"}, {"topic", k.first}, {"type", k.second},

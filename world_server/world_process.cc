@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/tick_watch.h"
+#include "world_server/arena_view.h"
 #include "util/text.h"
 
 namespace swarm::world {
@@ -38,6 +39,13 @@ RunStats LockstepDriver::run(const std::atomic<bool>& stop) {
   TickWatch window;
   node_.after_status = [&window](const WorldStatus& s) { window.on_status(s); };
   double window_at = link_.now_s();
+  // The arena's view, each with its shape (a few hundred bytes): a watcher
+  // that comes late needs nothing else.
+  ViewMaker views;
+  const double view_period = def_.view_hz > 0 ? 1.0 / def_.view_hz : 0;
+  double view_at = link_.now_s() - view_period;
+  const int64_t max_wait = view_period > 0 ? std::min<int64_t>(100 * kMs, static_cast<int64_t>(view_period * 1e9))
+                                           : 100 * kMs;
   const double t0 = link_.now_s();
   std::unique_lock<std::mutex> lock(link_.mutex());
   step.start();
@@ -49,6 +57,10 @@ RunStats LockstepDriver::run(const std::atomic<bool>& stop) {
       if (window.ticks() > 0) link_.publish(window.window());
       window.reset();
     }
+    if (view_period > 0 && link_.now_s() - view_at >= view_period) {
+      view_at = link_.now_s();
+      link_.publish(views.make(node_.world(), true));
+    }
     if (progress_.due()) {
       progress_.show(progress_line(node_.world().tick(), def_.ticks, link_.now_s() - t0, node_.present_count(), robots));
     }
@@ -56,7 +68,7 @@ RunStats LockstepDriver::run(const std::atomic<bool>& stop) {
     link_.poll(0);  // joins
     lock.lock();
     if (wait > 0) {
-      link_.wait_until(lock, [&] { return step.finished() || stopped(); }, std::min<int64_t>(wait, 100 * kMs));
+      link_.wait_until(lock, [&] { return step.finished() || stopped(); }, std::min<int64_t>(wait, max_wait));
     }
   }
   if (window.ticks() > 0) link_.publish(window.window());

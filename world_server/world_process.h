@@ -30,12 +30,16 @@ struct WorldProcessDef {
   // duplicate motors, which make the next tick slower still.
   int64_t republish_ns = 100'000'000;
   double start_timeout_s = 120;        // for every robot to be ready
+  // The arena for watchers (swarm_view), this many times a second of the
+  // clock, whatever the ticks' rate; 0: none.
+  double view_hz = 10;
 };
 
 // The lockstep to the last tick or a stop. The motor dispatch advances the
 // ticks (world_server/lockstep.h); the calling thread keeps time: the
-// deadline, republishing, joins, the lockstep windows for watchers
-// (swarm_lockstep, about one a second), the progress line.
+// deadline, republishing, joins, for watchers the lockstep windows
+// (swarm_lockstep, about one a second) and the arena (swarm_view, view_hz),
+// the progress line.
 class LockstepDriver {
  public:
   LockstepDriver(NodeLink& link, WorldNode& node, const WorldProcessDef& def, util::ProgressLine& progress);

@@ -10,6 +10,7 @@
 
 #include "inspect/sample_json.h"
 #include "tests/filled_messages.h"
+#include "tests/filled_view.h"
 
 namespace swarm::inspect {
 namespace {
@@ -23,6 +24,7 @@ using swarm::test::filled_motor;
 using swarm::test::filled_report;
 using swarm::test::filled_stats;
 using swarm::test::filled_status;
+using swarm::test::filled_view;
 using swarm::test::field_count;
 
 // j[key], failing the test instead of throwing when there is none.
@@ -231,6 +233,55 @@ TEST(SampleJsonFieldsTest, GossipShowsEveryFieldOfItsItemsAndGenomes) {
     }
   }
   EXPECT_FIELD(gossip_json(GossipMessage{}, 0, 0, 0, false), "kind", "request");
+}
+
+TEST(SampleJsonFieldsTest, AViewShowsEveryFieldOfItsShapeBodiesAndMinds) {
+  const ArenaView v = filled_view(true);
+  const Json j = to_json(v);
+  EXPECT_EQ(j.size(), field_count<ArenaView>());
+  EXPECT_FIELD(j, "tick", v.tick);
+  EXPECT_FIELD(j, "season", v.season);
+  const Json shape = field(j, "shape");
+  EXPECT_EQ(shape.size(), field_count<ArenaShape>());
+  EXPECT_FIELD(shape, "width", v.shape.width);
+  EXPECT_FIELD(shape, "height", v.shape.height);
+  EXPECT_FIELD(shape, "boxes", v.shape.boxes);
+  EXPECT_FIELD(shape, "walls", v.shape.walls);
+  EXPECT_FIELD(shape, "robot_diameter", v.shape.robot_diameter);
+  EXPECT_FIELD(shape, "plant_radius", v.shape.plant_radius);
+  EXPECT_FIELD(shape, "proximity_range", v.shape.proximity_range);
+  EXPECT_FIELD(shape, "plant_ray_range", v.shape.plant_ray_range);
+  EXPECT_FIELD(shape, "smell_range", v.shape.smell_range);
+  const Json bodies = field(j, "bodies");
+  ASSERT_EQ(bodies.size(), v.bodies.size());
+  for (size_t i = 0; i < v.bodies.size(); ++i) {
+    SCOPED_TRACE("body " + std::to_string(i));
+    const BodyInView& b = v.bodies[i];
+    EXPECT_EQ(bodies[i].size(), field_count<BodyInView>());
+    EXPECT_FIELD(bodies[i], "x", b.x);
+    EXPECT_FIELD(bodies[i], "y", b.y);
+    EXPECT_FIELD(bodies[i], "heading", b.heading);
+    EXPECT_FIELD(bodies[i], "left", b.left);
+    EXPECT_FIELD(bodies[i], "right", b.right);
+    EXPECT_FIELD(bodies[i], "collided", b.collided);
+    EXPECT_FIELD(bodies[i], "collisions", b.collisions);
+    EXPECT_FIELD(bodies[i], "plants_eaten", b.plants_eaten);
+  }
+  EXPECT_FIELD(j, "plants", v.plants);
+  const Json minds = field(j, "minds");
+  ASSERT_EQ(minds.size(), v.minds.size());
+  for (size_t i = 0; i < v.minds.size(); ++i) {
+    SCOPED_TRACE("mind " + std::to_string(i));
+    const MindInView& m = v.minds[i];
+    EXPECT_EQ(minds[i].size(), field_count<MindInView>());
+    EXPECT_FIELD(minds[i], "tau", m.tau);
+    EXPECT_FIELD(minds[i], "evaluation_ticks", m.evaluation_ticks);
+    EXPECT_FIELD(minds[i], "evaluation_plants", m.evaluation_plants);
+    EXPECT_FIELD(minds[i], "fitness", m.fitness);
+    EXPECT_FIELD(minds[i], "sigma", m.sigma);
+    EXPECT_FIELD(minds[i], "genome_id", m.genome_id);
+    EXPECT_FIELD(minds[i], "lineage", m.lineage);
+  }
 }
 
 }  // namespace
