@@ -25,7 +25,7 @@ struct ArenaShape {
 struct BodyInView {
   float x = 0, y = 0, heading = 0;  // world units; radians, counter-clockwise from +x
   float left = 0, right = 0;        // the wheel speeds of the last step, as applied (clamped)
-  bool collided = false;            // collided since the previous view
+  bool collided = false;            // collided in the last step
   uint64_t collisions = 0;          // since the start
   uint64_t plants_eaten = 0;        // since the start
   friend bool operator==(const BodyInView&, const BodyInView&) = default;

@@ -108,17 +108,26 @@ std::vector<ConfigError> apply_overrides(const Overrides& o, ExperimentFile* f) 
       errors.push_back(flag_error("compress", "must be none or zstd, got '" + o.compress + "'"));
     }
   }
+  if (!o.view_every.empty()) {
+    uint64_t v = 0;
+    if (util::parse_u64(o.view_every, &v)) {
+      e.mutable_output()->set_view_every(v);
+    } else {
+      errors.push_back(flag_error("view-every", "must be a whole number of ticks (0: no view file), got '" +
+                                                    o.view_every + "'"));
+    }
+  }
   return errors;
 }
 
 std::vector<std::string> experiment_flag_names() {
-  return {"config", "tau", "seed", "ticks", "robots", "seasons", "out", "evaluations", "compress"};
+  return {"config", "tau", "seed", "ticks", "robots", "seasons", "out", "evaluations", "compress", "view-every"};
 }
 
 Overrides overrides_from(const util::Flags& flags) {
   return {flags.get("tau"),    flags.get("seed"),    flags.get("ticks"),
           flags.get("robots"), flags.get("seasons"), flags.get("out"),
-          flags.get("evaluations"), flags.get("compress")};
+          flags.get("evaluations"), flags.get("compress"), flags.get("view-every")};
 }
 
 std::vector<ConfigError> load_setup(const std::string& config_path, const Overrides& o,
@@ -293,6 +302,7 @@ std::vector<ConfigError> make_setup(const ExperimentFile& f, Setup* out) {
       errors.push_back(f.error_at("output.compress",
                                   "must be \"none\" or \"zstd\" (got \"" + o.compress() + "\")"));
     }
+    if (o.has_view_every()) s.outputs.view_every = o.view_every();
   }
   if (s.metrics.window % s.metrics.sample_step != 0) {
     errors.push_back(f.error_at("output.window",
@@ -399,6 +409,9 @@ proto::Experiment effective_experiment(const Setup& s) {
   o->set_checkpoint_every(s.checkpoint_every);
   o->set_evaluations(monitor::evaluation_rows_name(s.outputs.evaluations));
   o->set_compress(compression_name(s.outputs.compress));
+  // Only when asked: runs without views keep the experiment (and their
+  // checkpoints' and summaries') of before views were.
+  if (s.outputs.view_every > 0) o->set_view_every(s.outputs.view_every);
   return e;
 }
 

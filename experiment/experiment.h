@@ -46,6 +46,7 @@ struct Overrides {
   std::string out;
   std::string evaluations;  // all | children | none
   std::string compress;     // none | zstd
+  std::string view_every;   // ticks between views, 0: none
 };
 
 // The experiment flags every program takes (--config and the overrides):

@@ -6,6 +6,7 @@ add_library(swarm_proto STATIC
   checkpoint.proto
   summary.proto
   recording.proto
+  view.proto
 )
 add_library(swarm::proto ALIAS swarm_proto)
 protobuf_generate(TARGET swarm_proto LANGUAGE cpp)

@@ -1,12 +1,13 @@
 #include "launch/one_process.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <stdexcept>
 
-#include <spdlog/spdlog.h>
-
 #include "checkpoint.pb.h"
 #include "monitor/metrics_codec.h"
+#include "robot_node/mind_view.h"
 #include "robot_node/state_codec.h"
 #include "robot_state.pb.h"
 #include "world_state.pb.h"
@@ -125,6 +126,13 @@ void OneProcessSwarm::step() {
   world_node_.publish_frame();
   // The in-memory bus is synchronous: every robot has answered by now.
   world_node_.finish_tick();
+}
+
+ArenaView OneProcessSwarm::view() const {
+  ArenaView v = world::arena_view(world_, false);
+  v.minds.reserve(robots_.size());
+  for (const auto& r : robots_) v.minds.push_back(robot::mind_of(*r));
+  return v;
 }
 
 uint64_t OneProcessSwarm::state_hash() const {

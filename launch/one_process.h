@@ -23,6 +23,7 @@
 #include "monitor/monitor_node.h"
 #include "robot_node/robot.h"
 #include "robot_node/robot_node.h"
+#include "world_server/arena_view.h"
 #include "world_server/world.h"
 #include "world_server/world_node.h"
 
@@ -53,6 +54,10 @@ class OneProcessSwarm {
   const std::vector<CrashEvent>& crashes() const { return crash_plan_; }
   // Whether robot `i` is killed now (crashes()).
   bool down(size_t i) const { return !up_.empty() && !up_[i]; }
+
+  // The arena now, with every robot's mind (for the view file); its shape
+  // is the header's.
+  ArenaView view() const;
 
   // A hash of the world and every robot's whole state: equal hashes after
   // the same ticks mean bit-identical runs.

@@ -22,6 +22,8 @@
 #include "launch/one_process.h"
 #include "monitor/run_folder.h"
 #include "monitor/run_outputs.h"
+#include "monitor/view_file.h"
+#include "world_server/arena_view.h"
 #include "monitor/summary.h"
 #include "robot_node/genome.h"
 
@@ -38,6 +40,7 @@ std::string write_checkpoint(const OneProcessSwarm& swarm, monitor::RunOutputs& 
   const auto offsets = out.flush();
   cp.set_timeseries_offset(offsets.timeseries);
   cp.set_evaluations_offset(offsets.evaluations);
+  cp.set_view_offset(offsets.view);
   cp.set_wall_seconds(wall_seconds);
   std::string bytes;
   if (!cp.SerializeToString(&bytes)) return "cannot serialise the checkpoint";
@@ -143,10 +146,22 @@ RunExit run_experiment(const experiment::Setup& setup, const RunOptions& opt, co
     log << "cannot build the swarm: " << e.what() << "\n";
     return kRunRefused;
   }
-  const monitor::OutputOffsets at{cp.timeseries_offset(), cp.evaluations_offset()};
+  const monitor::OutputOffsets at{cp.timeseries_offset(), cp.evaluations_offset(), cp.view_offset()};
   if (auto why = out.open(dir, setup.outputs, resuming, at); !why.empty()) {
     log << why << "\n";
     return kRunFailed;
+  }
+  const uint64_t view_every = setup.outputs.view_every;
+  if (view_every > 0) {
+    proto::ViewHeader header;
+    header.set_robots(static_cast<uint32_t>(setup.world.robot_count));
+    header.set_every(view_every);
+    monitor::save_shape(world::arena_shape(setup.world), header.mutable_shape());
+    *header.mutable_experiment() = experiment::effective_experiment(setup);
+    if (auto why = out.open_view(header); !why.empty()) {
+      log << why << "\n";
+      return kRunFailed;
+    }
   }
   double wall_before = 0.0;
   if (resuming) {
@@ -158,6 +173,7 @@ RunExit run_experiment(const experiment::Setup& setup, const RunOptions& opt, co
     log << "resuming " << dir << " at tick " << swarm->tick() << "\n";
   }
 
+  if (view_every > 0 && !resuming) out.write_view(swarm->view());
   const uint64_t start_tick = swarm->tick();
   const auto t0 = Clock::now();
   auto last_progress = t0;
@@ -190,6 +206,7 @@ RunExit run_experiment(const experiment::Setup& setup, const RunOptions& opt, co
   while (swarm->tick() < setup.ticks && !stop_requested()) {
     swarm->step();
     const uint64_t t = swarm->tick();
+    if (view_every > 0 && t % view_every == 0) out.write_view(swarm->view());
     if (setup.checkpoint_every > 0 && t % setup.checkpoint_every == 0 && t < setup.ticks) {
       if (auto why = write_checkpoint(*swarm, out, wall_before + seconds_since(t0), dir);
           !why.empty()) {

@@ -14,6 +14,7 @@ add_library(swarm_monitor STATIC
   monitor_checkpoint.cc
   monitor_lines.cc
   monitor_process.cc
+  view_file.cc
 )
 add_library(swarm::monitor ALIAS swarm_monitor)
 target_link_libraries(swarm_monitor PUBLIC swarm::core swarm::util swarm::proto)

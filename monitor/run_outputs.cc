@@ -55,6 +55,12 @@ std::string RunOutputs::open(const std::string& dir, const OutputDef& def, bool 
       timeseries_.open((d / kTimeseriesFile).string(), util::Compression::kNone, resume, at.timeseries);
   if (!err.empty()) return err;
   if (!resume) timeseries_.write(timeseries_header());
+  dir_ = dir;
+  resume_ = resume;
+  view_at_ = at.view;
+  if (!resume && def.view_every == 0) {
+    if (auto why = util::remove_output_file((d / kViewFile).string()); !why.empty()) return why;
+  }
   const std::string ev = (d / kEvaluationsFile).string();
   if (def.evaluations == EvaluationRows::kNone) return resume ? "" : util::remove_output_file(ev);
   err = evaluations_.open(ev, def.compress, resume, at.evaluations);
@@ -98,11 +104,16 @@ void RunOutputs::write_evaluation(const EvaluationReport& r) {
   evaluations_.write(std::string_view(row, static_cast<size_t>(n)));
 }
 
-OutputOffsets RunOutputs::flush() { return {timeseries_.flush(), evaluations_.flush()}; }
+std::string RunOutputs::open_view(const proto::ViewHeader& header) {
+  return view_.open(dir_, def_.compress, header, resume_, view_at_);
+}
+
+OutputOffsets RunOutputs::flush() { return {timeseries_.flush(), evaluations_.flush(), view_.flush()}; }
 
 void RunOutputs::close() {
   timeseries_.close();
   evaluations_.close();
+  view_.close();
 }
 
 }  // namespace swarm::monitor

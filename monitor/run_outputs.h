@@ -11,6 +11,7 @@
 #include "core/messages.h"
 #include "util/output_file.h"
 #include "monitor/swarm_metrics.h"
+#include "monitor/view_file.h"
 
 namespace swarm::monitor {
 
@@ -31,13 +32,18 @@ struct OutputDef {
   // re-evaluations are about half the rows (rho = 0.5) and matter only to
   // a study of the fitness noise, which can ask for "all".
   EvaluationRows evaluations = EvaluationRows::kChildren;
-  // evaluations.csv only: timeseries.csv is small and read by people.
+  // evaluations.csv and view.pb: timeseries.csv is small and read by people.
   util::Compression compress = util::Compression::kNone;
+  // The arena every this many ticks into view.pb (monitor/view_file.h), for
+  // swarm_view; 0: no view file. Only a one-process run writes views (over
+  // DDS, swarm_inspect record takes the swarm_view topic).
+  uint64_t view_every = 0;
 };
 
 struct OutputOffsets {
   uint64_t timeseries = 0;
   uint64_t evaluations = 0;
+  uint64_t view = 0;
 };
 
 class RunOutputs {
@@ -52,8 +58,13 @@ class RunOutputs {
   // "" on success.
   std::string open(const std::string& dir, const OutputDef& def, bool resume,
                    const OutputOffsets& resume_at);
+  // The view file, with its header (after open(); resumed as open() was).
+  // "" on success.
+  std::string open_view(const proto::ViewHeader& header);
   void write_sample(const Sample& s);
   void write_evaluation(const EvaluationReport& r);
+  void write_view(const ArenaView& v) { view_.write(v); }
+  bool writes_views() const { return view_.is_open(); }
   // Flushes to the OS (ending a zstd frame) and returns the current
   // offsets (for a checkpoint).
   OutputOffsets flush();
@@ -64,8 +75,12 @@ class RunOutputs {
 
  private:
   OutputDef def_;
+  std::string dir_;
+  bool resume_ = false;
+  uint64_t view_at_ = 0;
   util::OutputFile timeseries_;
   util::OutputFile evaluations_;
+  ViewWriter view_;
 };
 
 }  // namespace swarm::monitor

@@ -6,6 +6,7 @@ add_library(swarm_util STATIC
   flags.cc
   logging.cc
   line_reader.cc
+  byte_reader.cc
   output_file.cc
   stop.cc
 )

@@ -3,20 +3,15 @@
 // (X.csv) or compressed (X.csv.zst, a sequence of zstd frames: see
 // output_file.h), without holding the whole file in memory.
 
-#include <cstdint>
-#include <cstdio>
 #include <string>
 
-struct ZSTD_DCtx_s;
+#include "util/byte_reader.h"
 
 namespace swarm::util {
 
 class LineReader {
  public:
   LineReader() = default;
-  ~LineReader();
-  LineReader(const LineReader&) = delete;
-  LineReader& operator=(const LineReader&) = delete;
 
   // Opens `path` if it exists, else `path` + ".zst". Both existing is an
   // error (which one is the run's?). "" on success, else a message naming
@@ -28,25 +23,14 @@ class LineReader {
   bool next(std::string* line, bool* terminated = nullptr);
   // "" unless reading failed: names the file and what is wrong with it
   // (damaged, or ending inside a zstd frame).
-  const std::string& error() const { return error_; }
+  const std::string& error() const { return in_.error(); }
   // The file actually read (path or path.zst).
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return in_.path(); }
 
  private:
-  // Appends the next decoded bytes to text_; false at the end or on error.
-  bool fill();
-  void close();
-
-  FILE* file_ = nullptr;
-  ZSTD_DCtx_s* zstd_ = nullptr;  // null when plain
-  std::string path_;
-  std::string error_;
-  std::string in_;      // compressed bytes read from the file
-  size_t in_pos_ = 0;   // how many of in_ the decoder took
-  size_t in_end_ = 0;   // how many of in_ are valid
+  ByteReader in_;
   std::string text_;    // decoded bytes not yet returned as lines
   size_t text_pos_ = 0;
-  size_t frame_left_ = 0;  // nonzero while inside a frame
 };
 
 }  // namespace swarm::util

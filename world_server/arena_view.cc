@@ -17,13 +17,12 @@ ArenaShape arena_shape(const WorldDef& def) {
   return s;
 }
 
-ArenaView ViewMaker::make(const World& w, bool with_shape) {
+ArenaView arena_view(const World& w, bool with_shape) {
   ArenaView v;
   v.tick = w.tick();
   v.season = w.season();
   if (with_shape) v.shape = arena_shape(w.def());
   const size_t n = w.poses().size();
-  collisions_.resize(n, 0);
   v.bodies.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const Pose& p = w.poses()[i];
@@ -35,9 +34,8 @@ ArenaView ViewMaker::make(const World& w, bool with_shape) {
     b.left = m.left;
     b.right = m.right;
     b.collisions = w.collisions()[i];
-    b.collided = b.collisions > collisions_[i];
+    b.collided = w.collided(i);
     b.plants_eaten = w.plants_eaten_total()[i];
-    collisions_[i] = b.collisions;
   }
   v.plants.reserve(w.plants().size());
   for (const Vec2& p : w.plants()) v.plants.push_back({static_cast<float>(p.x), static_cast<float>(p.y)});

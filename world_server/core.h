@@ -61,6 +61,7 @@ struct Core {
   Rng pose_rng;
 
   std::vector<uint64_t> collisions;
+  std::vector<uint8_t> collided;  // in the last step; derived, neither hashed nor saved
   std::vector<uint64_t> eaten_total;
   std::vector<int> eaten_last;
   uint64_t total_eaten = 0;

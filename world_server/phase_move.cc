@@ -13,6 +13,7 @@
 // was. So no body overlaps a wall, the boundary or another body, whatever the
 // motors. A move cut short (t < 1) counts one collision for the mover.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -90,6 +91,7 @@ void move_and_collide(Core& c) {
   constexpr double kPi = std::numbers::pi;
   const int n = static_cast<int>(c.poses.size());
   const double r = c.k.radius;
+  std::fill(c.collided.begin(), c.collided.end(), 0);
   for (int i = 0; i < n; ++i) {
     Pose& ps = c.poses[i];
     if (c.turn[i] != 0.0) {
@@ -110,6 +112,7 @@ void move_and_collide(Core& c) {
     if (t < 1.0) {
       ++c.collisions[i];
       ++c.total_collisions;
+      c.collided[i] = 1;
       if (t <= 0.0) continue;
     }
     const Vec2 np = p + t * d;

@@ -176,6 +176,7 @@ void init_core(Core& c, const WorldDef& def) {
   c.speed.assign(n, 0.0);
   c.turn.assign(n, 0.0);
   c.collisions.assign(n, 0);
+  c.collided.assign(n, 0);
   c.eaten_total.assign(n, 0);
   c.eaten_last.assign(n, 0);
   c.total_eaten = c.total_collisions = 0;

@@ -44,6 +44,7 @@ const std::vector<Pose>& World::poses() const { return core_->poses; }
 const std::vector<Vec2>& World::plants() const { return core_->plants; }
 const std::vector<Vec2>& World::patch_centres() const { return core_->patch_centres; }
 const std::vector<uint64_t>& World::collisions() const { return core_->collisions; }
+bool World::collided(size_t i) const { return i < core_->collided.size() && core_->collided[i] != 0; }
 Motor World::applied_wheels(size_t i) const {
   const double half = 0.5 * core_->turn[i] * core_->def.body.diameter;
   return {static_cast<float>(core_->speed[i] - half), static_cast<float>(core_->speed[i] + half)};

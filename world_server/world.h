@@ -62,6 +62,9 @@ class World {
   const std::vector<Vec2>& plants() const;         // plant centres
   const std::vector<Vec2>& patch_centres() const;  // season 2's patches
   const std::vector<uint64_t>& collisions() const;           // per robot, since start
+  // Whether robot i collided in the last step (false before the first, and
+  // right after a restore).
+  bool collided(size_t i) const;
   // The wheel speeds the last step applied to robot i (clamped, and the
   // turn limit taken back into them); 0 before the first step.
   Motor applied_wheels(size_t i) const;

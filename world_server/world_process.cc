@@ -41,7 +41,6 @@ RunStats LockstepDriver::run(const std::atomic<bool>& stop) {
   double window_at = link_.now_s();
   // The arena's view, each with its shape (a few hundred bytes): a watcher
   // that comes late needs nothing else.
-  ViewMaker views;
   const double view_period = def_.view_hz > 0 ? 1.0 / def_.view_hz : 0;
   double view_at = link_.now_s() - view_period;
   const int64_t max_wait = view_period > 0 ? std::min<int64_t>(100 * kMs, static_cast<int64_t>(view_period * 1e9))
@@ -59,7 +58,7 @@ RunStats LockstepDriver::run(const std::atomic<bool>& stop) {
     }
     if (view_period > 0 && link_.now_s() - view_at >= view_period) {
       view_at = link_.now_s();
-      link_.publish(views.make(node_.world(), true));
+      link_.publish(arena_view(node_.world(), true));
     }
     if (progress_.due()) {
       progress_.show(progress_line(node_.world().tick(), def_.ticks, link_.now_s() - t0, node_.present_count(), robots));

@@ -12,6 +12,8 @@
 #include "monitor/run_folder.h"
 #include "monitor/run_outputs.h"
 #include "monitor/summary.h"
+#include "monitor/view_file.h"
+#include "launch/one_process.h"
 #include "tests/slurp.h"
 
 namespace swarm::launch {
@@ -96,6 +98,58 @@ TEST_F(RunLoopTest, StopThenResumeGivesTheSameFilesAsOneRun) {
   }
   // Resuming a complete run does nothing and succeeds.
   EXPECT_EQ(run(s, resume), kRunComplete);
+}
+
+// output { view_every: N }: a frame at tick 0 and every N ticks after, each
+// the world's and the robots' state at its tick; stopped and resumed, the
+// file holds that of one run, frame for frame.
+TEST_F(RunLoopTest, AViewFileHoldsTheArenaEveryNTicksAndResumesAsOneRun) {
+  const auto whole = setup("whole", 12000, "view_every: 500 compress: \"zstd\"");
+  ASSERT_EQ(run(whole), kRunComplete) << log_;
+  monitor::ViewReader r;
+  ASSERT_EQ(r.open(whole.out_dir), "");
+  EXPECT_EQ(r.header().robots(), 8u);
+  EXPECT_EQ(r.header().every(), 500u);
+  EXPECT_EQ(r.shape().width, static_cast<float>(whole.world.arena.width));
+  OneProcessSwarm same(whole, nullptr);
+  ArenaView v;
+  std::string why;
+  uint64_t frames = 0;
+  while (r.next(&v, &why)) {
+    ASSERT_EQ(v.tick, 500 * frames);
+    while (same.tick() < v.tick) same.step();
+    ASSERT_EQ(v.bodies.size(), 8u);
+    ASSERT_EQ(v.minds.size(), 8u);
+    for (size_t i = 0; i < 8; ++i) {
+      EXPECT_EQ(v.bodies[i].x, static_cast<float>(same.world().poses()[i].x));
+      EXPECT_EQ(v.minds[i].tau, same.robot(i).tau());
+    }
+    EXPECT_EQ(v.plants.size(), same.world().plants().size());
+    ++frames;
+  }
+  EXPECT_EQ(why, "");
+  EXPECT_EQ(frames, 12000 / 500 + 1);
+
+  const auto parts = setup("parts", 12000, "view_every: 500 compress: \"zstd\"");
+  RunOptions opt;
+  opt.stop_at_tick = 4321;
+  ASSERT_EQ(run(parts, opt), kRunStopped) << log_;
+  RunOptions resume;
+  resume.resume = true;
+  ASSERT_EQ(run(parts, resume), kRunComplete) << log_;
+  // Decoded: the stop ends a zstd frame the whole run does not have.
+  monitor::ViewReader ra, rb;
+  ASSERT_EQ(ra.open(whole.out_dir), "");
+  ASSERT_EQ(rb.open(parts.out_dir), "");
+  ArenaView va, vb;
+  uint64_t n = 0;
+  while (ra.next(&va, &why)) {
+    ASSERT_TRUE(rb.next(&vb, &why)) << "frame " << n << ": " << why;
+    ASSERT_EQ(va, vb) << "frame " << n;
+    ++n;
+  }
+  EXPECT_FALSE(rb.next(&vb, &why));
+  EXPECT_EQ(n, frames);
 }
 
 // Every line of a run file, plain or .zst, as one string.

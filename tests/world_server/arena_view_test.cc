@@ -1,6 +1,6 @@
 // The world as watchers see it (world_server/arena_view.h): the shape from
 // the def, every robot's body and every plant at the tick, and who
-// collided since the view before.
+// collided in the last step.
 #include "world_server/arena_view.h"
 
 #include <gtest/gtest.h>
@@ -26,20 +26,19 @@ TEST(ArenaViewTest, TheShapeIsTheDefs) {
   EXPECT_EQ(s.smell_range, static_cast<float>(def.body.smell_range));
 }
 
-// A robot driven into a wall collides at every step; a view says so once
-// per view, and its poses, wheels and plants are the world's.
-TEST(ArenaViewTest, AViewHoldsTheBodiesAndPlantsAndWhoCollidedSinceTheLast) {
+// A robot driven into a wall collides at every step, and the view says so;
+// its poses, wheels and plants are the world's.
+TEST(ArenaViewTest, AViewHoldsTheBodiesAndPlantsAndWhoCollidedInTheLastStep) {
   WorldDef def;
   def.robot_count = 2;
   World w(def);
   ASSERT_EQ(w.set_poses(std::vector<Pose>{{4.6, 100.0, 3.14159}, {500.0, 250.0, 0.0}}), "");
-  ViewMaker views;
-  ArenaView first = views.make(w, false);
+  ArenaView first = arena_view(w, false);
   EXPECT_EQ(first.shape.width, 0.0f);  // not asked for
   EXPECT_FALSE(first.bodies[0].collided);
   const std::vector<Motor> motors{{2.0f, 2.0f}, {0.5f, 1.0f}};
   for (int i = 0; i < 3; ++i) w.step(motors);
-  const ArenaView v = views.make(w, true);
+  const ArenaView v = arena_view(w, true);
   EXPECT_EQ(v.tick, 3u);
   EXPECT_EQ(v.season, w.season());
   EXPECT_GT(v.shape.width, 0.0f);
@@ -59,8 +58,9 @@ TEST(ArenaViewTest, AViewHoldsTheBodiesAndPlantsAndWhoCollidedSinceTheLast) {
   EXPECT_LT(v.bodies[1].right - v.bodies[1].left, 0.5f + 1e-6f);
   ASSERT_EQ(v.plants.size(), w.plants().size());
   EXPECT_EQ(v.plants[0][0], static_cast<float>(w.plants()[0].x));
-  // No step since: nobody collided since this view.
-  EXPECT_FALSE(views.make(w, false).bodies[0].collided);
+  // A step that turns it away from the wall: no collision in it.
+  w.step(std::vector<Motor>{{-2.0f, -2.0f}, {0.5f, 1.0f}});
+  EXPECT_FALSE(arena_view(w, false).bodies[0].collided);
   EXPECT_TRUE(v.minds.empty());
 }
 
