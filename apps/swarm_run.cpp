@@ -25,9 +25,9 @@ and checkpoint.pb into the run folder. Ctrl-C stops cleanly (resumable).
   --out DIR         run folder (default runs/<name>/tau-<mode>/seed-<seed>)
   --evaluations M   rows of evaluations.csv: all, children (is_child = 1
                     only; the default) or none (no file)
-  --compress C      evaluations.csv (and view.pb) as none (plain, the
-                    default) or zstd (.zst, a frame per checkpoint)
-  --view-every N    the arena every N ticks into view.pb, for swarm_view
+  --compress C      evaluations.csv as none (plain, the default) or zstd
+                    (evaluations.csv.zst, a frame per checkpoint)
+  --view-every N    the arena every N ticks into view.pb.zst, for swarm_view
                     (default 0: none)
   --resume          continue a stopped run from its checkpoint
   --force           start over even if the run folder holds a run

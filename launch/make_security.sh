@@ -83,7 +83,7 @@ XML
   echo '<?xml version="1.0" encoding="UTF-8"?>'
   echo '<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">'
   echo '  <permissions>'
-  grant world "swarm_frame swarm_status swarm_control swarm_join_reply swarm_lockstep" "*" "$domain"
+  grant world "swarm_frame swarm_status swarm_control swarm_join_reply swarm_lockstep swarm_view" "*" "$domain"
   grant monitor "" "*" "$domain"
   grant inspect "" "*" "$domain" "$radio"
   for r in robot $(seq -f 'robot-%g' 0 $((robots - 1))); do

@@ -105,7 +105,7 @@ void RunOutputs::write_evaluation(const EvaluationReport& r) {
 }
 
 std::string RunOutputs::open_view(const proto::ViewHeader& header) {
-  return view_.open(dir_, def_.compress, header, resume_, view_at_);
+  return view_.open(dir_, util::Compression::kZstd, header, resume_, view_at_);
 }
 
 OutputOffsets RunOutputs::flush() { return {timeseries_.flush(), evaluations_.flush(), view_.flush()}; }

@@ -32,7 +32,9 @@ struct OutputDef {
   // re-evaluations are about half the rows (rho = 0.5) and matter only to
   // a study of the fitness noise, which can ask for "all".
   EvaluationRows evaluations = EvaluationRows::kChildren;
-  // evaluations.csv and view.pb: timeseries.csv is small and read by people.
+  // evaluations.csv only: timeseries.csv is small and read by people, and
+  // view.pb.zst always compressed (a plain one would be 35 MB a million ticks
+  // at view_every 100).
   util::Compression compress = util::Compression::kNone;
   // The arena every this many ticks into view.pb (monitor/view_file.h), for
   // swarm_view; 0: no view file. Only a one-process run writes views (over

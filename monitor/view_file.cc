@@ -98,7 +98,7 @@ ArenaView load_view(const proto::ViewFrame& in, const ArenaShape& shape) {
 
 std::string ViewWriter::open(const std::string& dir, util::Compression c, proto::ViewHeader header, bool resume,
                              uint64_t offset) {
-  if (auto why = file_.open(dir + "/" + kViewFile, c, resume, offset); !why.empty()) return why;
+  if (auto why = file_.open(dir + "/" + kViewFile, c, resume, offset, kViewZstdLevel); !why.empty()) return why;
   if (resume) return "";
   header.set_format(kViewFormat);
   proto::ViewRecord r;

@@ -1,10 +1,10 @@
 #pragma once
-// A run's view file, <run>/view.pb (or view.pb.zst, compressed as the run's
-// evaluations.csv is): the arena (core/arena_view.h) every N ticks of a
-// one-process run, a header first (idl/view.proto). The writer appends
-// records to a util::OutputFile, so a checkpoint's offset ends a record
-// (and a zstd frame) and a resumed run truncates to it; the reader streams
-// a file of any size and says where one is cut, damaged or not a view file.
+// A run's view file, <run>/view.pb.zst (a plain view.pb reads too): the
+// arena (core/arena_view.h) every N ticks of a one-process run, a header
+// first (idl/view.proto). The writer appends records to a util::OutputFile,
+// so a checkpoint's offset ends a record (and a zstd frame) and a resumed
+// run truncates to it; the reader streams a file of any size and says where
+// one is cut, damaged or not a view file.
 // Its codec (ArenaView <-> proto::ViewFrame) is here, the one home of the
 // view's protobuf form.
 
@@ -21,6 +21,9 @@ namespace swarm::monitor {
 inline constexpr const char* kViewFile = "view.pb";
 // A change of idl/view.proto that old readers would misread is a new format.
 inline constexpr const char* kViewFormat = "swarm view 1";
+// Floats compress slowly and little: zstd's fastest level costs the run
+// about what level 3 does on text rows.
+inline constexpr int kViewZstdLevel = 1;
 
 void save_view(const ArenaView& v, proto::ViewFrame* out);
 // The frame's shape is not in it: the header's is given.

@@ -12,9 +12,6 @@ namespace swarm::util {
 namespace fs = std::filesystem;
 namespace {
 
-// zstd's default level: rows 4.3x smaller for under 1% of a run's time
-// (docs/tools.md has the measurements; level 9: 5.4x, ~2%).
-constexpr int kZstdLevel = 3;
 // Rows are handed to the compressor in chunks of this size: one call per
 // row (~100 bytes) would cost more than the compression itself.
 constexpr size_t kChunk = 1 << 17;
@@ -43,8 +40,7 @@ std::string remove_output_file(const std::string& path) {
 
 OutputFile::~OutputFile() { close(); }
 
-std::string OutputFile::open(const std::string& base, Compression c, bool resume,
-                             uint64_t offset) {
+std::string OutputFile::open(const std::string& base, Compression c, bool resume, uint64_t offset, int level) {
   close();
   const fs::path path = base + compression_suffix(c);
   std::error_code ec;
@@ -69,7 +65,7 @@ std::string OutputFile::open(const std::string& base, Compression c, bool resume
       close();
       return path.string() + ": cannot create a zstd compressor (out of memory)";
     }
-    ZSTD_CCtx_setParameter(zstd_, ZSTD_c_compressionLevel, kZstdLevel);
+    ZSTD_CCtx_setParameter(zstd_, ZSTD_c_compressionLevel, level);
     // 4 bytes a frame, and a damaged file is refused instead of misread.
     ZSTD_CCtx_setParameter(zstd_, ZSTD_c_checksumFlag, 1);
     out_.resize(ZSTD_CStreamOutSize());

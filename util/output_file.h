@@ -20,6 +20,10 @@ namespace swarm::util {
 
 enum class Compression { kNone, kZstd };
 
+// zstd's default level: rows 4.3x smaller for under 1% of a run's time
+// (docs/tools.md has the measurements; level 9: 5.4x, ~2%).
+inline constexpr int kZstdLevel = 3;
+
 // "none", "zstd".
 const char* compression_name(Compression c);
 // false if `name` is neither.
@@ -43,7 +47,8 @@ class OutputFile {
   // from a run redone with --force), so a reader never finds both. With
   // `resume`: truncates to `offset` and appends.
   // "" on success, else a message naming the file.
-  std::string open(const std::string& path, Compression c, bool resume, uint64_t offset);
+  // `level`: zstd's (util::kZstdLevel by default).
+  std::string open(const std::string& path, Compression c, bool resume, uint64_t offset, int level = kZstdLevel);
   void write(std::string_view bytes);
   // Ends the current zstd frame (if any bytes went into it) and hands
   // everything to the OS. Returns the file's size: what a checkpoint records.

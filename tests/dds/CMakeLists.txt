@@ -15,5 +15,6 @@ swarm_add_test(dds_tests
     wire_gossip_test.cc
     wire_join_test.cc
     wire_view_test.cc
+    security_grants_test.cc
   LIBS swarm::dds)
 target_compile_definitions(dds_tests PRIVATE SWARM_LAUNCH_DIR="${PROJECT_SOURCE_DIR}/launch")
