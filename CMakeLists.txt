@@ -14,6 +14,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SWARM_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(SWARM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SWARM_BUILD_BENCH "Build the Google Benchmark targets" ON)
+# swarm_view needs cairo (libcairo2-dev); the container image leaves it out.
+option(SWARM_BUILD_VIEW "Build swarm_view, the arena drawn" ON)
 # Sanitizers for every target: "address,undefined" (scripts/test-sanitized.sh)
 # or "thread". A finding ends the program with a report (no recovery).
 set(SWARM_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined or thread; empty: none")
@@ -55,6 +57,9 @@ add_subdirectory(launch)
 add_subdirectory(report)
 add_subdirectory(sweep)
 add_subdirectory(inspect)
+if(SWARM_BUILD_VIEW)
+  add_subdirectory(view)
+endif()
 add_subdirectory(dds)
 add_subdirectory(apps)
 

@@ -14,6 +14,9 @@ endfunction()
 swarm_program(swarm_run swarm::launch)
 swarm_program(swarm_sweep swarm::sweep)
 swarm_program(swarm_report swarm::report)
+if(TARGET swarm::view)
+  swarm_program(swarm_view swarm::view)
+endif()
 
 # The distributed swarm's processes: the DDS edge around the same libraries.
 swarm_program(world_server swarm::experiment swarm::dds)

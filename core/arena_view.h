@@ -1,7 +1,7 @@
 #pragma once
 // The arena as a watcher sees it (swarm_view, the one-process run's view
 // file, swarm_inspect): the world's part, a few times a second on the
-// swarm_view topic (world_server/arena_view.h builds it), and what only a
+// swarm_view topic (world_server/world_view.h builds it), and what only a
 // robot knows, with its stats (RobotStats::mind). Plain structs; the DDS
 // edge and the view file convert them.
 

@@ -34,7 +34,7 @@ COPY apps apps
 # No .git in the context: the revision summary.json records comes from here.
 ARG GIT_REVISION=unknown
 RUN cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSWARM_BUILD_TESTS=OFF \
-      -DSWARM_BUILD_BENCH=OFF -DSWARM_GIT_REVISION="${GIT_REVISION}" >/dev/null \
+      -DSWARM_BUILD_BENCH=OFF -DSWARM_BUILD_VIEW=OFF -DSWARM_GIT_REVISION="${GIT_REVISION}" >/dev/null \
  && cmake --build build -j "$(nproc)" \
       --target world_server robot_node monitor swarm_run swarm_sweep swarm_report swarm_inspect
 

@@ -14,7 +14,7 @@ readers only). Commands:
   echo TOPIC      decoded samples of TOPIC (swarm_frame, swarm_motor,
                   swarm_status, swarm_control, swarm_report,
                   swarm_robot_stats, swarm_lockstep, swarm_join,
-                  swarm_join_reply, swarm_gossip)
+                  swarm_join_reply, swarm_gossip, swarm_view)
   hz, bw          every topic at once: rate, interval min/max/std, bytes/s,
                   mean and largest sample (the same table)
   links           gossip per (from, to): sent, received, lost, duplicated,

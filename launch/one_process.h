@@ -23,7 +23,7 @@
 #include "monitor/monitor_node.h"
 #include "robot_node/robot.h"
 #include "robot_node/robot_node.h"
-#include "world_server/arena_view.h"
+#include "world_server/world_view.h"
 #include "world_server/world.h"
 #include "world_server/world_node.h"
 

@@ -23,7 +23,7 @@
 #include "monitor/run_folder.h"
 #include "monitor/run_outputs.h"
 #include "monitor/view_file.h"
-#include "world_server/arena_view.h"
+#include "world_server/world_view.h"
 #include "monitor/summary.h"
 #include "robot_node/genome.h"
 

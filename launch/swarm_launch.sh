@@ -28,6 +28,9 @@ usage: launch/swarm_launch.sh [options] [-- experiment flags for every process]
                      cache (robot_node --help; docs/distributed.md)
   --gossip-groups G  groups for --gossip-writers groups (default: the
                      newscast cache size)
+  --view-hz HZ       the world publishes the arena for watchers (swarm_view,
+                     swarm_inspect echo swarm_view) HZ times a second
+                     (default 10; 0: never)
   --start-timeout S  the world waits at most S seconds for every robot to be
                      ready (default 120); the robots as long to join and 3/4
                      of it for the radio's discovery, the monitor 180 s more
@@ -66,6 +69,7 @@ radio_loss=0
 gossip_writers=groups
 gossip_groups=()
 start_timeout=120
+view_hz=10
 multicast=0
 netns=""
 force=0
@@ -85,6 +89,7 @@ while [ $# -gt 0 ]; do
     --gossip-writers) gossip_writers="$2"; shift 2 ;;
     --gossip-groups) gossip_groups=(--gossip-groups "$2"); shift 2 ;;
     --start-timeout) start_timeout="$2"; shift 2 ;;
+    --view-hz) view_hz="$2"; shift 2 ;;
     --multicast) multicast=1; shift ;;
     --netns) netns="swarm-$$"; multicast=1; shift ;;
     --force) force=1; shift ;;
@@ -98,6 +103,7 @@ while [ $# -gt 0 ]; do
 done
 case "$robots" in ''|*[!0-9]*) echo "swarm_launch: --robots takes a number" >&2; exit 2 ;; esac
 case "$start_timeout" in ''|*[!0-9]*) echo "swarm_launch: --start-timeout takes seconds" >&2; exit 2 ;; esac
+case "$view_hz" in ''|*[!0-9]*) echo "swarm_launch: --view-hz takes views a second, a whole number (0: never)" >&2; exit 2 ;; esac
 case "$gossip_writers" in groups|all|cache) ;; *) echo "swarm_launch: --gossip-writers takes groups, all or cache" >&2; exit 2 ;; esac
 # Domain D's ports start at 7400 + 250 D: up to D+1 = 99 they stay below
 # Linux's ephemeral ports (32768 on), which any socket may hold (a radio on
@@ -200,7 +206,7 @@ trap 'interrupted=1; stop_all' INT TERM
 
 echo "swarm_launch: $robots robots on DDS domain $domain${netns:+ in network namespace $netns}, run folder $out" >&2
 start monitor "$bin/bin/monitor" "${common[@]}" --start-timeout $((start_timeout + 180))
-start world_server "$bin/bin/world_server" "${common[@]}" --start-timeout "$start_timeout"
+start world_server "$bin/bin/world_server" "${common[@]}" --start-timeout "$start_timeout" --view-hz "$view_hz"
 world_pid="${pids[1]}"
 for i in $(seq 0 $((robots - 1))); do
   start_robot "robot-$i" "$bin/bin/robot_node" "${common[@]}" --id "$i" --radio-loss-permille "$radio_loss" --join-timeout "$start_timeout" \

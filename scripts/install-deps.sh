@@ -18,6 +18,8 @@ PACKAGES=(
   iproute2
   # swarm_inspect: gossip --png, and the capture recipe's test (docs/inspect.md)
   graphviz tcpdump tshark
+  # swarm_view: cairo draws, ffmpeg encodes, a font for the captions
+  libcairo2-dev ffmpeg fonts-dejavu-core
 )
 
 if [ $# -gt 0 ]; then PACKAGES=("$@"); fi

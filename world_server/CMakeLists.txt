@@ -18,7 +18,7 @@ add_library(swarm_world STATIC
   join_desk.cc
   world_lines.cc
   world_process.cc
-  arena_view.cc
+  world_view.cc
 )
 add_library(swarm::world ALIAS swarm_world)
 target_include_directories(swarm_world PUBLIC ${PROJECT_SOURCE_DIR})

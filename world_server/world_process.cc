@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/tick_watch.h"
-#include "world_server/arena_view.h"
+#include "world_server/world_view.h"
 #include "util/text.h"
 
 namespace swarm::world {

@@ -7,12 +7,15 @@
 # differs between runs (discovery, placement); the machine's drift within
 # the run is spread over both sides by the alternation. Prints the window
 # rates of every phase, then the medians and their ratio. CMD may carry the
-# command's own options: --command "hz --duty 1".
+# command's own options: --command "hz --duty 1". With --against CMD2 the
+# other phases run `swarm_inspect CMD2` instead of nothing: what CMD costs
+# beyond another watcher's joining (its participant's discovery), e.g.
+# --command "echo swarm_view" --against "echo swarm_lockstep".
 set -uo pipefail
 # shellcheck source=SCRIPTDIR/../lib.sh
 . "$(dirname "$0")/../lib.sh"
 root="$(bench_root)"
-robots=50; phases=8; phase_s=30; bin="$root/build"; cmd=robots
+robots=50; phases=8; phase_s=30; bin="$root/build"; cmd=robots; against=
 while [ $# -gt 0 ]; do
   case "$1" in
     --robots) bench_value "$@"; robots="$2"; shift 2 ;;
@@ -20,7 +23,8 @@ while [ $# -gt 0 ]; do
     --phase-seconds) bench_value "$@"; phase_s="$2"; shift 2 ;;
     --bin) bench_value "$@"; bin="$2"; shift 2 ;;
     --command) bench_value "$@"; cmd="$2"; shift 2 ;;
-    --help|-h) echo "usage: $0 [--robots N] [--phases K] [--phase-seconds P] [--bin BUILD] [--command robots]"; exit 0 ;;
+    --against) bench_value "$@"; against="$2"; shift 2 ;;
+    --help|-h) echo "usage: $0 [--robots N] [--phases K] [--phase-seconds P] [--bin BUILD] [--command robots] [--against CMD2]"; exit 0 ;;
     *) bench_die 2 "unknown option $1" ;;
   esac
 done
@@ -33,15 +37,16 @@ bench_start "$root/launch/swarm_launch.sh" --bin "$bin" --robots "$robots" --dom
 log="$work/run/world_server.log"
 for _ in $(seq 300); do grep -q "starting with" "$log" 2>/dev/null && break; sleep 1; done
 grep -q "starting with" "$log" 2>/dev/null || { echo "the swarm did not start" >&2; exit 1; }
-echo "robots=$robots phases=$phases of ${phase_s}s, command $cmd, domain $domain"
+echo "robots=$robots phases=$phases of ${phase_s}s, command $cmd, against ${against:-nothing}, domain $domain"
 : >"$work/phases"
 for k in $(seq "$phases"); do
   mode=none; [ $((k % 2)) = 0 ] && mode=attached
   start=$(date +%s.%N)
   inspector=""
-  if [ "$mode" != none ]; then
-    # shellcheck disable=SC2086  # $cmd: the command and its options
-    bench_start "$bin/bin/swarm_inspect" $cmd --domain "$domain" >/dev/null 2>&1
+  run=$cmd; [ "$mode" = none ] && run=$against
+  if [ -n "$run" ]; then
+    # shellcheck disable=SC2086  # $run: the command and its options
+    bench_start "$bin/bin/swarm_inspect" $run --domain "$domain" >/dev/null 2>&1
     inspector=$BENCH_PID
   fi
   # The phase itself: time passing with or without the inspector (a job, so
@@ -60,4 +65,4 @@ for m in none attached; do
 done
 on=$(awk '$1 == "attached" { print $2 }' "$work/rated" | bench_median)
 off=$(awk '$1 == "none" { print $2 }' "$work/rated" | bench_median)
-awk -v a="$on" -v b="$off" -v c="$cmd" 'BEGIN { printf "swarm_inspect %s: median %.0f ticks/s attached, %.0f without: ratio %.3f\n", c, a, b, (b > 0 ? a / b : 0) }'
+awk -v a="$on" -v b="$off" -v c="$cmd" -v w="${against:-nothing}" 'BEGIN { printf "swarm_inspect %s: median %.0f ticks/s attached, %.0f with %s: ratio %.3f\n", c, a, b, w, (b > 0 ? a / b : 0) }'

@@ -9,7 +9,7 @@
 # Usage: corpus_test.sh BIN SRC
 set -u
 BIN="$1/bin"; SRC="$2"
-BAD="$SRC/tests/launch/bad_configs"
+BAD="$SRC/tests/experiment/bad_configs"
 W="$(mktemp -d /tmp/swarm-corpus.XXXXXX)"
 trap 'rm -rf "$W"' EXIT
 n=0; crashes=0; hangs=0; silent=0; vague=0; wrong=0
@@ -37,6 +37,8 @@ want() {
 # --- experiment files: every file of the corpus, to each program that reads one.
 # Its first line says the line, field and reason; the message must name the
 # file and the reason.
+# A corpus that moved must not pass as an empty one.
+compgen -G "$BAD/*.txtpb" >/dev/null || { echo "FAIL: no experiment files in $BAD" >&2; exit 1; }
 for f in "$BAD"/*.txtpb; do
   reason=$(head -1 "$f" | awk -F'|' '{print $3}' | sed 's/^ *//; s/ *$//')
   for p in swarm_run world_server robot_node monitor; do
@@ -95,10 +97,19 @@ want 2 "--seconds" "$BIN/swarm_inspect" hz --seconds 0
 want 2 "--seeds" "$BIN/swarm_sweep" --out "$W/sweep" --seeds 5-1
 want 2 "--taus" "$BIN/swarm_sweep" --out "$W/sweep" --taus 0
 want 1 "$W/none" "$BIN/swarm_report" --runs "$W/none" --out "$W/report"
+V="$BIN/swarm_view"
+want 2 "unknown command" "$V" peek
+want 2 "--no-such-flag" "$V" render "$W/ok" --png "$W/v.png" --no-such-flag
+want 2 "--png FILE or --mp4 FILE" "$V" render "$W/ok"
+want 2 "--size" "$V" render "$W/ok" --png "$W/v.png" --size 10x10
+want 2 "--color-by" "$V" render "$W/ok" --png "$W/v.png" --color-by plants
+want 2 "--speed" "$V" render "$W/ok" --mp4 "$W/v.mp4" --speed 0
+want 2 "--tick is for --png" "$V" render "$W/ok" --mp4 "$W/v.mp4" --tick 5
+want 2 "no folder" "$V" render "$W/ok" --png "$W/nowhere/v.png"
 
 # --- run folders and checkpoints: a small finished run, then its folder
 # and checkpoint spoiled in every way we know.
-"$BIN/swarm_run" --ticks 20000 --robots 5 --quiet --out "$W/ok" 2>"$W/ok.err" </dev/null ||
+"$BIN/swarm_run" --ticks 20000 --robots 5 --view-every 1000 --quiet --out "$W/ok" 2>"$W/ok.err" </dev/null ||
   { echo "FAIL: the reference run failed: $(tail -2 "$W/ok.err")" >&2; exit 1; }
 # spoil NAME: a copy of the run folder, W/NAME, as a run stopped at its
 # last checkpoint (no summary yet): --resume reads the checkpoint.
@@ -126,6 +137,13 @@ want 1 "checkpoint" "$BIN/swarm_run" --ticks 20000 --robots 5 --resume --out "$W
 spoil other; want 2 "" "$BIN/swarm_run" --ticks 20000 --robots 6 --resume --out "$W/other"
 spoil notdir; rm -rf "$W/notdir"; echo x >"$W/notdir"
 want 1 "Not a directory" "$BIN/swarm_run" --ticks 100 --out "$W/notdir"
+# The view file (the reference run writes one), spoiled for swarm_view.
+want 2 "--robot 5" "$V" render "$W/ok" --png "$W/v.png" --robot 5
+want 2 "no frame of the file" "$V" render "$W/ok" --mp4 "$W/v.mp4" --from 30000
+spoil noview; rm -f "$W/noview/view.pb.zst"; want 1 "no such file" "$V" render "$W/noview" --png "$W/v.png"
+spoil vcut; truncate -s 3000 "$W/vcut/view.pb.zst"; want 1 "ends inside a zstd frame" "$V" render "$W/vcut" --png "$W/v.png"
+spoil vjunk; head -c 5000 /dev/urandom >"$W/vjunk/view.pb.zst"; want 1 "not a swarm view file" "$V" render "$W/vjunk" --png "$W/v.png"
+spoil vtext; rm -f "$W/vtext/view.pb.zst"; echo "robots: 5" >"$W/vtext/view.pb"; want 1 "view.pb" "$V" render "$W/vtext" --png "$W/v.png"
 
 # --- hostile traffic and kills: counted by their own tests (see above).
 multiprocess=(rogue:frame-ahead rogue:frame-near-2^64 rogue:finished-ahead rogue:report-past-run

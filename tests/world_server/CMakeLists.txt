@@ -14,6 +14,6 @@ swarm_add_test(world_tests
     lockstep_test.cc
     join_desk_test.cc
     world_lines_test.cc
-    arena_view_test.cc
+    world_view_test.cc
   LIBS swarm::world
 )

@@ -1,7 +1,7 @@
-// The world as watchers see it (world_server/arena_view.h): the shape from
+// The world as watchers see it (world_server/world_view.h): the shape from
 // the def, every robot's body and every plant at the tick, and who
 // collided in the last step.
-#include "world_server/arena_view.h"
+#include "world_server/world_view.h"
 
 #include <gtest/gtest.h>
 

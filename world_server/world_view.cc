@@ -1,4 +1,4 @@
-#include "world_server/arena_view.h"
+#include "world_server/world_view.h"
 
 namespace swarm::world {
 
