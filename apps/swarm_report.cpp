@@ -11,6 +11,7 @@ namespace {
 constexpr const char* kUsage = R"(usage: swarm_report --runs DIR --out DIR [--gnuplot PROGRAM]
        swarm_report --tau-selection RUN_DIR [--bin-ticks N]
        swarm_report --spread RUN_DIR [--every-ticks N] [--bin-ticks N] [--robots N] [--csv]
+       swarm_report --phylogeny RUN_DIR [--out FILE]
 
 Reads every run folder DIR/<scenario>/tau-<label>/seed-<S>/ that has a
 summary.json (incomplete runs are used as far as they got, and listed) and
@@ -52,14 +53,25 @@ median and largest ticks it took; with --csv instead one line per founder:
 tick,robot,genome_id,reached,ticks_to_50,ticks_to_90 (empty: never). Needs the
 run's child rows (output evaluations "children", the default, or "all").
 
-Exit status: 0 report written, 1 no runs found or output not writable,
-2 bad arguments. Formulas: docs/tools.md.
+--phylogeny RUN_DIR writes the run's genealogy as the ALife phylogeny standard's
+CSV to --out (default RUN_DIR/phylogeny.csv), one row per genome: id,
+ancestor_list ("[a,b]", or [a] when both parents are a), origin_time (the
+tick its evaluation began: tick - tau; 0 for initial genomes), an empty
+destruction_time (the file cannot tell when a genome left every population
+and cache), robot, tau and fitness of its first evaluation. Roots, [none]:
+the robots x mu initial genomes (from summary.json). A parent without a row
+that is no initial genome (lost rows) gets [none] and an empty origin_time,
+with a warning on stderr. Needs the child rows (output "children" or "all").
+
+Exit status: 0 report written, 1 no runs found, a run's file unreadable or
+malformed, or output not writable, 2 bad arguments. Formulas: docs/tools.md.
 )";
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::util::Flags flags({"runs", "out", "gnuplot", "tau-selection", "bin-ticks", "spread", "every-ticks", "robots"}, {"csv"});
+  swarm::util::Flags flags({"runs", "out", "gnuplot", "tau-selection", "bin-ticks", "spread", "every-ticks", "robots",
+                            "phylogeny"}, {"csv"});
   if (auto err = flags.parse(argc, argv); !err.empty()) {
     std::cerr << "swarm_report: " << err << "\n";
     return 2;
@@ -78,6 +90,9 @@ int main(int argc, char** argv) {
                                                 std::cout, std::cerr);
   }
   if (flags.has("spread")) return swarm::report::spread_command(flags.get("spread"), flags, std::cout, std::cerr);
+  if (flags.has("phylogeny")) {
+    return swarm::report::phylogeny_command(flags.get("phylogeny"), flags.get("out", ""), std::cout, std::cerr);
+  }
   if (!flags.has("runs") || !flags.has("out")) {
     std::cerr << "swarm_report: --runs DIR and --out DIR are required (see --help)\n";
     return 2;

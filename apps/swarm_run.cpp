@@ -29,6 +29,8 @@ and checkpoint.pb into the run folder. Ctrl-C stops cleanly (resumable).
                     (evaluations.csv.zst, a frame per checkpoint)
   --view-every N    the arena every N ticks into view.pb.zst, for swarm_view
                     (default 0: none)
+  --view-spans A-B,C-D  only the views of these ticks (e.g. the first and last
+                    20000 ticks: 0-20000,14980000-15000000)
   --resume          continue a stopped run from its checkpoint
   --force           start over even if the run folder holds a run
   --quiet           no progress line

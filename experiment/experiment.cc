@@ -117,17 +117,34 @@ std::vector<ConfigError> apply_overrides(const Overrides& o, ExperimentFile* f) 
                                                     o.view_every + "'"));
     }
   }
+  if (!o.view_spans.empty()) {
+    e.mutable_output()->clear_view_spans();
+    for (const auto& part : util::split(o.view_spans, ',')) {
+      const auto dash = part.find('-');
+      uint64_t a = 0, b = 0;
+      if (dash == std::string::npos || !util::parse_u64(part.substr(0, dash), &a) ||
+          !util::parse_u64(part.substr(dash + 1), &b)) {
+        errors.push_back(flag_error("view-spans", "must be ranges of ticks FIRST-LAST, comma-separated "
+                                                  "(e.g. 0-20000,14980000-15000000), got '" + o.view_spans + "'"));
+        break;
+      }
+      auto* span = e.mutable_output()->add_view_spans();
+      span->set_first_tick(a);
+      span->set_last_tick(b);
+    }
+  }
   return errors;
 }
 
 std::vector<std::string> experiment_flag_names() {
-  return {"config", "tau", "seed", "ticks", "robots", "seasons", "out", "evaluations", "compress", "view-every"};
+  return {"config", "tau", "seed", "ticks", "robots", "seasons", "out", "evaluations", "compress", "view-every",
+          "view-spans"};
 }
 
 Overrides overrides_from(const util::Flags& flags) {
   return {flags.get("tau"),    flags.get("seed"),    flags.get("ticks"),
           flags.get("robots"), flags.get("seasons"), flags.get("out"),
-          flags.get("evaluations"), flags.get("compress"), flags.get("view-every")};
+          flags.get("evaluations"), flags.get("compress"), flags.get("view-every"), flags.get("view-spans")};
 }
 
 std::vector<ConfigError> load_setup(const std::string& config_path, const Overrides& o,
@@ -303,6 +320,17 @@ std::vector<ConfigError> make_setup(const ExperimentFile& f, Setup* out) {
                                   "must be \"none\" or \"zstd\" (got \"" + o.compress() + "\")"));
     }
     if (o.has_view_every()) s.outputs.view_every = o.view_every();
+    for (int i = 0; i < o.view_spans_size(); ++i) {
+      const auto& span = o.view_spans(i);
+      if (!span.has_first_tick() || !span.has_last_tick() || span.first_tick() > span.last_tick()) {
+        errors.push_back(f.error_at("output.view_spans", "each span needs first_tick <= last_tick", i));
+        continue;
+      }
+      s.outputs.view_spans.push_back({span.first_tick(), span.last_tick()});
+    }
+    if (o.view_spans_size() > 0 && s.outputs.view_every == 0) {
+      errors.push_back(f.error_at("output.view_spans", "needs output.view_every (the ticks between views)"));
+    }
   }
   if (s.metrics.window % s.metrics.sample_step != 0) {
     errors.push_back(f.error_at("output.window",
@@ -412,6 +440,11 @@ proto::Experiment effective_experiment(const Setup& s) {
   // Only when asked: runs without views keep the experiment (and their
   // checkpoints' and summaries') of before views were.
   if (s.outputs.view_every > 0) o->set_view_every(s.outputs.view_every);
+  for (const auto& [a, b] : s.outputs.view_spans) {
+    auto* span = o->add_view_spans();
+    span->set_first_tick(a);
+    span->set_last_tick(b);
+  }
   return e;
 }
 

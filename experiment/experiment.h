@@ -47,6 +47,7 @@ struct Overrides {
   std::string evaluations;  // all | children | none
   std::string compress;     // none | zstd
   std::string view_every;   // ticks between views, 0: none
+  std::string view_spans;   // "A-B,C-D": only the views of these ticks
 };
 
 // The experiment flags every program takes (--config and the overrides):

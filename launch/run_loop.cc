@@ -173,7 +173,7 @@ RunExit run_experiment(const experiment::Setup& setup, const RunOptions& opt, co
     log << "resuming " << dir << " at tick " << swarm->tick() << "\n";
   }
 
-  if (view_every > 0 && !resuming) out.write_view(swarm->view());
+  if (setup.outputs.wants_view(swarm->tick()) && !resuming) out.write_view(swarm->view());
   const uint64_t start_tick = swarm->tick();
   const auto t0 = Clock::now();
   auto last_progress = t0;
@@ -206,7 +206,7 @@ RunExit run_experiment(const experiment::Setup& setup, const RunOptions& opt, co
   while (swarm->tick() < setup.ticks && !stop_requested()) {
     swarm->step();
     const uint64_t t = swarm->tick();
-    if (view_every > 0 && t % view_every == 0) out.write_view(swarm->view());
+    if (setup.outputs.wants_view(t)) out.write_view(swarm->view());
     if (setup.checkpoint_every > 0 && t % setup.checkpoint_every == 0 && t < setup.ticks) {
       if (auto why = write_checkpoint(*swarm, out, wall_before + seconds_since(t0), dir);
           !why.empty()) {

@@ -7,6 +7,8 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/messages.h"
 #include "util/output_file.h"
@@ -40,6 +42,17 @@ struct OutputDef {
   // swarm_view; 0: no view file. Only a one-process run writes views (over
   // DDS, swarm_inspect record takes the swarm_view topic).
   uint64_t view_every = 0;
+  // Ticks [first, last] that get views; empty: every tick does.
+  std::vector<std::pair<uint64_t, uint64_t>> view_spans{};
+  // Whether the view of tick t goes into the file.
+  bool wants_view(uint64_t t) const {
+    if (view_every == 0 || t % view_every != 0) return false;
+    if (view_spans.empty()) return true;
+    for (const auto& [a, b] : view_spans) {
+      if (t >= a && t <= b) return true;
+    }
+    return false;
+  }
 };
 
 struct OutputOffsets {

@@ -1,5 +1,6 @@
 # Reports over run folders (namespace swarm::report): grid tables with
-# confidence intervals, the paper's figures, tau selection, lineage spread.
+# confidence intervals, the paper's figures, tau selection, lineage spread,
+# the phylogeny export.
 # They read files only and do not link the simulation.
 add_library(swarm_report_lib STATIC
   csv_table.cc
@@ -9,8 +10,10 @@ add_library(swarm_report_lib STATIC
   results_render.cc
   gnuplot_figures.cc
   report.cc
+  evaluation_rows.cc
   lineage.cc
   spread.cc
+  phylogeny.cc
   run_commands.cc
 )
 add_library(swarm::report ALIAS swarm_report_lib)

@@ -5,7 +5,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "util/text.h"
+#include "report/evaluation_rows.h"
 
 namespace swarm::report {
 namespace {
@@ -34,44 +34,20 @@ std::string tau_selection(const std::function<bool(std::string&)>& next_line,
                           std::vector<TauSelectionBin>* out) {
   out->clear();
   if (bin_ticks == 0) return file + ": the bin width must be > 0 ticks";
-  std::string line;
-  if (!next_line(line)) return file + ": empty (no header)";
-  const std::vector<std::string> header = util::split(line, ',');
-  int c_tick = -1, c_tau = -1, c_child = -1, c_id = -1, c_a = -1, c_b = -1;
-  for (int i = 0; i < static_cast<int>(header.size()); ++i) {
-    const std::string& h = header[i];
-    if (h == "tick") c_tick = i;
-    if (h == "tau") c_tau = i;
-    if (h == "is_child") c_child = i;
-    if (h == "genome_id") c_id = i;
-    if (h == "parent_a") c_a = i;
-    if (h == "parent_b") c_b = i;
-  }
-  if (c_tick < 0 || c_tau < 0 || c_child < 0 || c_id < 0 || c_a < 0 || c_b < 0) {
-    return file + ":1: not an evaluations file (needs tick, tau, is_child, genome_id, "
-                  "parent_a, parent_b)";
-  }
+  EvaluationReader in(next_line, file, kTickColumn | kTauColumn | kIsChildColumn | kGenomeColumn | kParentColumns);
+  if (std::string e = in.read_header(); !e.empty()) return e;
   std::unordered_map<uint64_t, Genome> genomes;
   std::vector<Accum> bins;
-  int lineno = 1;
-  while (next_line(line)) {
-    ++lineno;
-    if (line.empty()) continue;
-    const std::vector<std::string> f = util::split(line, ',');
-    uint64_t tick = 0, tau = 0, child = 0, id = 0, pa = 0, pb = 0;
-    if (f.size() != header.size() || !util::parse_u64(f[c_tick], &tick) || !util::parse_u64(f[c_tau], &tau) ||
-        !util::parse_u64(f[c_child], &child) || !util::parse_u64(f[c_id], &id) || !util::parse_u64(f[c_a], &pa) ||
-        !util::parse_u64(f[c_b], &pb) || tau == 0) {
-      std::string rest;
-      if (!next_line(rest)) break;  // a last row cut off by a run still writing: ignored
-      return file + ":" + std::to_string(lineno) + ": not an evaluation row";
-    }
+  EvaluationRow row;
+  while (in.next(&row)) {
+    const uint64_t tick = row.tick, tau = row.tau, id = row.genome_id, pa = row.parent_a, pb = row.parent_b;
+    const bool child = row.is_child;
     const double lt = std::log2(static_cast<double>(tau));
     const size_t b = static_cast<size_t>(tick / bin_ticks);
     if (bins.size() <= b) bins.resize(b + 1);
     Accum& a = bins[b];
     Genome& g = genomes.try_emplace(id, Genome{lt, -1, false}).first->second;
-    if (child != 1) {
+    if (!child) {
       g.accepted = true;
       if (a.pool.insert(id).second) a.pool_sum += g.log_tau;
       continue;
@@ -86,6 +62,7 @@ std::string tau_selection(const std::function<bool(std::string&)>& next_line,
       ++a.parents;
     }
   }
+  if (!in.error().empty()) return in.error();
   for (const auto& [id, g] : genomes) {
     if (g.birth_bin < 0 || !g.accepted) continue;
     Accum& a = bins[static_cast<size_t>(g.birth_bin)];

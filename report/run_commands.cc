@@ -1,12 +1,19 @@
 #include "report/run_commands.h"
 
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <ostream>
 #include <vector>
 
 #include "monitor/run_folder.h"
+#include "monitor/summary.h"
 #include "report/lineage.h"
+#include "report/phylogeny.h"
 #include "report/spread.h"
+#include "util/file_io.h"
 #include "util/line_reader.h"
 #include "util/text.h"
 
@@ -25,6 +32,29 @@ bool read_evaluations(const std::string& run_dir, std::ostream& err_out,
   if (err.empty()) err = in.error();
   if (!err.empty()) err_out << "swarm_report: " << err << "\n";
   return err.empty();
+}
+
+// The initial genomes per robot when summary.json does not say
+// (robot_node/robot_def.h, EvolutionDef::mu).
+constexpr uint32_t kDefaultMu = 3;
+
+// mu and the swarm's size from the run's summary.json; a warning and
+// (kDefaultMu, 0) without one.
+void read_population(const std::string& run_dir, std::ostream& err, uint32_t* mu, uint32_t* robots) {
+  *mu = kDefaultMu;
+  *robots = 0;
+  const std::string path = run_dir + "/" + monitor::kSummaryFile;
+  std::string json, why = "no such file (a run still going, or stopped hard)";
+  proto::RunSummary s;
+  if (util::read_file(path, &json)) why = monitor::from_json(json, &s);
+  if (why.empty() && !(s.config().has_evolution() && s.config().evolution().has_mu())) why = "no evolution.mu";
+  if (!why.empty()) {
+    err << "swarm_report: warning: " << path << ": " << why << "; initial genomes taken as serials 1.."
+        << kDefaultMu << " (mu's default), and the roots are those the file names\n";
+    return;
+  }
+  *mu = s.config().evolution().mu();
+  *robots = s.robots() != 0 ? s.robots() : s.config().robots();
 }
 
 }  // namespace
@@ -68,6 +98,63 @@ int spread_command(const std::string& run_dir, const util::Flags& flags, std::os
     out << f.tick << "," << f.robot << "," << f.genome_id << "," << f.reached << "," << ticks(f.to_half) << ","
               << ticks(f.to_90) << "\n";
   }
+  return 0;
+}
+
+int phylogeny_command(const std::string& run_dir, const std::string& out_file, std::ostream& out,
+                      std::ostream& err) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(run_dir, ec)) {
+    err << "swarm_report: " << run_dir << ": no such run folder\n";
+    return 1;
+  }
+  const std::string evaluations = run_dir + "/" + monitor::kEvaluationsFile;
+  if (!fs::exists(evaluations, ec) && !fs::exists(evaluations + ".zst", ec)) {
+    err << "swarm_report: " << evaluations << ": no such file (nor .zst): the run wrote no evaluations "
+        << "(output evaluations \"none\"?)\n";
+    return 1;
+  }
+  const std::string file = out_file.empty() ? run_dir + "/phylogeny.csv" : out_file;
+  for (const std::string& in : {evaluations, evaluations + ".zst"}) {
+    if (fs::exists(file, ec) && fs::exists(in, ec) && fs::equivalent(file, in, ec)) {
+      err << "swarm_report: --out " << file << " is the run's evaluations file\n";
+      return 2;
+    }
+  }
+  uint32_t mu = 0, robots = 0;
+  read_population(run_dir, err, &mu, &robots);
+  Phylogeny tree(mu, robots);
+  if (!read_evaluations(run_dir, err, [&](const NextLine& next, const std::string& f) { return tree.scan(next, f); })) {
+    return 1;
+  }
+  const PhylogenyCounts& n = tree.counts();
+  if (n.unknown != 0) {
+    err << "swarm_report: warning: " << n.unknown << " parent(s) have no row of their own and are no initial "
+        << "genome (first: " << tree.unknown().front() << "): the file lacks their child rows; written with "
+        << "ancestor_list [none] and an empty origin_time\n";
+  }
+  const std::string tmp = file + ".tmp";
+  std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
+  if (!o) {
+    err << "swarm_report: " << tmp << ": cannot create: " << std::strerror(errno) << "\n";
+    return 1;
+  }
+  bool ok = read_evaluations(run_dir, err,
+                             [&](const NextLine& next, const std::string& f) { return tree.write(next, f, o); });
+  o.close();
+  if (ok && !o) {
+    err << "swarm_report: " << tmp << ": cannot write\n";
+    ok = false;
+  }
+  if (ok) fs::rename(tmp, file, ec);
+  if (ok && ec) err << "swarm_report: cannot rename " << tmp << " to " << file << ": " << ec.message() << "\n";
+  if (!ok || ec) {
+    fs::remove(tmp, ec);
+    return 1;
+  }
+  out << "phylogeny: " << n.rows() << " rows (" << n.roots << " roots, " << n.children << " children, "
+      << n.unknown << " parents without a row) -> " << file << "\n";
   return 0;
 }
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <unordered_map>
 
-#include "util/text.h"
+#include "report/evaluation_rows.h"
 
 namespace swarm::report {
 namespace {
@@ -28,45 +28,25 @@ std::string genome_spread(const std::function<bool(std::string&)>& next_line, co
                           uint32_t robots, uint64_t every_ticks, std::vector<SpreadFounder>* out) {
   out->clear();
   if (every_ticks == 0) return file + ": the founders' spacing must be > 0 ticks";
-  std::string line;
-  if (!next_line(line)) return file + ": empty (no header)";
-  const std::vector<std::string> header = util::split(line, ',');
-  int c_robot = -1, c_tick = -1, c_child = -1, c_id = -1, c_a = -1, c_b = -1;
-  for (int i = 0; i < static_cast<int>(header.size()); ++i) {
-    const std::string& h = header[i];
-    if (h == "robot_id") c_robot = i;
-    if (h == "tick") c_tick = i;
-    if (h == "is_child") c_child = i;
-    if (h == "genome_id") c_id = i;
-    if (h == "parent_a") c_a = i;
-    if (h == "parent_b") c_b = i;
-  }
-  if (c_robot < 0 || c_tick < 0 || c_child < 0 || c_id < 0 || c_a < 0 || c_b < 0) {
-    return file + ":1: not an evaluations file (needs robot_id, tick, is_child, genome_id, parent_a, parent_b)";
-  }
+  EvaluationReader in(next_line, file, kRobotColumn | kTickColumn | kIsChildColumn | kGenomeColumn | kParentColumns);
+  if (std::string why = in.read_header(); !why.empty()) return why;
   struct Row {
     uint32_t robot;
     uint64_t tick, id, pa, pb;
   };
   std::vector<Row> rows;
   uint64_t max_robot = 0;
-  int lineno = 1;
-  while (next_line(line)) {
-    ++lineno;
-    if (line.empty()) continue;
-    const std::vector<std::string> f = util::split(line, ',');
-    uint64_t robot = 0, tick = 0, child = 0, id = 0, pa = 0, pb = 0;
-    if (f.size() != header.size() || !util::parse_u64(f[c_robot], &robot) || !util::parse_u64(f[c_tick], &tick) ||
-        !util::parse_u64(f[c_child], &child) || !util::parse_u64(f[c_id], &id) || !util::parse_u64(f[c_a], &pa) ||
-        !util::parse_u64(f[c_b], &pb) || robot >= 100000) {
-      std::string rest;
-      if (!next_line(rest)) break;  // a last row cut off by a run still writing: ignored
-      return file + ":" + std::to_string(lineno) + ": not an evaluation row";
+  EvaluationRow e;
+  while (in.next(&e)) {
+    if (e.robot >= 100000) {
+      return in.file() + ":" + std::to_string(in.line()) + ": not an evaluation row: column 'robot_id': " +
+             std::to_string(e.robot) + " is more robots than --spread follows (100000)";
     }
-    if (child != 1) continue;
-    max_robot = std::max(max_robot, robot);
-    rows.push_back({static_cast<uint32_t>(robot), tick, id, pa, pb});
+    if (!e.is_child) continue;
+    max_robot = std::max(max_robot, e.robot);
+    rows.push_back({static_cast<uint32_t>(e.robot), e.tick, e.genome_id, e.parent_a, e.parent_b});
   }
+  if (!in.error().empty()) return in.error();
   const uint32_t n = robots != 0 ? robots : static_cast<uint32_t>(max_robot + 1);
   if (rows.empty()) return "";
   // Children are written in tick order per robot, and the monitor releases

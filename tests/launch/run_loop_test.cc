@@ -152,6 +152,30 @@ TEST_F(RunLoopTest, AViewFileHoldsTheArenaEveryNTicksAndResumesAsOneRun) {
   EXPECT_EQ(n, frames);
 }
 
+// Views only in the spans asked for, and the same frames there as a run
+// with views all along.
+TEST_F(RunLoopTest, ViewSpansKeepOnlyTheirTicks) {
+  const auto s = setup("spans", 6000, "view_every: 100 view_spans { first_tick: 0 last_tick: 300 } "
+                                      "view_spans { first_tick: 5750 last_tick: 6000 }");
+  ASSERT_EQ(run(s), kRunComplete) << log_;
+  const auto all = setup("all", 6000, "view_every: 100");
+  ASSERT_EQ(run(all), kRunComplete) << log_;
+  monitor::ViewReader r, ra;
+  ASSERT_EQ(r.open(s.out_dir), "");
+  ASSERT_EQ(ra.open(all.out_dir), "");
+  ArenaView v, va;
+  std::string why;
+  std::vector<uint64_t> ticks;
+  while (r.next(&v, &why)) {
+    while (ra.next(&va, &why) && va.tick < v.tick) {
+    }
+    ASSERT_EQ(va, v) << "tick " << v.tick;
+    ticks.push_back(v.tick);
+  }
+  EXPECT_EQ(why, "");
+  EXPECT_EQ(ticks, (std::vector<uint64_t>{0, 100, 200, 300, 5800, 5900, 6000}));
+}
+
 // Every line of a run file, plain or .zst, as one string.
 std::string read_lines(const fs::path& path) {
   util::LineReader r;
