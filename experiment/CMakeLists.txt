@@ -16,6 +16,7 @@ endif()
 add_library(swarm_experiment STATIC
   config.cc
   experiment.cc
+  overrides.cc
   run_summary.cc
   process_defs.cc
 )

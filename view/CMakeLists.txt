@@ -13,6 +13,7 @@ add_library(swarm_view_lib STATIC
   canvas.cc
   video.cc
   render.cc
+  behaviour.cc
   command.cc
 )
 add_library(swarm::view ALIAS swarm_view_lib)

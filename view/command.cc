@@ -12,6 +12,7 @@ namespace swarm::view {
 const char* const kUsage = R"(usage: swarm_view render SOURCE (--png FILE [--tick T] | --mp4 FILE [--from T] [--to T]
                        [--fps F] [--speed X]) [--size WxH] [--color-by Q] [--trail TICKS]
                        [--robot I] [--quiet]
+       swarm_view behaviour SOURCE [--window TICKS]
 
 Draws a one-process run's arena (its view file: output { view_every: N },
 swarm_run --view-every N) without a display: cairo draws, ffmpeg encodes.
@@ -33,6 +34,14 @@ SOURCE is the run folder or its view.pb.zst.
                  (purple, dashed), and its numbers under the arena
   --quiet        no progress lines (one every 10 s on long videos)
   --help         this text
+
+behaviour SOURCE measures, per window of consecutive frames (a view span,
+or a season within one), what the paper says evolved foraging looks like:
+the share of time driving forwards, collisions and plants per robot-tick,
+the mean distance to the nearest interior wall, the share of time within 4
+diameters of a plant, and how well headings point at the smelled plant
+(mean cosine; 0: not at all). --window TICKS cuts windows TICKS long.
+docs/view.md, "swarm_view behaviour".
 
 Exit status: 0 written, 1 the file or ffmpeg failed, 2 bad arguments or a
 tick range the file does not hold, 130 stopped (Ctrl-C; no file is left).
@@ -124,6 +133,30 @@ int view_main(int argc, const char* const* argv, std::ostream& out, std::ostream
   if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     out << kUsage;
     return 0;
+  }
+  if (args[0] == "behaviour") {
+    util::Flags flags({"window"}, {});
+    std::vector<const char*> argv2 = {"behaviour"};
+    for (size_t i = 1; i < args.size(); ++i) argv2.push_back(args[i].c_str());
+    if (auto e = flags.parse(int(argv2.size()), argv2.data()); !e.empty()) {
+      err << "swarm_view behaviour: " << e << "\n";
+      return 2;
+    }
+    if (flags.help()) {
+      out << kUsage;
+      return 0;
+    }
+    uint64_t window = 0;
+    if (flags.has("window") && !util::parse_u64(flags.get("window"), &window)) {
+      err << "swarm_view behaviour: --window takes ticks (a whole number; 0: windows as long as the spans)\n";
+      return 2;
+    }
+    if (flags.positional().size() != 1) {
+      err << "swarm_view behaviour: takes one SOURCE (a run folder or its view file)\n";
+      return 2;
+    }
+    util::install_stop_handlers();
+    return behaviour(flags.positional()[0], window, out, err);
   }
   if (args[0] != "render") {
     err << "swarm_view: unknown command '" << args[0] << "' (see --help)\n";

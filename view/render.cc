@@ -8,6 +8,7 @@
 
 #include "monitor/view_file.h"
 #include "util/stop.h"
+#include "view/behaviour.h"
 #include "view/canvas.h"
 #include "view/scene.h"
 #include "view/video.h"
@@ -185,6 +186,25 @@ int render(const RenderDef& def, std::ostream& out, std::ostream& err) {
     return 2;
   }
   return def.png.empty() ? render_mp4(def, reader, out, err) : render_png(def, reader, out, err);
+}
+
+int behaviour(const std::string& source, uint64_t window_ticks, std::ostream& out, std::ostream& err) {
+  monitor::ViewReader reader;
+  if (auto why = reader.open(source); !why.empty()) {
+    err << "swarm_view: " << why << "\n";
+    return 1;
+  }
+  BehaviourMeter meter(reader.header().every(), window_ticks);
+  ArenaView v;
+  std::string why;
+  while (!util::stop_requested() && reader.next(&v, &why)) meter.add(v);
+  if (!why.empty()) {
+    err << "swarm_view: " << why << "\n";
+    return 1;
+  }
+  if (util::stop_requested()) return 130;
+  print_behaviour(meter.windows(), out);
+  return 0;
 }
 
 }  // namespace swarm::view

@@ -34,4 +34,8 @@ struct RenderDef {
 // `err`, what was written on `out`.
 int render(const RenderDef& def, std::ostream& out, std::ostream& err);
 
+// swarm_view behaviour: view/behaviour.h's table of the file at `source`.
+// Exit status 0, or 1 (the file is unreadable).
+int behaviour(const std::string& source, uint64_t window_ticks, std::ostream& out, std::ostream& err);
+
 }  // namespace swarm::view

@@ -1,6 +1,8 @@
 #include "view/sight.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "world_server/geometry.h"
@@ -11,16 +13,18 @@ namespace {
 using world::Vec2;
 namespace geom = world::geom;
 
-// The boundary, the boxes' edges and the thin walls.
-std::vector<geom::Seg> segments(const ArenaShape& s) {
+// The boxes' edges and the thin walls, and the boundary when asked.
+std::vector<geom::Seg> segments(const ArenaShape& s, bool boundary = true) {
   std::vector<geom::Seg> out;
   auto add = [&out](double ax, double ay, double bx, double by) {
     if (ax != bx || ay != by) out.push_back(geom::make_seg({ax, ay}, {bx, by}, false));
   };
-  add(0, 0, s.width, 0);
-  add(s.width, 0, s.width, s.height);
-  add(s.width, s.height, 0, s.height);
-  add(0, s.height, 0, 0);
+  if (boundary) {
+    add(0, 0, s.width, 0);
+    add(s.width, 0, s.width, s.height);
+    add(s.width, s.height, 0, s.height);
+    add(0, s.height, 0, 0);
+  }
   for (const auto& b : s.boxes) {
     add(b[0], b[1], b[2], b[1]);
     add(b[2], b[1], b[2], b[3]);
@@ -63,6 +67,12 @@ Sight sight_of(const ArenaView& v, size_t robot) {
     }
   }
   return out;
+}
+
+double interior_wall_distance(const ArenaShape& s, double x, double y) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& w : segments(s, false)) best = std::min(best, geom::dist2_point_seg({x, y}, w));
+  return std::sqrt(best);
 }
 
 }  // namespace swarm::view

@@ -23,4 +23,8 @@ struct Sight {
 // REQUIRES: robot < v.bodies.size().
 Sight sight_of(const ArenaView& v, size_t robot);
 
+// Distance from (x, y) to the nearest interior wall or box edge (not the
+// boundary); infinity in an arena without any.
+double interior_wall_distance(const ArenaShape& s, double x, double y);
+
 }  // namespace swarm::view
