@@ -11,5 +11,8 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWARM_SANITIZE=addr
   -DSWARM_BUILD_BENCH=OFF -DSWARM_WERROR=ON >/dev/null
 cmake --build build-asan -j "$(nproc)" >&2
 cd build-asan
-export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
+# Leaks of third-party caches meant to last the process (fontconfig's) are
+# suppressed by name in tests/sanitizers/lsan.supp; any other leak fails.
+export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  LSAN_OPTIONS="suppressions=$PWD/../tests/sanitizers/lsan.supp print_suppressions=0"
 ctest --output-on-failure -j "$(nproc)" -E '^Compose\.' --timeout 900
