@@ -18,6 +18,7 @@ add_library(swarm_dds STATIC
   dds_topics.cc
   dds_inspector.cc
   dds_replayer.cc
+  cdr_decoder.cc
   network_flags.cc
 )
 add_library(swarm::dds ALIAS swarm_dds)

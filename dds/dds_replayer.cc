@@ -2,8 +2,6 @@
 
 #include <dds/ddsi/ddsi_serdata.h>
 
-#include <unistd.h>
-
 #include <map>
 
 #include "dds/dds_bus.h"
@@ -52,25 +50,7 @@ DdsReplayer::DdsReplayer(uint32_t domain, const NetworkDef& net, const std::vect
       wq.reliable().keep_all();
     }
     o.writer = create_writer(o.publisher, o.topic, wq);
-    // The public API hands out no sertype; a sample written to a reader of
-    // our own, in a partition nobody else reads, brings one back with it.
-    const std::string probe = "swarm_inspect.probe." + std::to_string(getpid());
-    Qos probe_q;
-    probe_q.partition(probe);
-    Entity ppub = create_publisher(part, &probe_q);
-    Entity psub = create_subscriber(part, &probe_q);
-    Qos rq;
-    rq.reliable().keep_last(1);
-    Entity pw = create_writer(ppub, o.topic, rq);
-    Entity pr = create_reader(psub, o.topic, rq);
-    std::vector<unsigned char> zero(td->desc->m_size, 0);
-    check(dds_write(pw.get(), zero.data()), "dds_write(probe)");
-    ddsi_serdata* sd = nullptr;
-    dds_sample_info_t info;
-    const dds_return_t n = dds_takecdr(pr.get(), &sd, 1, &info, 0);
-    if (n != 1 || !sd) throw DdsError("dds_takecdr(probe " + name + ")", n < 0 ? n : DDS_RETCODE_ERROR);
-    o.type = sd->type;  // the topic holds it for as long as we live
-    ddsi_serdata_unref(sd);
+    o.type = sertype_of(part, o.topic, *td);
     m.out.emplace(name, std::move(o));
   }
 }

@@ -2,8 +2,11 @@
 
 #include <dds/ddsi/ddsi_serdata.h>
 
+#include <unistd.h>
+
 #include <cstring>
 #include <stdexcept>
+#include <vector>
 
 #include "core/messages.h"
 #include "dds/dds_convert.h"
@@ -33,6 +36,27 @@ void decode(const ddsi_serdata* sd, const dds_topic_descriptor_t* desc, Inspecte
 }
 
 }  // namespace
+
+const ddsi_sertype* sertype_of(const Entity& participant, const Entity& topic, const TopicDef& td) {
+  const std::string probe = "swarm_inspect.probe." + std::to_string(getpid());
+  Qos probe_q;
+  probe_q.partition(probe);
+  Entity ppub = create_publisher(participant, &probe_q);
+  Entity psub = create_subscriber(participant, &probe_q);
+  Qos rq;
+  rq.reliable().keep_last(1);
+  Entity pw = create_writer(ppub, topic, rq);
+  Entity pr = create_reader(psub, topic, rq);
+  std::vector<unsigned char> zero(td.desc->m_size, 0);
+  check(dds_write(pw.get(), zero.data()), "dds_write(probe)");
+  ddsi_serdata* sd = nullptr;
+  dds_sample_info_t info;
+  const dds_return_t n = dds_takecdr(pr.get(), &sd, 1, &info, 0);
+  if (n != 1 || !sd) throw DdsError(std::string("dds_takecdr(probe ") + td.name + ")", n < 0 ? n : DDS_RETCODE_ERROR);
+  const ddsi_sertype* type = sd->type;
+  ddsi_serdata_unref(sd);
+  return type;
+}
 
 const std::vector<TopicDef>& topic_defs() {
   static const std::vector<TopicDef> defs = {

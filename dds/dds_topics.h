@@ -13,8 +13,10 @@
 #include <vector>
 
 #include "core/inspected.h"
+#include "dds/dds_entities.h"
 
 struct ddsi_serdata;
+struct ddsi_sertype;
 
 namespace swarm::dds {
 
@@ -31,6 +33,12 @@ const std::vector<std::string>& swarm_topics();
 bool is_radio_topic(const std::string& topic);
 // Throws std::invalid_argument for a topic not of the swarm.
 const TopicDef* find_topic(const std::string& name);
+
+// The serialized type of `topic` (of `td`) on `participant`, to make and
+// read serialized samples with: the public API hands none out, so a sample
+// written to a reader of our own, in a partition nobody else reads, brings
+// it back. The topic holds it for as long as it lives. Throws DdsError.
+const ddsi_sertype* sertype_of(const Entity& participant, const Entity& topic, const TopicDef& td);
 
 // Sets out->message from `sd`, a serialized sample of `topic`, or out->why
 // when it does not decode or fails the swarm's checks.

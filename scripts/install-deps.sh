@@ -18,8 +18,11 @@ PACKAGES=(
   iproute2
   # swarm_inspect: gossip --png, and the capture recipe's test (docs/inspect.md)
   graphviz tcpdump tshark
-  # swarm_view: cairo draws, ffmpeg encodes, a font for the captions
+  # swarm_view: cairo draws, ffmpeg encodes, a font for the captions;
+  # civetweb serves the page; chromium runs its test (tests/view/browser,
+  # with playwright-core from npm and the machine's Node.js)
   libcairo2-dev ffmpeg fonts-dejavu-core
+  libcivetweb-dev chromium
 )
 
 if [ $# -gt 0 ]; then PACKAGES=("$@"); fi

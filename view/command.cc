@@ -9,12 +9,32 @@
 
 namespace swarm::view {
 
-const char* const kUsage = R"(usage: swarm_view render SOURCE (--png FILE [--tick T] | --mp4 FILE [--from T] [--to T]
+const char* const kUsage = R"(usage: swarm_view SOURCE [--port P] [--bind ADDR] [--color-by Q] [--trail TICKS]
+                  [--memory MB] [--quiet]
+       swarm_view [--domain N] [network flags] [--port P] [--bind ADDR] ...
+       swarm_view render SOURCE (--png FILE [--tick T] | --mp4 FILE [--from T] [--to T]
                        [--fps F] [--speed X]) [--size WxH] [--color-by Q] [--trail TICKS]
                        [--robot I] [--quiet]
        swarm_view behaviour SOURCE [--window TICKS]
 
-Draws a one-process run's arena (its view file: output { view_every: N },
+Without a command, serves the arena to a browser: open the address it
+prints (http://127.0.0.1:8080/ by default). SOURCE (a run folder or its
+view.pb.zst, or a recording of swarm_inspect record) is replayed, with play,
+pause, step, speed 0.25x-64x (1x: 10 frames a second), a timeline and a jump
+to a tick; with no SOURCE it shows
+the live swarm on --domain N (passive best-effort readers of swarm_view and
+swarm_robot_stats; the world's --view-hz sets the rate), and says when it
+is waiting for a swarm or the swarm has ended.
+
+  --port P       the HTTP port (default 8080; 0: any free one, printed)
+  --bind ADDR    the address to listen on (default 127.0.0.1: this host
+                 only; 0.0.0.0 shows it to the network)
+  --memory MB    a replay's frames held (default 1024); a longer file shows
+                 every 2nd, 4th, ... frame, and says so
+  --domain N, --dds-config FILE, --multicast, --secure DIR: as for
+                 swarm_inspect (the swarm's network)
+
+render draws a one-process run's arena (its view file: output { view_every: N },
 swarm_run --view-every N) without a display: cairo draws, ffmpeg encodes.
 SOURCE is the run folder or its view.pb.zst.
 
@@ -124,7 +144,7 @@ std::string parse_render(const std::vector<std::string>& args, RenderDef* out) {
   return "";
 }
 
-int view_main(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+int view_main(int argc, const char* const* argv, const LiveReader& live, std::ostream& out, std::ostream& err) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     err << kUsage;
@@ -159,8 +179,20 @@ int view_main(int argc, const char* const* argv, std::ostream& out, std::ostream
     return behaviour(flags.positional()[0], window, out, err);
   }
   if (args[0] != "render") {
-    err << "swarm_view: unknown command '" << args[0] << "' (see --help)\n";
-    return 2;
+    for (const auto& a : args) {
+      if (a == "--help" || a == "-h") {
+        out << kUsage;
+        return 0;
+      }
+    }
+    util::Flags flags({}, {});
+    ServeDef def;
+    if (auto e = parse_serve(args, live, &flags, &def); !e.empty()) {
+      err << "swarm_view: " << e << " (see --help)\n";
+      return 2;
+    }
+    util::install_stop_handlers();
+    return serve(def, live, flags, out, err);
   }
   args.erase(args.begin());
   for (const auto& a : args) {

@@ -10,44 +10,13 @@
 #include "util/stop.h"
 #include "view/behaviour.h"
 #include "view/canvas.h"
+#include "view/scales.h"
 #include "view/scene.h"
 #include "view/video.h"
 
 namespace swarm::view {
 namespace {
 namespace fs = std::filesystem;
-
-// The tau range of the run's gene space (idl/experiment.proto's Tau), or
-// the robot's defaults (robot_node/robot_def.h) for a fixed tau.
-ColourScale scale_of(const proto::ViewHeader& h, ColourBy by) {
-  ColourScale s;
-  s.by = by;
-  if (by == ColourBy::kTau && h.experiment().tau().has_self_adaptive()) {
-    const auto& sa = h.experiment().tau().self_adaptive();
-    if (sa.has_min()) s.lo = sa.min();
-    if (sa.has_max()) s.hi = sa.max();
-  }
-  if (by == ColourBy::kFitness) s.lo = s.hi = 0;
-  return s;
-}
-
-// 1, 2 or 5 times a power of ten, at least x.
-double nice_ceiling(double x) {
-  if (!(x > 0)) return 1;
-  const double p = std::pow(10.0, std::floor(std::log10(x)));
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    if (m * p >= x) return m * p;
-  }
-  return 10 * p;
-}
-
-// Fitness: a range that only grows, so that a video's colours keep their meaning.
-void widen(ColourScale* s, const ArenaView& v) {
-  if (s->by != ColourBy::kFitness) return;
-  double most = 0;
-  for (const auto& m : v.minds) most = std::max(most, m.fitness);
-  s->hi = std::max(s->hi, nice_ceiling(most));
-}
 
 std::string ticks_of(const monitor::ViewReader& r) { return "every " + std::to_string(r.header().every()) + " ticks"; }
 
@@ -56,7 +25,7 @@ int render_png(const RenderDef& def, monitor::ViewReader& reader, std::ostream& 
   ArenaView v, shown;
   bool have = false;
   std::string why;
-  ColourScale scale = scale_of(reader.header(), def.colour_by);
+  ColourScale scale = scale_of(&reader.header(), def.colour_by);
   while (!util::stop_requested() && reader.next(&v, &why)) {
     if (v.tick > def.tick) break;
     if (def.trail_ticks > 0) trails.add(v);  // it keeps only its window
@@ -110,7 +79,7 @@ int render_mp4(const RenderDef& def, monitor::ViewReader& reader, std::ostream& 
   Canvas canvas(def.width, def.height);
   Trails trails(def.trail_ticks);
   SceneDef sd;
-  sd.scale = scale_of(reader.header(), def.colour_by);
+  sd.scale = scale_of(&reader.header(), def.colour_by);
   sd.selected = def.selected;
   ArenaView v;
   std::string why;

@@ -98,7 +98,13 @@ want 2 "--seeds" "$BIN/swarm_sweep" --out "$W/sweep" --seeds 5-1
 want 2 "--taus" "$BIN/swarm_sweep" --out "$W/sweep" --taus 0
 want 1 "$W/none" "$BIN/swarm_report" --runs "$W/none" --out "$W/report"
 V="$BIN/swarm_view"
-want 2 "unknown command" "$V" peek
+want 2 "no such file or folder" "$V" peek
+want 2 "--port" "$V" "$W/ok" --port 70000
+want 2 "--bind" "$V" "$W/ok" --bind "127.0.0.1:80"
+want 2 "--color-by" "$V" "$W/ok" --color-by plants
+want 2 "--memory" "$V" "$W/ok" --memory 0
+want 2 "--domain is for a live swarm" "$V" "$W/ok" --domain 3
+want 2 "one SOURCE" "$V" "$W/ok" "$W/ok"
 want 2 "--no-such-flag" "$V" render "$W/ok" --png "$W/v.png" --no-such-flag
 want 2 "--png FILE or --mp4 FILE" "$V" render "$W/ok"
 want 2 "--size" "$V" render "$W/ok" --png "$W/v.png" --size 10x10
