@@ -5,35 +5,19 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/view/samples.h"
 #include "tests/view/small_arena.h"
 
 namespace swarm::view {
 namespace {
 
-InspectedSample view_at(uint64_t tick, int64_t ns) {
-  InspectedSample s;
-  s.topic = "swarm_view";
-  s.received_ns = ns;
-  ArenaView v = test::small_arena();
-  v.tick = tick;
-  v.minds.clear();
-  s.message = v;
-  return s;
-}
+using test::stats_sample;
 
+InspectedSample view_at(uint64_t tick, int64_t ns) { return test::view_sample(tick, 0, ns); }
+
+// Robot `robot` of two: its last evaluation's fitness, and what it sent the other so far.
 InspectedSample stats_of(uint32_t robot, double fitness, uint64_t sent_to_other, int64_t ns) {
-  InspectedSample s;
-  s.topic = "swarm_robot_stats";
-  s.received_ns = ns;
-  RobotStats st;
-  st.robot_id = robot;
-  st.mind.fitness = fitness;
-  LinkCount l;
-  l.peer = 1 - robot;
-  l.sent = sent_to_other;
-  st.links = {l};
-  s.message = st;
-  return s;
+  return stats_sample(robot, {.fitness = fitness}, 1 - robot, sent_to_other, ns);
 }
 
 TEST(RecordedReplayTest, EachViewIsAFrameWithTheMindsAndGossipOfItsTime) {

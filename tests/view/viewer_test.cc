@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/view/samples.h"
 #include "tests/view/small_arena.h"
 #include "view/scales.h"
 
@@ -118,30 +119,8 @@ TEST(ReplayFaultTest, AFileThatCouldNotBeReadIsThePagesError) {
   EXPECT_EQ(s[0]["text"], bad.fault);
 }
 
-InspectedSample view_sample(uint64_t tick, int64_t source_ns) {
-  InspectedSample s;
-  s.topic = "swarm_view";
-  s.source_ns = source_ns;
-  ArenaView v = test::small_arena();
-  v.tick = tick;
-  v.minds.clear();  // over DDS the minds come with the stats
-  s.message = v;
-  return s;
-}
-
-InspectedSample stats_sample(uint32_t robot, uint32_t tau, uint32_t peer, uint64_t sent) {
-  InspectedSample s;
-  s.topic = "swarm_robot_stats";
-  RobotStats st;
-  st.robot_id = robot;
-  st.mind.tau = tau;
-  LinkCount l;
-  l.peer = peer;
-  l.sent = sent;
-  st.links = {l};
-  s.message = st;
-  return s;
-}
+using test::stats_sample;
+using test::view_sample;
 
 TEST(LiveTest, WaitingThenLiveWithMindsOnceEveryRobotSpokeThenEnded) {
   LiveArena arena(1000);
@@ -153,7 +132,7 @@ TEST(LiveTest, WaitingThenLiveWithMindsOnceEveryRobotSpokeThenEnded) {
   EXPECT_NE(s[0]["text"].get<std::string>().find("domain 7"), std::string::npos);
   const int64_t t0 = 1'000'000'000'000;
   arena.take(view_sample(500, t0), t0 + 20'000'000);
-  arena.take(stats_sample(0, 64, 1, 10), t0);
+  arena.take(stats_sample(0, {.tau = 64}, 1, 10), t0);
   auto out = viewer.step(0, t0 + 30'000'000);
   EXPECT_EQ(of_kind(out, "status")[0]["state"], "live");
   EXPECT_EQ(of_kind(out, "hello")[0]["mode"], "live");
@@ -161,8 +140,8 @@ TEST(LiveTest, WaitingThenLiveWithMindsOnceEveryRobotSpokeThenEnded) {
   ASSERT_EQ(f.size(), 1u);
   EXPECT_EQ(f[0]["behind_ms"], 30);
   EXPECT_EQ(f[0]["robots"][0]["colour"], hex(kUnknown));  // robot 1 has not spoken: no minds
-  arena.take(stats_sample(1, 2048, 0, 4), t0);
-  arena.take(stats_sample(0, 64, 1, 25), t0);
+  arena.take(stats_sample(1, {.tau = 2048}, 0, 4), t0);
+  arena.take(stats_sample(0, {.tau = 64}, 1, 25), t0);
   arena.take(view_sample(600, t0 + 100'000'000), t0 + 100'000'000);
   f = of_kind(viewer.step(0, t0 + 100'000'000), "frame");
   ASSERT_EQ(f.size(), 1u);
