@@ -38,12 +38,14 @@ std::string final_line(uint64_t ticks_done, const MonitorCounters& c, const std:
   char line[512];
   std::snprintf(line, sizeof line,
                 "monitor: %llu ticks, %llu reports (%llu late); dropped: %llu duplicates, %llu beyond the run's end, "
-                "%llu reports and %llu statuses ahead of time, %llu implausible, %llu unknown robot, ",
+                "%llu reports and %llu statuses ahead of time, %llu implausible, %llu unknown robot, "
+                "%llu held over, ",
                 static_cast<unsigned long long>(ticks_done), static_cast<unsigned long long>(c.reports),
                 static_cast<unsigned long long>(c.late), static_cast<unsigned long long>(c.duplicates),
                 static_cast<unsigned long long>(c.beyond_run), static_cast<unsigned long long>(c.reports_ahead),
                 static_cast<unsigned long long>(c.statuses_ahead),
-                static_cast<unsigned long long>(c.implausible), static_cast<unsigned long long>(c.unknown_robot));
+                static_cast<unsigned long long>(c.implausible), static_cast<unsigned long long>(c.unknown_robot),
+                static_cast<unsigned long long>(c.held_over));
   char fw[64];
   std::snprintf(fw, sizeof fw, "; plateau F_W=%.4f -> ", plateau);
   return line + malformed + fw + out_dir + "; " + util::exit_meaning(exit_status);  // a path of any length

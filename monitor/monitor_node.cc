@@ -23,6 +23,16 @@ void MonitorNode::on_report(const EvaluationReport& r) {
     ++counters_.beyond_run;  // else it would hold back the robot's real reports as "copies"
     return;
   }
+  if (now_s_ && !bound_) {
+    if (held_.size() >= kHeldPerRobot * next_tick_.size()) {
+      if (counters_.held_over++ == 0) {
+        spdlog::warn("more than {} reports before the world's first status: dropped (and any more)", held_.size());
+      }
+      return;
+    }
+    held_.push_back(r);
+    return;
+  }
   if (bound_ && !bound_->accept(r.tick, now_s_())) {
     if (counters_.reports_ahead++ == 0) {
       spdlog::warn("a report of robot {} at tick {}, further than the swarm can be: dropped (and any more)",
@@ -69,6 +79,7 @@ void MonitorNode::on_status(const WorldStatus& s) {
     ++counters_.beyond_run;  // else rows would be written to its tick
     return;
   }
+  if (now_s_ && !bound_) anchor(s.tick);
   if (bound_ && !bound_->accept(s.tick, now_s_())) {
     if (counters_.statuses_ahead++ == 0) {
       spdlog::warn("a status of tick {}, further than the world can be: dropped (and any more)", s.tick);
@@ -131,7 +142,16 @@ void MonitorNode::release_reports_up_to(uint64_t tick) {
   pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
 }
 
+void MonitorNode::anchor(uint64_t tick) {
+  bound_.emplace(any_taken_ ? std::max(tick, taken_tick_) : tick, now_s_());
+  std::vector<EvaluationReport> held;
+  held.swap(held_);
+  for (const auto& r : held) on_report(r);
+}
+
 void MonitorNode::finish(uint64_t ticks) {
+  // No status ever came: what was held is judged against the run's end.
+  if (now_s_ && !bound_) anchor(ticks);
   force_pending();
   release_reports_up_to(ticks);
   metrics_.advance_to(ticks);
@@ -192,7 +212,7 @@ std::string implausible_report(const EvaluationReport& r, const ReportLimits& li
 
 void MonitorNode::bound_ticks(std::function<double()> now_s) {
   now_s_ = std::move(now_s);
-  bound_.emplace(any_taken_ ? taken_tick_ : 0, now_s_());
+  bound_.reset();
 }
 
 bool MonitorNode::plausible_tick(uint64_t tick) const { return !bound_ || bound_->plausible(tick, now_s_()); }

@@ -34,6 +34,7 @@ struct MonitorCounters {
   uint64_t reports_ahead = 0;     // dropped: a tick further than the swarm can have reached (bound_ticks)
   uint64_t statuses_ahead = 0;    // the same, statuses
   uint64_t implausible = 0;       // dropped: a report no honest evaluation can give (ReportLimits)
+  uint64_t held_over = 0;         // dropped: more reports before the world's first status than can be held
 };
 
 // What an honest evaluation report holds (experiment/experiment.h computes it
@@ -63,10 +64,17 @@ class MonitorNode : public ReportHandler, public StatusHandler {
   void set_report_limits(const ReportLimits& limits) { limits_ = limits; }
   // Over DDS, where samples are untrusted: reports and statuses further
   // ahead of our view of time than the swarm can have stepped
-  // (core/tick_bound.h) are dropped and counted. The view starts now, at
-  // the tick we resumed from or 0; `now_s` is the clock. Unset: no bound.
+  // (core/tick_bound.h) are dropped and counted. The view starts at the
+  // first status the world sends, not at a checkpoint's tick: a monitor
+  // started again after a crash, or late, is replayed reports of every tick
+  // since (transient-local), all plausible once the world says where it
+  // is. Reports that come before that status are held (at most
+  // kHeldPerRobot a robot, as many as a robot's writer keeps) and judged
+  // when it comes. `now_s` is the clock. Unset: no bound.
+  static constexpr size_t kHeldPerRobot = 1000;
   void bound_ticks(std::function<double()> now_s);
   bool plausible_tick(uint64_t tick) const;
+  size_t reports_held() const { return held_.size(); }
 
   void on_report(const EvaluationReport& r) override;
   void on_status(const WorldStatus& s) override;
@@ -107,6 +115,7 @@ class MonitorNode : public ReportHandler, public StatusHandler {
   void drain();
   void take(const WorldStatus& s);
   void release_reports_up_to(uint64_t tick);
+  void anchor(uint64_t tick);
   void write_new_samples();
 
   SwarmMetrics metrics_;
@@ -123,7 +132,8 @@ class MonitorNode : public ReportHandler, public StatusHandler {
   uint64_t run_ticks_ = 0;
   std::optional<ReportLimits> limits_;
   std::function<double()> now_s_;
-  std::optional<TickBound> bound_;
+  std::optional<TickBound> bound_;         // set at the first status (bound_ticks)
+  std::vector<EvaluationReport> held_;     // reports before it
   MonitorCounters counters_;
 };
 

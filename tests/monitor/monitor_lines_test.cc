@@ -57,7 +57,7 @@ TEST(MonitorLinesTest, TheFinalLineNamesWhatWasDroppedAndTheWholeFolder) {
   const std::string head =
       "monitor: 30000 ticks, 40 reports (1 late); dropped: 2 duplicates, 3 beyond the run's end, 4 reports and 1 "
       "statuses ahead of time, "
-      "6 implausible, 0 unknown robot, malformed samples 5 (5 evaluation report); plateau F_W=0.2500 -> ";
+      "6 implausible, 0 unknown robot, 0 held over, malformed samples 5 (5 evaluation report); plateau F_W=0.2500 -> ";
   EXPECT_EQ(line.substr(0, head.size()), head);
   EXPECT_EQ(line.substr(line.size() - folder.size() - 20), folder + "; exit 130 (stopped)");
 }

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace swarm::monitor {
 namespace {
 
@@ -229,6 +231,62 @@ TEST(MonitorNodeTest, TicksFurtherAheadThanTheSwarmCanStepAreDroppedAndCounted) 
   m.on_report(report(1, 1, 1.0));
   EXPECT_EQ(m.counters().reports, 1u);
   EXPECT_EQ(m.counters().duplicates, 0u);
+}
+
+// Issue 33: a monitor started again from a checkpoint at tick 5,000 while
+// the swarm is at 60,000. The robots replay every report since, at once;
+// judged against the checkpoint's tick, all past 5,100 were "further than
+// the swarm can be" and lost. Held until the world's first status, each
+// one is taken.
+TEST(MonitorNodeTest, ARestartedMonitorJudgesTicksFromTheWorldsStatusNotItsCheckpoint) {
+  std::vector<EvaluationReport> reports;
+  for (uint64_t t = 999; t < 60'000; t += 1000) {
+    for (uint32_t robot = 0; robot < 2; ++robot) reports.push_back(report(robot, t + robot, 1.0));
+  }
+  const auto count_to = [&](uint64_t tick) {
+    return static_cast<uint64_t>(
+        std::count_if(reports.begin(), reports.end(), [&](const EvaluationReport& r) { return r.tick <= tick; }));
+  };
+  MonitorNode first(2, {10, 20}, {}, nullptr);
+  for (const auto& r : reports) {
+    if (r.tick <= 5'000) first.on_report(r);
+  }
+  first.on_status(status(5'000, count_to(5'000)));
+  ASSERT_EQ(first.counters().reports, 10u);
+
+  MonitorNode resumed(2, {10, 20}, {}, nullptr);
+  resumed.resume(first.resume_state());
+  resumed.set_run_ticks(100'000);
+  double now = 0;
+  resumed.bound_ticks([&now] { return now; });
+  EXPECT_TRUE(resumed.plausible_tick(60'000));  // no view of time yet
+  now = 0.01;
+  for (const auto& r : reports) resumed.on_report(r);  // the replay, before any status
+  EXPECT_EQ(resumed.reports_held(), reports.size());
+  EXPECT_EQ(resumed.counters().reports, 0u);
+  resumed.on_status(status(60'000, count_to(60'000)));
+  EXPECT_EQ(resumed.reports_held(), 0u);
+  EXPECT_EQ(resumed.counters().reports_ahead, 0u);
+  EXPECT_EQ(resumed.counters().duplicates, 10u);  // those written before the crash
+  EXPECT_EQ(resumed.counters().reports, reports.size() - 10);
+  EXPECT_EQ(resumed.metrics().evaluations(), reports.size());
+  // From the world's tick on, the bound holds as before.
+  resumed.on_report(report(0, 90'000, 1.0));
+  EXPECT_EQ(resumed.counters().reports_ahead, 1u);
+}
+
+// Reports before the world's first status are held within a bound; past
+// it they are dropped and counted, never held without end.
+TEST(MonitorNodeTest, ReportsBeforeTheFirstStatusAreHeldWithinABound) {
+  MonitorNode m(1, {10, 20}, {}, nullptr);
+  double now = 0;
+  m.bound_ticks([&now] { return now; });
+  for (uint64_t t = 0; t < MonitorNode::kHeldPerRobot + 5; ++t) m.on_report(report(0, 100 + t, 1.0));
+  EXPECT_EQ(m.reports_held(), MonitorNode::kHeldPerRobot);
+  EXPECT_EQ(m.counters().held_over, 5u);
+  m.finish(2'000);  // no status ever came: judged against the run's end
+  EXPECT_EQ(m.reports_held(), 0u);
+  EXPECT_EQ(m.counters().reports, MonitorNode::kHeldPerRobot);
 }
 
 }  // namespace
