@@ -6,6 +6,10 @@
 #include "util/text.h"
 
 namespace swarm::dds {
+namespace {
+// Cyclone's own XML files are a few kilobytes.
+constexpr uint64_t kMaxDdsConfigBytes = 1u << 20;
+}  // namespace
 
 std::vector<std::string> network_flag_names() { return {"domain", "dds-config", "secure"}; }
 std::vector<std::string> network_bool_flag_names() { return {"multicast"}; }
@@ -22,8 +26,12 @@ std::string load_network_flags(const util::Flags& flags, uint32_t* domain_out, N
   if (net.multicast && flags.has("dds-config")) {
     return "--multicast changes the built-in configuration; with --dds-config, say multicast in that file";
   }
-  if (flags.has("dds-config") && !util::read_file(flags.get("dds-config"), &net.config_xml)) {
-    return "cannot read --dds-config " + flags.get("dds-config");
+  if (flags.has("dds-config")) {
+    const std::string& path = flags.get("dds-config");
+    if (auto why = util::read_input_file(path, kMaxDdsConfigBytes, "a Cyclone configuration", &net.config_xml);
+        !why.empty()) {
+      return "--dds-config " + path + ": " + why;
+    }
   }
   const char* secure = std::getenv("SWARM_SECURE");
   net.security.dir = flags.get("secure", secure ? secure : "");

@@ -107,26 +107,12 @@ bool run_name_is_plain(const std::string& name) {
 
 std::vector<ConfigError> ExperimentFile::load(const std::string& path) {
   file_ = path;
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    return {{path, 0, 0, "", "is a folder, not an experiment file"}};
-  }
-  if (!std::filesystem::exists(path, ec)) return {{path, 0, 0, "", "no such file"}};
-  // A device or a pipe would be read forever (/dev/zero) or block (a FIFO
-  // with no writer): only regular files are experiment files.
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    return {{path, 0, 0, "", "is not a regular file (a device, pipe or socket?)"}};
-  }
-  // An experiment file is a few hundred lines; a huge one is a mistake
-  // (and a million obstacles would run until killed).
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > kMaxExperimentFileBytes) {
-    return {{path, 0, 0, "",
-             "is " + std::to_string(size) + " bytes; an experiment file may hold at most " +
-                 std::to_string(kMaxExperimentFileBytes)}};
-  }
+  // A huge file is a mistake (a million obstacles would run until killed),
+  // and a device or a pipe would be read forever or block.
   std::string text;
-  if (!util::read_file(path, &text)) return {{path, 0, 0, "", "cannot open file"}};
+  if (auto why = util::read_input_file(path, kMaxExperimentFileBytes, "an experiment file", &text); !why.empty()) {
+    return {{path, 0, 0, "", why}};
+  }
   return parse(text, path);
 }
 

@@ -8,6 +8,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "util/file_io.h"
+
 namespace swarm::inspect {
 
 using google::protobuf::util::ParseDelimitedFromZeroCopyStream;
@@ -55,6 +57,8 @@ RecordReader::~RecordReader() {
 
 std::string RecordReader::open(const std::string& path) {
   path_ = path;
+  // A FIFO or a device would block or never end.
+  if (auto why = util::input_file_problem(path, UINT64_MAX, "a recording"); !why.empty()) return path + ": " + why;
   fd_ = ::open(path.c_str(), O_RDONLY);
   if (fd_ < 0) return path + ": cannot read: " + std::strerror(errno);
   in_ = std::make_unique<google::protobuf::io::FileInputStream>(fd_);

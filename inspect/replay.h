@@ -23,6 +23,11 @@ namespace swarm::inspect {
 // sample is named and left out (docs/inspect.md).
 inline constexpr int64_t kReplayPatienceNs = 30'000'000'000;
 
+// A recorded pause longer than this (say a recorder left running over a
+// night, or a forged receive time 9e18 ns after the last) is replayed as
+// this long, and said: a replay never sleeps for what it cannot mean.
+inline constexpr int64_t kMaxReplayGapNs = 60'000'000'000;
+
 struct ReplayDef {
   std::string file;
   uint32_t domain = 0;        // named in the closing line
@@ -35,7 +40,8 @@ struct ReplayDef {
 using SinkFactory = std::function<std::unique_ptr<SampleSink>(const std::vector<std::string>& topics)>;
 
 // Opens def.file, checks its header's topics against `known` (the swarm's),
-// makes the sink, waits for a reader, writes every sample, and says on
+// makes the sink, waits for a reader, writes every sample (its waits in
+// slices of at most 100 ms, each ending at a stop request), and says on
 // `err` what it replayed. Exit status: 0 every sample written; 1 a sample
 // not written, a file that breaks off, or a sink that failed; 2 a file
 // that is no recording or names a topic not in `known` (no sink is made).

@@ -102,6 +102,21 @@ while [ $# -gt 0 ]; do
   esac
 done
 case "$robots" in ''|*[!0-9]*) echo "swarm_launch: --robots takes a number" >&2; exit 2 ;; esac
+# The programs take 1..1000 robots (experiment/config.cc); past that the
+# world and the monitor refuse at once, and forking the robots is waste.
+if [ "${#robots}" -gt 4 ] || [ "$robots" -lt 1 ] || [ "$robots" -gt 1000 ]; then
+  echo "swarm_launch: --robots $robots: must be in [1, 1000]" >&2; exit 2
+fi
+case "$radio_loss" in ''|*[!0-9]*) echo "swarm_launch: --radio-loss $radio_loss: per mille, a whole number in [0, 1000]" >&2; exit 2 ;; esac
+if [ "${#radio_loss}" -gt 4 ] || [ "$radio_loss" -gt 1000 ]; then
+  echo "swarm_launch: --radio-loss $radio_loss: per mille, a whole number in [0, 1000]" >&2; exit 2
+fi
+for a in "${extra[@]}"; do
+  case "$a" in
+    --robots|--robots=*|--domain|--domain=*|--out|--out=*)
+      echo "swarm_launch: ${a%%=*} after --: give it to the launcher (it passes it to every process)" >&2; exit 2 ;;
+  esac
+done
 case "$start_timeout" in ''|*[!0-9]*) echo "swarm_launch: --start-timeout takes seconds" >&2; exit 2 ;; esac
 case "$view_hz" in ''|*[!0-9]*) echo "swarm_launch: --view-hz takes views a second, a whole number (0: never)" >&2; exit 2 ;; esac
 case "$gossip_writers" in groups|all|cache) ;; *) echo "swarm_launch: --gossip-writers takes groups, all or cache" >&2; exit 2 ;; esac
@@ -208,7 +223,11 @@ echo "swarm_launch: $robots robots on DDS domain $domain${netns:+ in network nam
 start monitor "$bin/bin/monitor" "${common[@]}" --start-timeout $((start_timeout + 180))
 start world_server "$bin/bin/world_server" "${common[@]}" --start-timeout "$start_timeout" --view-hz "$view_hz"
 world_pid="${pids[1]}"
+# Not on after a stop request, or once the world or the monitor has failed
+# (a bad flag after -- ends them at once).
 for i in $(seq 0 $((robots - 1))); do
+  [ $interrupted -eq 1 ] && break
+  kill -0 "$world_pid" 2>/dev/null && kill -0 "${pids[0]}" 2>/dev/null || break
   start_robot "robot-$i" "$bin/bin/robot_node" "${common[@]}" --id "$i" --radio-loss-permille "$radio_loss" --join-timeout "$start_timeout" \
       --discovery-timeout $((start_timeout * 3 / 4)) \
       --gossip-writers "$gossip_writers" "${gossip_groups[@]}"
@@ -217,8 +236,31 @@ done
 # The world's progress line is the run's; show it while it runs.
 tail -n +1 -f "$out/logs/world_server.stderr" --pid "$world_pid" >&2 &
 tail_pid=$!
-wait "$world_pid"
-world_rc=$?
+# Until the world ends. A monitor or robot that fails before it (a bad flag,
+# a crash) stops the whole swarm: the world would otherwise wait its start
+# timeout for robots that are gone, or run on unwatched.
+world_rc=""
+early=""
+live=("${pids[@]}")
+declare -A rcs  # the exit status of each child reaped here
+while [ -z "$world_rc" ] && [ $interrupted -eq 0 ]; do
+  ended=""
+  wait -n -p ended "${live[@]}"
+  rc=$?
+  [ -z "${ended:-}" ] && continue  # a signal, handled by the trap
+  for k in "${!live[@]}"; do [ "${live[$k]}" = "$ended" ] && unset 'live[k]'; done
+  rcs[$ended]=$rc
+  if [ "$ended" = "$world_pid" ]; then
+    world_rc=$rc
+  elif [ $rc -ne 0 ]; then
+    for k in "${!pids[@]}"; do [ "${pids[$k]}" = "$ended" ] && early="${names[$k]}"; done
+    echo "swarm_launch: $early failed (exit $rc) before the world ended: stopping the swarm; see $out/logs/$early.stderr:" >&2
+    tail -n 3 "$out/logs/$early.stderr" | sed 's/^/  /' >&2
+    stop_all
+    wait "$world_pid"; world_rc=$?
+  fi
+done
+[ -z "$world_rc" ] && { wait "$world_pid"; world_rc=$?; }
 wait "$tail_pid" 2>/dev/null
 # The robots and the monitor exit on the world's last status; wait for them
 # (bounded), then make sure nothing is left.
@@ -231,10 +273,12 @@ done
 stop_all
 
 failed=0
+[ -n "$early" ] && failed=1
 for k in "${!pids[@]}"; do
-  wait "${pids[$k]}" 2>/dev/null
-  rc=$?
+  if [ -n "${rcs[${pids[$k]}]:-}" ]; then rc=${rcs[${pids[$k]}]}; else wait "${pids[$k]}" 2>/dev/null; rc=$?; fi
   [ "${names[$k]}" = world_server ] && rc=$world_rc
+  # Those stopped because $early failed were said with it.
+  if [ -n "$early" ] && [ "${names[$k]}" != "$early" ] && { [ $rc -eq 130 ] || [ $rc -eq 143 ]; }; then continue; fi
   if [ $rc -ne 0 ] && [ $interrupted -eq 0 ]; then
     echo "swarm_launch: ${names[$k]} failed (exit $rc), see $out/logs/${names[$k]}.stderr" >&2
     failed=1

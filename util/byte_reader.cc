@@ -1,5 +1,7 @@
 #include "util/byte_reader.h"
 
+#include "util/file_io.h"
+
 #include <zstd.h>
 
 #include <cerrno>
@@ -33,6 +35,8 @@ std::string ByteReader::open(const std::string& path) {
   }
   if (!plain && !compressed) return path + ": no such file (nor " + zst + ")";
   path_ = plain ? path : zst;
+  // A FIFO or a device would block or never end.
+  if (auto why = input_file_problem(path_, UINT64_MAX, "a file of the run"); !why.empty()) return path_ + ": " + why;
   file_ = std::fopen(path_.c_str(), "rb");
   if (file_ == nullptr) return path_ + ": cannot read: " + std::strerror(errno);
   if (compressed) {

@@ -27,7 +27,29 @@ std::string fnv1a64_hex(const std::string& bytes) {
 
 }  // namespace
 
+std::string input_file_problem(const std::string& path, uint64_t max_bytes, const std::string& what) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (st.type() == fs::file_type::not_found) return "no such file";
+  if (ec) return "cannot read: " + ec.message();
+  if (st.type() == fs::file_type::directory) return "is a folder, not " + what;
+  if (st.type() != fs::file_type::regular) return "is not a regular file (a device, pipe or socket?)";
+  const auto size = fs::file_size(path, ec);
+  if (!ec && size > max_bytes) {
+    return "is " + std::to_string(size) + " bytes; " + what + " may hold at most " + std::to_string(max_bytes);
+  }
+  return "";
+}
+
+std::string read_input_file(const std::string& path, uint64_t max_bytes, const std::string& what, std::string* out) {
+  if (auto why = input_file_problem(path, max_bytes, what); !why.empty()) return why;
+  if (!read_file(path, out)) return "cannot read";
+  return "";
+}
+
 bool read_file(const std::string& path, std::string* out) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return false;
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
   std::stringstream ss;

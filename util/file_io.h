@@ -3,12 +3,22 @@
 // sweep and the report) and writing one atomically (summaries, checkpoints,
 // report files), so that a reader or a crash never leaves half a file.
 
+#include <cstdint>
 #include <string>
 
 namespace swarm::util {
 
-// The whole file at `path` into `out`; false if it cannot be opened or read.
+// The whole file at `path` into `out`; false if it cannot be opened or read,
+// or is no regular file (see input_file_problem).
 bool read_file(const std::string& path, std::string* out);
+
+// "" if `path` can be read as an input of the kind `what` ("an experiment
+// file"); else why not, without the path: no such file, a folder, not a
+// regular file (a device such as /dev/zero would be read forever, a FIFO
+// with no writer blocks), or more than `max_bytes`.
+std::string input_file_problem(const std::string& path, uint64_t max_bytes, const std::string& what);
+// input_file_problem, then the whole file into `out`: "" or why not.
+std::string read_input_file(const std::string& path, uint64_t max_bytes, const std::string& what, std::string* out);
 
 // Writes `content` to dir/name through dir/name.tmp and a rename. "" on
 // success, else what failed, naming the path.

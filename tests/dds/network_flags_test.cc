@@ -43,7 +43,17 @@ TEST(NetworkFlagsTest, MulticastAndAConfigurationFileAreOneOrTheOther) {
   EXPECT_NE(load_network_flags(parsed({"--multicast", "--dds-config", "x.xml"}), &d, &net).find("--multicast changes"),
             std::string::npos);
   EXPECT_EQ(load_network_flags(parsed({"--dds-config", "/nonexistent/c.xml"}), &d, &net),
-            "cannot read --dds-config /nonexistent/c.xml");
+            "--dds-config /nonexistent/c.xml: no such file");
+}
+
+// Issue 33: /dev/zero as a configuration was read until memory ran out.
+TEST(NetworkFlagsTest, AConfigurationMustBeARegularFileOfBoundedSize) {
+  uint32_t d = 0;
+  NetworkDef net;
+  EXPECT_EQ(load_network_flags(parsed({"--dds-config", "/dev/zero"}), &d, &net),
+            "--dds-config /dev/zero: is not a regular file (a device, pipe or socket?)");
+  EXPECT_EQ(load_network_flags(parsed({"--dds-config", "/"}), &d, &net),
+            "--dds-config /: is a folder, not a Cyclone configuration");
 }
 
 TEST(NetworkFlagsTest, SecurityComesFromTheFlagOrSwarmSecure) {

@@ -113,6 +113,26 @@ want 2 "--speed" "$V" render "$W/ok" --mp4 "$W/v.mp4" --speed 0
 want 2 "--tick is for --png" "$V" render "$W/ok" --mp4 "$W/v.mp4" --tick 5
 want 2 "no folder" "$V" render "$W/ok" --png "$W/nowhere/v.png"
 
+# Inputs that read forever or block (issue 33): a device or a FIFO as a
+# configuration, a recording or a view.
+mkfifo "$W/fifo"
+for p in world_server robot_node monitor; do
+  want 2 "--dds-config /dev/zero: is not a regular file" "$BIN/$p" --dds-config /dev/zero
+  want 2 "--dds-config $W/fifo: is not a regular file" "$BIN/$p" --dds-config "$W/fifo"
+done
+want 2 "--dds-config /dev/zero: is not a regular file" "$BIN/swarm_inspect" ls --dds-config /dev/zero
+want 2 "$W/fifo: is not a regular file" "$BIN/swarm_inspect" replay "$W/fifo" --domain 94
+want 1 "$W/fifo: is not a regular file" "$BIN/swarm_view" render "$W/fifo" --png "$W/v.png"
+# The launcher: what no program takes is refused before anything starts,
+# and a robot that fails at once stops the swarm (not the world's start
+# timeout later).
+L=(bash "$SRC/launch/swarm_launch.sh" --bin "$(dirname "$BIN")")
+want 2 "--robots 100000: must be in [1, 1000]" "${L[@]}" --robots 100000 --out "$W/l1"
+want 2 "--radio-loss 5000: per mille" "${L[@]}" --robots 2 --radio-loss 5000 --out "$W/l2"
+want 2 "--robots after --" "${L[@]}" --robots 2 --out "$W/l3" -- --robots 3
+want 1 "robot-0 failed (exit 2) before the world ended" "${L[@]}" --robots 1 --domain 94 --out "$W/l4" \
+  --gossip-groups 0 -- --ticks 1000
+
 # --- run folders and checkpoints: a small finished run, then its folder
 # and checkpoint spoiled in every way we know.
 "$BIN/swarm_run" --ticks 20000 --robots 5 --view-every 1000 --quiet --out "$W/ok" 2>"$W/ok.err" </dev/null ||
@@ -154,7 +174,7 @@ spoil vtext; rm -f "$W/vtext/view.pb.zst"; echo "robots: 5" >"$W/vtext/view.pb";
 # --- hostile traffic and kills: counted by their own tests (see above).
 multiprocess=(rogue:frame-ahead rogue:frame-near-2^64 rogue:finished-ahead rogue:report-past-run
   rogue:report-ahead rogue:report-fitness rogue:genome-fitness kill:world kill:monitor kill:robot
-  kill:2-of-8-robots stop:robot stop:world)
+  kill:2-of-8-robots stop:robot stop:world kill:monitor-3-times)
 
 echo "corpus: $n inputs here and ${#multiprocess[@]} in the multi-process tests; $crashes crashes, $hangs hangs, $silent accepted, $wrong with another exit status, $vague vague"
 [ $((crashes + hangs + silent + wrong + vague)) -eq 0 ]

@@ -63,7 +63,7 @@ TEST(RecordingTest, OtherFilesAreRefusedWithTheirName) {
   RecordReader r;
   EXPECT_NE(r.open(path).find(path + ": not a swarm_inspect recording"), std::string::npos);
   RecordReader missing;
-  EXPECT_NE(missing.open(path + ".none").find("cannot read"), std::string::npos);
+  EXPECT_NE(missing.open(path + ".none").find(": no such file"), std::string::npos);
   std::filesystem::remove(path);
 }
 

@@ -4,6 +4,7 @@
 #include "inspect/replay.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -197,7 +198,14 @@ TEST_F(ReplayTest, AFileThatIsNoRecordingGives2AndMakesNoSink) {
 
 TEST_F(ReplayTest, AMissingFileGives2) {
   EXPECT_EQ(run(def(1.0)), 2);
-  EXPECT_NE(err_.str().find(path_ + ": cannot read"), std::string::npos) << err_.str();
+  EXPECT_NE(err_.str().find(path_ + ": no such file"), std::string::npos) << err_.str();
+  EXPECT_EQ(sinks_made_, 0);
+}
+
+TEST_F(ReplayTest, AFifoOrADeviceIsRefusedNotReadForever) {
+  ASSERT_EQ(::mkfifo(path_.c_str(), 0600), 0);
+  EXPECT_EQ(run(def(1.0)), 2);
+  EXPECT_EQ(err_.str(), "swarm_inspect: " + path_ + ": is not a regular file (a device, pipe or socket?)\n");
   EXPECT_EQ(sinks_made_, 0);
 }
 
@@ -238,6 +246,35 @@ TEST_F(ReplayTest, AStopRequestEndsTheReplay) {
   EXPECT_EQ(log_.writes.size(), 2u);
   EXPECT_EQ(clock_.now_s(), 1.0);  // not paced on to the samples left out
   EXPECT_NE(err_.str().find("replayed 2 samples"), std::string::npos) << err_.str();
+}
+
+// Issue 33: a second sample 9e18 ns after the first slept for centuries.
+// A pause past kMaxReplayGapNs is replayed as that long, and said once.
+TEST_F(ReplayTest, APauseLongerThanAMinuteIsReplayedAsAMinuteAndSaid) {
+  record({0.0, 1.0, 9e9, 9e9 + 1, 9e9 + 3601});
+  ASSERT_EQ(run(def(1.0)), 0) << err_.str();
+  const int64_t gap = kMaxReplayGapNs;
+  const std::vector<int64_t> want{0, kSecond, kSecond + gap, 2 * kSecond + gap, 2 * kSecond + 2 * gap};
+  ASSERT_EQ(write_times().size(), want.size());
+  for (size_t i = 0; i < want.size(); ++i) {
+    EXPECT_NEAR(static_cast<double>(write_times()[i]), static_cast<double>(want[i]), 1e3) << i;  // 9e18 ns in a double
+  }
+  EXPECT_NE(err_.str().find("sample 3 was received 9e+09 s after the one before; replayed 60 s after it (and any more "
+                            "such)"),
+            std::string::npos)
+      << err_.str();
+  EXPECT_NE(err_.str().find("; 2 pauses longer than 60 s shortened"), std::string::npos) << err_.str();
+}
+
+// Every wait answers a stop request within 100 ms, however long it is.
+TEST_F(ReplayTest, AStopRequestEndsAWaitForTheNextSample) {
+  record({0.0, 50.0});
+  clock_.on_sleep = [&] {
+    if (clock_.now_s() >= 2.0) stop_ = true;
+  };
+  ASSERT_EQ(run(def(1.0)), 0) << err_.str();
+  EXPECT_EQ(log_.writes.size(), 1u);
+  EXPECT_EQ(clock_.now_s(), 2.0);
 }
 
 TEST_F(ReplayTest, AStopRequestEndsTheWaitForAReader) {

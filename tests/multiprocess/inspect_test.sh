@@ -92,7 +92,7 @@ fi
 "$INSPECT" ls --domain 229 --seconds 1 2>"$WORK/none.err"; s=$?
 [ "$s" = 1 ] && grep -q "no swarm on domain 229" "$WORK/none.err" || fail "empty domain: exit $s, $(cat "$WORK/none.err")"
 "$INSPECT" ls "${I[@]}" --dds-config "$WORK/missing.xml" 2>"$WORK/cfg.err"; s=$?
-[ "$s" = 2 ] && grep -q "cannot read --dds-config" "$WORK/cfg.err" || fail "missing config: exit $s"
+[ "$s" = 2 ] && grep -q -- "--dds-config $WORK/missing.xml: no such file" "$WORK/cfg.err" || fail "missing config: exit $s"
 echo "<CycloneDDS><Domain><General>" >"$WORK/broken.xml"
 "$INSPECT" ls "${I[@]}" --seconds 1 --dds-config "$WORK/broken.xml" 2>"$WORK/broken.err"; s=$?
 [ "$s" = 1 ] && grep -q "swarm_inspect: dds_create_domain" "$WORK/broken.err" ||

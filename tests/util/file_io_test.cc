@@ -1,5 +1,6 @@
 #include "util/file_io.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -39,6 +40,24 @@ TEST_F(FileIoTest, FailuresNameThePath) {
   EXPECT_NE(why.find("no/such/x.tmp"), std::string::npos) << why;
   std::string back;
   EXPECT_FALSE(util::read_file((dir_ / "absent").string(), &back));
+}
+
+// Only regular files within their bound are inputs: a device is read
+// forever, a FIFO with no writer blocks (issue 33).
+TEST_F(FileIoTest, AnInputIsARegularFileWithinItsBound) {
+  std::string back;
+  ASSERT_EQ(util::write_file_atomically(dir_.string(), "c.xml", "<x/>"), "");
+  EXPECT_EQ(util::read_input_file((dir_ / "c.xml").string(), 4, "a thing", &back), "");
+  EXPECT_EQ(back, "<x/>");
+  EXPECT_EQ(util::read_input_file((dir_ / "c.xml").string(), 3, "a thing", &back),
+            "is 4 bytes; a thing may hold at most 3");
+  EXPECT_EQ(util::input_file_problem("/dev/zero", 100, "a thing"), "is not a regular file (a device, pipe or socket?)");
+  EXPECT_FALSE(util::read_file("/dev/zero", &back));
+  ASSERT_EQ(::mkfifo((dir_ / "fifo").c_str(), 0600), 0);
+  EXPECT_EQ(util::input_file_problem((dir_ / "fifo").string(), 100, "a thing"),
+            "is not a regular file (a device, pipe or socket?)");
+  EXPECT_EQ(util::input_file_problem(dir_.string(), 100, "a thing"), "is a folder, not a thing");
+  EXPECT_EQ(util::input_file_problem((dir_ / "absent").string(), 100, "a thing"), "no such file");
 }
 
 // A checked file reads back whole; every single flipped bit, a cut, or a
