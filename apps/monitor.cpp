@@ -78,11 +78,13 @@ int main(int argc, char** argv) {
   }
   if (!dds::set_security_identity("monitor", "monitor", &net, std::cerr)) return 2;
   uint64_t wait_ms = 2000, idle_s = 30, start_s = 300;
-  if (!swarm::util::parse_u64(flags.get("wait-reports-ms", "2000"), &wait_ms) ||
-      !swarm::util::parse_u64(flags.get("idle-timeout", "30"), &idle_s) || idle_s == 0 ||
-      !swarm::util::parse_u64(flags.get("start-timeout", "300"), &start_s)) {
-    std::cerr << "monitor: --wait-reports-ms, --idle-timeout (>= 1) and --start-timeout take whole numbers\n";
-    return 2;
+  for (const std::string& why : {flags.whole_number("wait-reports-ms", 2000, 0, 3'600'000, &wait_ms, " ms"),
+                                 flags.whole_number("idle-timeout", 30, 1, 1'000'000, &idle_s, " seconds"),
+                                 flags.whole_number("start-timeout", 300, 1, 1'000'000, &start_s, " seconds")}) {
+    if (!why.empty()) {
+      std::cerr << "monitor: " << why << "\n";
+      return 2;
+    }
   }
   swarm::util::log_to_file(flags.get("log", setup.out_dir + "/monitor.log"), "monitor");
   swarm::util::install_stop_handlers();

@@ -17,7 +17,8 @@ and checkpoint.pb into the run folder. Ctrl-C stops cleanly (resumable).
 
   --config FILE     experiment file (protobuf text, idl/experiment.proto);
                     without one, the embedded defaults (docs/design.md: Defaults for what the paper leaves open)
-  --tau T           'adaptive' or a fixed evaluation time in ticks (64..2048)
+  --tau T           'adaptive' or a fixed evaluation time in ticks, 1..1000000
+                    (the paper's grid: 64..2048)
   --seed S          random seed
   --ticks N         run length in ticks (default 15000000)
   --robots N        swarm size (default 50)

@@ -67,10 +67,10 @@ int main(int argc, char** argv) {
   std::string why = dds::load_network_flags(flags, &domain, &net);
   if (why.empty()) why = dds::check_unicast_capacity(robots, net);
   uint64_t deadline_ms = 200, start_timeout = 120, view_hz = 10;
-  if (why.empty() && (!swarm::util::parse_u64(flags.get("deadline-ms", "200"), &deadline_ms) || deadline_ms == 0 ||
-                      !swarm::util::parse_u64(flags.get("start-timeout", "120"), &start_timeout) ||
-                      !swarm::util::parse_u64(flags.get("view-hz", "10"), &view_hz) || view_hz > 1000)) {
-    why = "--deadline-ms, --start-timeout and --view-hz take whole numbers (ms >= 1, at most 1000 views/s)";
+  for (const std::string& bad : {flags.whole_number("deadline-ms", 200, 1, 3'600'000, &deadline_ms, " ms"),
+                                 flags.whole_number("start-timeout", 120, 1, 1'000'000, &start_timeout, " seconds"),
+                                 flags.whole_number("view-hz", 10, 0, 1000, &view_hz, " views a second")}) {
+    if (why.empty()) why = bad;
   }
   if (!why.empty()) {
     std::cerr << "world_server: " << why << "\n";

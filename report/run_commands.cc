@@ -77,11 +77,13 @@ int tau_selection_command(const std::string& run_dir, const std::string& bin_tex
 
 int spread_command(const std::string& run_dir, const util::Flags& flags, std::ostream& out, std::ostream& err) {
   uint64_t every = 0, bin = 0, robots = 0;
-  if (!util::parse_u64(flags.get("every-ticks", "10000"), &every) || every == 0 ||
-      !util::parse_u64(flags.get("bin-ticks", "500000"), &bin) || bin == 0 ||
-      !util::parse_u64(flags.get("robots", "0"), &robots) || robots > 100000) {
-    err << "swarm_report: --every-ticks and --bin-ticks take whole numbers > 0, --robots a count\n";
-    return 2;
+  for (const std::string& why : {flags.whole_number("every-ticks", 10'000, 1, UINT64_MAX, &every, " ticks"),
+                                 flags.whole_number("bin-ticks", 500'000, 1, UINT64_MAX, &bin, " ticks"),
+                                 flags.whole_number("robots", 0, 0, 100'000, &robots, " robots (0: from the run)")}) {
+    if (!why.empty()) {
+      err << "swarm_report: " << why << "\n";
+      return 2;
+    }
   }
   std::vector<SpreadFounder> founders;
   const auto read = [&](const std::function<bool(std::string&)>& next, const std::string& file) {

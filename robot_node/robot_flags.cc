@@ -11,13 +11,14 @@ std::vector<std::string> robot_flag_names() {
 std::string parse_robot_flags(const util::Flags& flags, uint32_t robots, RobotProcessDef* def,
                               uint64_t* radio_loss_permille) {
   uint64_t every = 1, loss = 0, idle = 30, join = 30, discovery = 90;
-  if (!util::parse_u64(flags.get("checkpoint-every", "1"), &every) || every == 0 ||
-      !util::parse_u64(flags.get("radio-loss-permille", "0"), &loss) || loss > 1000 ||
-      !util::parse_u64(flags.get("idle-timeout", "30"), &idle) ||
-      !util::parse_u64(flags.get("join-timeout", flags.get("idle-timeout", "30")), &join) ||
-      !util::parse_u64(flags.get("discovery-timeout", "90"), &discovery)) {
-    return "--checkpoint-every >= 1, --radio-loss-permille in [0, 1000], --idle-timeout, --join-timeout and "
-           "--discovery-timeout in seconds";
+  constexpr uint64_t kMaxSeconds = 1'000'000;
+  for (const std::string& why :
+       {flags.whole_number("checkpoint-every", 1, 1, 1'000'000'000, &every, " evaluations"),
+        flags.whole_number("radio-loss-permille", 0, 0, 1000, &loss, " per mille"),
+        flags.whole_number("idle-timeout", 30, 1, kMaxSeconds, &idle, " seconds"),
+        flags.whole_number("join-timeout", idle, 1, kMaxSeconds, &join, " seconds"),
+        flags.whole_number("discovery-timeout", 90, 0, kMaxSeconds, &discovery, " seconds")}) {
+    if (!why.empty()) return why;
   }
   def->id = Joiner::kAnyId;
   if (flags.has("id")) {

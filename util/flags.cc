@@ -1,9 +1,27 @@
 #include "util/flags.h"
 
+#include "util/text.h"
+
 #include <algorithm>
 #include <string_view>
 
 namespace swarm::util {
+
+std::string Flags::whole_number(const std::string& name, uint64_t fallback, uint64_t min, uint64_t max, uint64_t* out,
+                                const std::string& unit) const {
+  if (!has(name)) {
+    *out = fallback;
+    return "";
+  }
+  const std::string& given = values_.at(name);
+  uint64_t v = 0;
+  if (parse_u64(given, &v) && v >= min && v <= max) {
+    *out = v;
+    return "";
+  }
+  return "--" + name + " must be a whole number in [" + std::to_string(min) + ", " + std::to_string(max) + "]" + unit +
+         ", got '" + given + "'";
+}
 
 Flags::Flags(std::vector<std::string> value_flags, std::vector<std::string> bool_flags)
     : value_flags_(std::move(value_flags)), bool_flags_(std::move(bool_flags)) {

@@ -3,6 +3,7 @@
 // "--name=value" and boolean "--name". Unknown flags and missing values are
 // errors with a message; --help is always understood.
 
+#include <cstdint>
 #include <initializer_list>
 #include <map>
 #include <string>
@@ -22,6 +23,12 @@ class Flags {
   bool has(const std::string& name) const { return values_.count(name) != 0; }
   std::string get(const std::string& name, const std::string& fallback = "") const;
   const std::vector<std::string>& positional() const { return positional_; }
+  // Flag `name` as a whole number in [min, max] (`fallback` when absent):
+  // "" and `*out`, else one message naming the flag, the range and the value
+  // given: "--checkpoint-every must be a whole number in [1, 1000000], got '0'".
+  // `unit` follows the range (" seconds").
+  std::string whole_number(const std::string& name, uint64_t fallback, uint64_t min, uint64_t max, uint64_t* out,
+                           const std::string& unit = "") const;
 
  private:
   std::vector<std::string> value_flags_;

@@ -77,6 +77,13 @@ done
 want 2 "--domain" "$BIN/swarm_inspect" ls --domain 300
 want 1 "File name too long" "$BIN/swarm_run" --ticks 100 --out "$(head -c 300 /dev/zero | tr '\0' d)/x/$(head -c 300 /dev/zero | tr '\0' e)"
 want 2 "--deadline-ms" "$BIN/world_server" --deadline-ms 0
+# One message per flag, naming the flag, its range and the value (issue 33).
+want 2 "--checkpoint-every must be a whole number in [1, 1000000000] evaluations, got '0'" "$BIN/robot_node" --checkpoint-every 0
+want 2 "--radio-loss-permille must be a whole number in [0, 1000] per mille, got '5000'" "$BIN/robot_node" --radio-loss-permille 5000
+want 2 "--join-timeout must be a whole number in [1, 1000000] seconds, got '0'" "$BIN/robot_node" --join-timeout 0
+want 2 "--view-hz must be a whole number in [0, 1000] views a second, got '2000'" "$BIN/world_server" --view-hz 2000
+want 2 "--start-timeout must be a whole number in [1, 1000000] seconds, got 'soon'" "$BIN/monitor" --start-timeout soon
+want 2 "--bin-ticks must be a whole number" "$BIN/swarm_report" --spread "$W/none" --bin-ticks 0
 # A world that no robot joins fails rather than run a swarm of none
 # (domain 94: this test's own).
 want 1 "no robot joined within 1 s" "$BIN/world_server" --start-timeout 1 --robots 2 --domain 94 --out "$W/alone" --quiet
