@@ -6,6 +6,8 @@
 
 #include <cstdint>
 
+#include "core/saturating.h"
+
 namespace swarm {
 
 struct FaultCounters {
@@ -18,15 +20,16 @@ struct FaultCounters {
   uint64_t delivered = 0;     // handed out by receive()
   uint64_t reordered = 0;     // held longer, so that later ones overtake them
 
+  // Saturating: the counts come from other processes (core/saturating.h).
   FaultCounters& operator+=(const FaultCounters& o) {
-    sent += o.sent;
-    dropped_loss += o.dropped_loss;
-    dropped_down += o.dropped_down;
-    dropped_partition += o.dropped_partition;
-    duplicated += o.duplicated;
-    forwarded += o.forwarded;
-    delivered += o.delivered;
-    reordered += o.reordered;
+    add_to(sent, o.sent);
+    add_to(dropped_loss, o.dropped_loss);
+    add_to(dropped_down, o.dropped_down);
+    add_to(dropped_partition, o.dropped_partition);
+    add_to(duplicated, o.duplicated);
+    add_to(forwarded, o.forwarded);
+    add_to(delivered, o.delivered);
+    add_to(reordered, o.reordered);
     return *this;
   }
 };

@@ -1,5 +1,7 @@
 #include "core/tick_watch.h"
 
+#include "core/saturating.h"
+
 #include <algorithm>
 #include <bit>
 
@@ -40,15 +42,17 @@ void TickWatch::on_status(const WorldStatus& s) {
 }
 
 void TickWatch::add(const LockstepWindow& in) {
-  if (in.ticks == 0) return;
+  // A window holds at most the ticks up to its last (a forged one claimed
+  // 4.6e18); sums saturate (core/saturating.h).
+  if (in.ticks == 0 || in.ticks - 1 > in.tick) return;
   present(w_, in.present_min, in.present_max, in.present_last, w_.ticks == 0);
-  w_.ticks += in.ticks;
+  add_to(w_.ticks, in.ticks);
   w_.tick = std::max(w_.tick, in.tick);
-  w_.sum_us += in.sum_us;
+  add_to(w_.sum_us, in.sum_us);
   w_.max_us = std::max(w_.max_us, in.max_us);
-  for (size_t k = 0; k < in.histogram.size() && k < w_.histogram.size(); ++k) w_.histogram[k] += in.histogram[k];
-  for (const auto& [robot, n] : in.last) last_[robot] += n;
-  w_.deadlines_missed += in.deadlines_missed;
+  for (size_t k = 0; k < in.histogram.size() && k < w_.histogram.size(); ++k) add_to(w_.histogram[k], in.histogram[k]);
+  for (const auto& [robot, n] : in.last) add_to(last_[robot], n);
+  add_to(w_.deadlines_missed, in.deadlines_missed);
   w_.robots = in.robots;
 }
 

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "core/saturating.h"
 #include "inspect/endpoint_check.h"
 #include "monitor/overlay.h"
 
@@ -210,8 +211,8 @@ std::vector<Json> robot_rows(const Views& v, double now) {
     const auto st = v.links.latest().find(id);
     uint64_t in = 0, out = 0, lost = 0;
     for (const auto& l : links) {
-      if (l.to == id) in += l.received, lost += l.lost;
-      if (l.from == id) out += l.sent;
+      if (l.to == id) add_to(in, l.received), add_to(lost, l.lost);
+      if (l.from == id) add_to(out, l.sent);
     }
     if (st != v.links.latest().end()) {
       const auto& s = st->second;

@@ -1,5 +1,7 @@
 #include "monitor/link_watch.h"
 
+#include "core/saturating.h"
+
 namespace swarm::monitor {
 namespace {
 
@@ -65,10 +67,11 @@ std::vector<LinkRow> LinkWatch::rows() const {
 double LinkWatch::loss() const {
   uint64_t received = 0, lost = 0;
   for (const LinkRow& r : rows()) {
-    received += r.received;
-    lost += r.lost;
+    add_to(received, r.received);
+    add_to(lost, r.lost);
   }
-  return received + lost ? static_cast<double>(lost) / static_cast<double>(received + lost) : 0.0;
+  const uint64_t all = saturating_add(received, lost);
+  return all ? static_cast<double>(lost) / static_cast<double>(all) : 0.0;
 }
 
 FaultCounters LinkWatch::fault_totals() const {

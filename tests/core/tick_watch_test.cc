@@ -81,5 +81,40 @@ TEST(TickWatchTest, WindowsAddUpToTheStatusesTheyHold) {
   EXPECT_EQ(merged.window().tick, 39u);
 }
 
+// Issue 33: forged windows made swarm_inspect ticks report 4.6e18 ticks.
+// A window of more ticks than its last tick is refused; sums saturate.
+TEST(TickWatchTest, AWindowOfMoreTicksThanItsLastIsRefusedAndSumsSaturate) {
+  TickWatch w;
+  LockstepWindow forged;
+  forged.tick = 520;
+  forged.ticks = 4'600'000'000'000'000'000ull;
+  w.add(forged);
+  EXPECT_EQ(w.window().ticks, 0u);
+  LockstepWindow big;
+  big.tick = UINT64_MAX;
+  big.ticks = UINT64_MAX - 1;
+  big.sum_us = UINT64_MAX - 1;
+  big.deadlines_missed = UINT64_MAX - 1;
+  w.add(big);
+  w.add(big);
+  EXPECT_EQ(w.window().ticks, UINT64_MAX);
+  EXPECT_EQ(w.window().sum_us, UINT64_MAX);
+  EXPECT_EQ(w.window().deadlines_missed, UINT64_MAX);
+}
+
+TEST(SaturatingTest, FaultCountsFromOtherProcessesNeverWrap) {
+  FaultCounters a, b;
+  a.sent = (1ull << 63) - 1;
+  b.sent = (1ull << 63) - 1;
+  a.delivered = 3;
+  b.delivered = 4;
+  FaultCounters t;
+  for (int i = 0; i < 4; ++i) t += (i % 2 ? a : b);
+  EXPECT_EQ(t.sent, UINT64_MAX);
+  EXPECT_EQ(t.delivered, 14u);
+  EXPECT_EQ(saturating_add(UINT64_MAX, 0), UINT64_MAX);
+  EXPECT_EQ(saturating_add(2, 3), 5u);
+}
+
 }  // namespace
 }  // namespace swarm
