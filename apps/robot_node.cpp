@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   dds::RadioDef radio;
   if (why.empty()) why = swarm::robot::parse_robot_flags(flags, robots, &def, &loss);
   if (why.empty()) why = dds::parse_gossip_flags(flags, robots, setup.robot.newscast.cache_size, &radio);
+  radio.limits.robots = robots;
   if (!why.empty()) {
     std::cerr << "robot_node: " << why << "\n";
     return 2;

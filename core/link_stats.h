@@ -33,6 +33,12 @@ class LinkStats {
  public:
   // How far back duplicates are told from late arrivals.
   static constexpr uint64_t kWindow = 1024;
+  // A number this far from the highest seen, either way, is no late or
+  // lost message but a sender that numbers anew (issue 33: one forged
+  // sample at highest + 10^12 made the link "100% lost" for the rest of the
+  // run): counting starts again from it, as for a new incarnation, and the
+  // gap is not counted as lost.
+  static constexpr uint64_t kMaxJump = 1u << 20;
   // A latency outside [0, this) says the clocks disagree; it is not counted.
   static constexpr int64_t kMaxLatencyNs = 60'000'000'000;
 
@@ -48,6 +54,7 @@ class LinkStats {
   struct In {
     bool started = false;
     uint32_t incarnation = 0;
+    uint64_t base = 1;           // the first number of this run of numbers
     uint64_t highest = 0;        // in this incarnation
     uint64_t unique = 0;         // numbers seen in this incarnation
     uint64_t lost_before = 0;    // of earlier incarnations

@@ -19,6 +19,7 @@ add_library(swarm_dds STATIC
   dds_inspector.cc
   dds_replayer.cc
   cdr_decoder.cc
+  sender_of.cc
   network_flags.cc
 )
 add_library(swarm::dds ALIAS swarm_dds)

@@ -44,7 +44,8 @@ BodyQos::BodyQos() {
   motor.reliable().keep_last(4);
 }
 
-DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
+DdsBus::DdsBus(Role role, const BusDef& def)
+    : role_(role), def_(def), robots_(def.robots), bound_nonce_(def.robots, 0) {
   domain_ = acquire_domain(def.domain, domain_config(def.domain, def.net));
   Qos pq;
   if (!def.identity.empty()) pq.user_data(def.identity);
@@ -133,6 +134,11 @@ DdsBus::DdsBus(Role role, const BusDef& def) : role_(role), def_(def) {
       attach(r_join_reply_);
       break;
     case Role::kMonitor:
+      // Joins and the world's answers: which process is robot k.
+      r_join_ = create_reader(participant_, t_join_, join_qos);
+      r_join_reply_ = create_reader(participant_, t_join_reply_, join_qos);
+      attach(r_join_);
+      attach(r_join_reply_);
       r_report_ = create_reader(participant_, t_report_, report_qos);
       r_status_ = create_reader(participant_, t_status_, status_qos);
       r_stats_ = create_reader(participant_, t_stats_, join_qos);
@@ -170,8 +176,17 @@ bool DdsBus::wait_until(std::unique_lock<std::mutex>& lock, const std::function<
 
 double DdsBus::now_s() const { return util::steady_s(); }
 
+bool DdsBus::from_world(dds_entity_t reader, const dds_sample_info_t& info, Drop d) {
+  const SenderId s = sender_of_(reader, info.publication_handle);
+  if (world_.check(0, s, role_ == Role::kMonitor) != SenderBinding::Verdict::kOther) return true;
+  drop_foreign(d, std::string(role_ == Role::kRobot ? "not from the world this robot joined"
+                                                    : "not from the world first heard"));
+  return false;
+}
+
 int DdsBus::take_frames() {
-  return take_all<swarm_dds_Frame>(r_frame_, [&](const swarm_dds_Frame& w, const dds_sample_info_t&) {
+  return take_all<swarm_dds_Frame>(r_frame_, [&](const swarm_dds_Frame& w, const dds_sample_info_t& info) {
+    if (!from_world(r_frame_.get(), info, Drop::kFrame)) return;
     if (auto why = from_wire(w, def_.robots, &frame_in_, frame_slot_); !why.empty()) {
       return drop(Drop::kFrame, why);
     }
@@ -180,9 +195,18 @@ int DdsBus::take_frames() {
 }
 
 int DdsBus::take_motors() {
-  return take_all<swarm_dds_Motor>(r_motor_, [&](const swarm_dds_Motor& w, const dds_sample_info_t&) {
+  return take_all<swarm_dds_Motor>(r_motor_, [&](const swarm_dds_Motor& w, const dds_sample_info_t& info) {
     MotorCommand m;
     if (auto why = from_wire(w, &m); !why.empty()) return drop(Drop::kMotor, why);
+    switch (robots_.check(m.robot_id, sender_of_(r_motor_.get(), info.publication_handle), false)) {
+      case SenderBinding::Verdict::kSame:
+      case SenderBinding::Verdict::kFirst: break;
+      case SenderBinding::Verdict::kUnbound:
+        return drop_foreign(Drop::kMotor, "for robot " + std::to_string(m.robot_id) + ", which has not joined");
+      case SenderBinding::Verdict::kOther:
+        return drop_foreign(Drop::kMotor, "for robot " + std::to_string(m.robot_id) +
+                                              " from another process than the one that joined as it");
+    }
     dispatch(m);
   });
 }
@@ -191,6 +215,13 @@ void DdsBus::drop(Drop d, const std::string& why) {
   const uint64_t n = ++dropped_[static_cast<int>(d)];
   if (n == 1 || n % 1000 == 0) {
     spdlog::warn("dropped {} sample #{}: {}", drop_name(d), n, why);
+  }
+}
+
+void DdsBus::drop_foreign(Drop d, const std::string& why) {
+  const uint64_t n = ++foreign_[static_cast<int>(d)];
+  if (n == 1 || n % 1000 == 0) {
+    spdlog::warn("dropped {} sample #{} from another process: {}", drop_name(d), n, why);
   }
 }
 
@@ -206,7 +237,16 @@ std::string DdsBus::dropped_summary() const {
     if (dropped_[d] == 0) continue;
     by += (by.empty() ? "" : ", ") + std::to_string(dropped_[d]) + " " + drop_name(static_cast<Drop>(d));
   }
-  return "malformed samples " + std::to_string(dropped_total()) + (by.empty() ? "" : " (" + by + ")");
+  std::string line = "malformed samples " + std::to_string(dropped_total()) + (by.empty() ? "" : " (" + by + ")");
+  uint64_t foreign = 0;
+  std::string from;
+  for (int d = 0; d < static_cast<int>(Drop::kCount); ++d) {
+    if (foreign_[d] == 0) continue;
+    foreign += foreign_[d];
+    from += (from.empty() ? "" : ", ") + std::to_string(foreign_[d]) + " " + drop_name(static_cast<Drop>(d));
+  }
+  if (foreign > 0) line += ", from another process " + std::to_string(foreign) + " (" + from + ")";
+  return line;
 }
 
 void DdsBus::publish(const Frame& f) {
@@ -234,12 +274,20 @@ void DdsBus::publish(const WorldStatus& s) {
 }
 
 void DdsBus::publish_join(uint64_t nonce, uint32_t robot_id, bool ready) {
+  join_nonce_ = nonce;
   swarm_dds_Join w{};
   to_wire(JoinSample{nonce, robot_id, ready}, &w);
   check(dds_write(w_join_.get(), &w), "dds_write(join)");
 }
 
 void DdsBus::publish_join_reply(uint64_t nonce, uint32_t robot_id, bool ready) {
+  // A grant binds the robot's id to the process that asked (taken in
+  // poll(), just before). The same ask again (a lost reply), even from
+  // another process that copied its nonce, keeps the first binding.
+  if (nonce == joining_nonce_ && robot_id < def_.robots && joining_.known() && bound_nonce_[robot_id] != nonce) {
+    robots_.bind(robot_id, joining_);
+    bound_nonce_[robot_id] = nonce;
+  }
   swarm_dds_JoinReply w{};
   to_wire(JoinSample{nonce, robot_id, ready}, &w);
   check(dds_write(w_join_reply_.get(), &w), "dds_write(join reply)");
@@ -298,19 +346,55 @@ int DdsBus::poll(int64_t timeout_ns) {
   waitset_->wait(timeout_ns);
   std::lock_guard<std::mutex> lock(mu_);
   int n = 0;
+  // Joins first: a grant binds the robot's process before its first report.
+  if (r_join_) {
+    n += take_all<swarm_dds_Join>(r_join_, [&](const swarm_dds_Join& w, const dds_sample_info_t& info) {
+      JoinSample j;
+      if (auto why = from_wire(w, def_.robots, &j); !why.empty()) return drop(Drop::kJoin, why);
+      const SenderId from = sender_of_(r_join_.get(), info.publication_handle);
+      if (role_ == Role::kMonitor) return asked_.note(j.nonce, from);
+      joining_ = from;
+      joining_nonce_ = j.nonce;
+      if (on_join) on_join(j.nonce, j.robot_id, j.ready);
+      joining_nonce_ = 0;
+    });
+  }
+  if (r_join_reply_) {
+    n += take_all<swarm_dds_JoinReply>(
+        r_join_reply_, [&](const swarm_dds_JoinReply& w, const dds_sample_info_t& info) {
+          JoinSample j;
+          if (auto why = from_wire(w, &j); !why.empty()) return drop(Drop::kJoin, why);
+          if (role_ == Role::kMonitor) {
+            // The world granted robot k to the process that asked with
+            // this nonce: its reports and stats are robot k's from now on.
+            if (!from_world(r_join_reply_.get(), info, Drop::kJoin)) return;
+            const SenderId asker = asked_.sender(j.nonce);
+            if (j.robot_id < def_.robots && asker.known()) robots_.bind(j.robot_id, asker);
+            return;
+          }
+          // The world is the process that answers our join (again at each
+          // new join: a restarted world is another process).
+          if (j.nonce == join_nonce_ && j.nonce != 0) {
+            world_.bind(0, sender_of_(r_join_reply_.get(), info.publication_handle));
+          }
+          if (on_join_reply) on_join_reply(j.nonce, j.robot_id, j.ready);
+        });
+  }
   if (r_frame_ && !def_.listeners) n += take_frames();
   if (r_motor_ && !def_.listeners) n += take_motors();
   if (r_report_) {
     n += take_all<swarm_dds_EvaluationReport>(
-        r_report_, [&](const swarm_dds_EvaluationReport& w, const dds_sample_info_t&) {
+        r_report_, [&](const swarm_dds_EvaluationReport& w, const dds_sample_info_t& info) {
           EvaluationReport r;
           if (auto why = from_wire(w, def_.robots, &r); !why.empty()) return drop(Drop::kReport, why);
+          if (!from_robot(r_report_.get(), info, r.robot_id, Drop::kReport)) return;
           dispatch(r);
         });
   }
   if (r_status_) {
     n += take_all<swarm_dds_WorldStatus>(
-        r_status_, [&](const swarm_dds_WorldStatus& w, const dds_sample_info_t&) {
+        r_status_, [&](const swarm_dds_WorldStatus& w, const dds_sample_info_t& info) {
+          if (!from_world(r_status_.get(), info, Drop::kStatus)) return;
           WorldStatus s;
           if (auto why = from_wire(w, &s); !why.empty()) return drop(Drop::kStatus, why);
           dispatch(s);
@@ -318,30 +402,23 @@ int DdsBus::poll(int64_t timeout_ns) {
   }
   if (r_stats_) {
     n += take_all<swarm_dds_RobotStats>(
-        r_stats_, [&](const swarm_dds_RobotStats& w, const dds_sample_info_t&) {
+        r_stats_, [&](const swarm_dds_RobotStats& w, const dds_sample_info_t& info) {
           RobotStats r;
           if (auto why = from_wire(w, def_.robots, &r); !why.empty()) {
             return drop(Drop::kRobotStats, why);
           }
+          if (!from_robot(r_stats_.get(), info, r.robot_id, Drop::kRobotStats)) return;
           if (on_robot_stats) on_robot_stats(r);
         });
   }
-  if (r_join_) {
-    n += take_all<swarm_dds_Join>(r_join_, [&](const swarm_dds_Join& w, const dds_sample_info_t&) {
-      JoinSample j;
-      if (auto why = from_wire(w, def_.robots, &j); !why.empty()) return drop(Drop::kJoin, why);
-      if (on_join) on_join(j.nonce, j.robot_id, j.ready);
-    });
-  }
-  if (r_join_reply_) {
-    n += take_all<swarm_dds_JoinReply>(
-        r_join_reply_, [&](const swarm_dds_JoinReply& w, const dds_sample_info_t&) {
-          JoinSample j;
-          if (auto why = from_wire(w, &j); !why.empty()) return drop(Drop::kJoin, why);
-          if (on_join_reply) on_join_reply(j.nonce, j.robot_id, j.ready);
-        });
-  }
   return n;
+}
+
+bool DdsBus::from_robot(dds_entity_t reader, const dds_sample_info_t& info, uint32_t robot, Drop d) {
+  const SenderId s = sender_of_(reader, info.publication_handle);
+  if (robots_.check(robot, s, true) != SenderBinding::Verdict::kOther) return true;
+  drop_foreign(d, "robot " + std::to_string(robot) + "'s, from another process than the one that joined as it");
+  return false;
 }
 
 }  // namespace swarm::dds

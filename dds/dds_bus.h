@@ -5,8 +5,16 @@
 // drops samples that decode to nonsense (counted, logged once per reason and
 // then every 1000th time), and dispatches frames (robot) and motors (world)
 // in Cyclone's listener, everything else in poll(), on the caller's thread.
+//
+// Samples are believed for who wrote them (issue 33; core/sender_binding.h):
+// the world takes robot k's motors only from the process whose join it
+// granted k; a robot takes frames and the final status only from the world
+// that answered its join; the monitor takes statuses only from the first
+// world it hears. Samples from any other process are dropped, counted by
+// topic ("from another process" in dropped_summary) and warned about.
 
 #include <array>
+#include <atomic>
 #include <condition_variable>
 #include <mutex>
 #include <cstdint>
@@ -16,9 +24,11 @@
 #include <vector>
 
 #include "core/node_link.h"
+#include "core/sender_binding.h"
 #include "dds/dds_config.h"
 #include "dds/dds_convert.h"
 #include "dds/dds_entities.h"
+#include "dds/sender_of.h"
 
 namespace swarm::dds {
 
@@ -46,7 +56,7 @@ struct BodyQos {
   BodyQos();
 };
 
-// Why a received sample was dropped.
+// Which topic a dropped sample came on.
 enum class Drop : int { kFrame = 0, kMotor, kReport, kStatus, kJoin, kRobotStats, kCount };
 
 class DdsBus : public NodeLink {
@@ -90,12 +100,23 @@ class DdsBus : public NodeLink {
   }
 
   uint64_t dropped(Drop d) const { return dropped_[static_cast<int>(d)]; }
+  // Dropped: written by another process than the one bound to speak.
+  uint64_t foreign(Drop d) const { return foreign_[static_cast<int>(d)]; }
   uint64_t dropped_total() const;
   std::string dropped_summary() const override;
   double now_s() const override;
 
  private:
   void drop(Drop d, const std::string& why);
+  void drop_foreign(Drop d, const std::string& why);
+  // The world's process: whether a sample that `reader` took (with `info`)
+  // is from it. A robot believes the world that answered its join (anyone
+  // before that), the monitor the first world it hears.
+  bool from_world(dds_entity_t reader, const dds_sample_info_t& info, Drop d);
+  // Monitor: whether a report or stats sample of `robot` is from the process
+  // the world granted that id (at a join the monitor saw), or else the
+  // first to speak for it (a monitor started after the joins).
+  bool from_robot(dds_entity_t reader, const dds_sample_info_t& info, uint32_t robot, Drop d);
   int take_frames();
   int take_motors();
   static void on_data_available(dds_entity_t reader, void* arg);
@@ -115,6 +136,15 @@ class DdsBus : public NodeLink {
   Frame frame_in_;
   uint32_t frame_slot_ = kAllSlots;
   std::array<uint64_t, static_cast<int>(Drop::kCount)> dropped_{};
+  std::array<uint64_t, static_cast<int>(Drop::kCount)> foreign_{};
+  SenderOf sender_of_;
+  SenderBinding robots_;                // world, monitor: robot k's process, bound at its join
+  JoinAskers asked_;                    // monitor: who asked with which nonce
+  std::vector<uint64_t> bound_nonce_;   // world: the join each robot is bound by
+  SenderBinding world_{1};              // robot, monitor: the world's process
+  SenderId joining_;                    // world: who sent the join being answered
+  uint64_t joining_nonce_ = 0;
+  std::atomic<uint64_t> join_nonce_{0};  // robot: our latest join's nonce
 };
 
 // One Cyclone domain per id per process: DdsBus and DdsRadio of the same

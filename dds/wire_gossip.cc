@@ -43,6 +43,10 @@ void to_wire(const GossipMessage& m, WireGossip* out) {
 
 std::string from_wire(const swarm_dds_Gossip& in, const GossipLimits& lim, GossipMessage* out) {
   if (in.kind > 1) return "gossip kind " + std::to_string(in.kind);
+  if (in.sender >= lim.robots || in.destination >= lim.robots) {
+    return "gossip from robot " + std::to_string(in.sender) + " to robot " + std::to_string(in.destination) +
+           " in a swarm of " + std::to_string(lim.robots);
+  }
   if (in.items._length > lim.max_items) {
     return "gossip with " + std::to_string(in.items._length) + " items (limit " +
            std::to_string(lim.max_items) + ")";

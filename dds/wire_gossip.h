@@ -30,9 +30,13 @@ struct GossipLimits {
   uint32_t max_items = 64;
   uint32_t max_population = 16;
   uint32_t max_genes = 1024;
+  // Senders and destinations are robot ids below this (issue 33: gossip
+  // from 24,046 made-up senders grew the radio's per-sender table without
+  // bound).
+  uint32_t robots = 1u << 16;
 };
-// Refuses a kind other than request (0) or reply (1), and a message beyond
-// `lim`.
+// Refuses a kind other than request (0) or reply (1), a sender or
+// destination that is no robot of the swarm, and a message beyond `lim`.
 std::string from_wire(const swarm_dds_Gossip& in, const GossipLimits& lim, GossipMessage* out);
 
 }  // namespace swarm::dds

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # DDS Security for a swarm (docs/distributed.md, "Secure mode"): a CA, one
 # certificate per process, and the governance and permissions documents
-# signed by the CA, into DIR. Only the world may write frames, statuses and
+# signed by the CA, into DIR; the CA's key is deleted once all is signed. Only the world may write frames, statuses and
 # the end of the run; robots only motors, reports, joins, their stats and
 # gossip; the monitor and the inspector write nothing. Every authenticated
 # participant may read every topic (each process creates all the swarm's
@@ -95,4 +95,7 @@ XML
 for doc in governance permissions; do
   openssl smime -sign -in "$doc.xml" -text -out "$doc.p7s" -signer ca.pem -inkey ca.key.pem
 done
+# Everything is signed: the CA's key goes (issue 33). A run folder that kept
+# it would let whoever reads the folder mint a certificate of any name.
+rm -f ca.key.pem ca.srl
 echo "make_security.sh: CA, ${#names[@]} certificates, governance and permissions for domains $domain-$radio in $dir" >&2

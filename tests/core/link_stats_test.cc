@@ -76,6 +76,29 @@ TEST(LinkStatsTest, FarBeyondTheWindowStillCountsTheGap) {
   EXPECT_EQ(c.duplicated, 1u);
 }
 
+// Issue 33: one sample with the sender's incarnation and seq = last +
+// 10^12 made the link "100% lost" for the rest of the run. A jump past
+// kMaxJump starts a new run of numbers, its gap not lost; the real sender's
+// next number, as far back, starts another.
+TEST(LinkStatsTest, AJumpFarBeyondAnyLossNumbersAnewAndIsNoLoss) {
+  LinkStats s;
+  for (uint64_t q = 1; q <= 10; ++q) {
+    if (q != 5) s.on_received(4, 7, q, 0, kMs);  // 5 lost
+  }
+  s.on_received(4, 7, 10 + 1'000'000'000'000ull, 0, kMs);  // forged
+  for (uint64_t q = 11; q <= 20; ++q) s.on_received(4, 7, q, 0, kMs);
+  LinkCount c = of(s, 4);
+  EXPECT_EQ(c.received, 20u);
+  EXPECT_EQ(c.lost, 1u);
+  EXPECT_EQ(c.duplicated, 0u);
+  s.on_received(4, 7, 18, 0, kMs);  // a copy from before the latest run: old, not counted twice
+  s.on_received(4, 7, UINT64_MAX, 0, kMs);
+  s.on_received(4, 7, 21, 0, kMs);
+  c = of(s, 4);
+  EXPECT_EQ(c.lost, 1u);
+  EXPECT_EQ(c.received, 22u);
+}
+
 TEST(LinkStatsTest, ImplausibleLatenciesAreNotCounted) {
   LinkStats s;
   s.on_received(8, 1, 1, 5 * kMs, kMs);                             // from the future

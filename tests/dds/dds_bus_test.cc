@@ -51,6 +51,21 @@ Frame frame(uint64_t tick, uint32_t robots) {
   return f;
 }
 
+// Robot `id` asks the world to join and has its answer: the world binds the
+// robot's process to the id, the robot the world's process as its world.
+void join(DdsBus& world, DdsBus& robot, uint32_t id, uint64_t nonce = 42) {
+  bool answered = false;
+  world.on_join = [&world](uint64_t n, uint32_t i, bool ready) { world.publish_join_reply(n, i, ready); };
+  robot.on_join_reply = [&](uint64_t n, uint32_t i, bool) { answered = n == nonce && i == id; };
+  ASSERT_TRUE(eventually(
+      [&] {
+        robot.publish_join(nonce, id, false);
+        world.poll(DDS_MSECS(20));
+        robot.poll(DDS_MSECS(20));
+      },
+      [&] { return answered; }));
+}
+
 TEST(DdsBusTest, FrameMotorReportAndStatusTravelBetweenRoles) {
   DdsBus world(Role::kWorld, def_for(150));
   DdsBus robot(Role::kRobot, def_for(150));
@@ -63,6 +78,7 @@ TEST(DdsBusTest, FrameMotorReportAndStatusTravelBetweenRoles) {
   monitor.add(static_cast<ReportHandler*>(&mon));
   monitor.add(static_cast<StatusHandler*>(&mon));
   ASSERT_TRUE(eventually([&] { world.poll(DDS_MSECS(20)); }, [&] { return world.lockstep_matched() >= 1; }));
+  join(world, robot, 1);
 
   // The world republishes until the robot has it (discovery may lag).
   ASSERT_TRUE(eventually(
@@ -101,6 +117,90 @@ TEST(DdsBusTest, FrameMotorReportAndStatusTravelBetweenRoles) {
                          [&] { return !mon.reports.empty() && !mon.statuses.empty(); }));
   EXPECT_EQ(mon.reports[0], r);
   EXPECT_EQ(mon.statuses[0].reports_total, 1u);
+}
+
+// Issue 33: a sample is believed for who wrote it. Motors for robot 1 from
+// a process that did not join as it, frames and statuses from a second
+// "world", and reports for robot 1 from another process are dropped and
+// counted; the honest ones still pass.
+TEST(DdsBusTest, SamplesAreBelievedForWhoWroteThem) {
+  DdsBus world(Role::kWorld, def_for(176));
+  DdsBus robot(Role::kRobot, def_for(176));
+  DdsBus monitor(Role::kMonitor, def_for(176));
+  DdsBus rogue_world(Role::kWorld, def_for(176));
+  DdsBus rogue_robot(Role::kRobot, def_for(176));
+  FrameSink frames;
+  MotorSink motors;
+  ReportSink mon;
+  robot.add(&frames);
+  world.add(&motors);
+  monitor.add(static_cast<ReportHandler*>(&mon));
+  monitor.add(static_cast<StatusHandler*>(&mon));
+  ASSERT_TRUE(eventually([&] { world.poll(DDS_MSECS(20)); }, [&] { return world.lockstep_matched() >= 2; }));
+  join(world, robot, 1);
+
+  // Frames: the rogue world's are dropped, the world's pass.
+  ASSERT_TRUE(eventually(
+      [&] {
+        rogue_world.publish(frame(900, 3));
+        robot.poll(DDS_MSECS(20));
+      },
+      [&] { return robot.foreign(Drop::kFrame) >= 1; }));
+  ASSERT_TRUE(eventually(
+      [&] {
+        world.publish(frame(7, 3));
+        robot.poll(DDS_MSECS(20));
+      },
+      [&] { return !frames.frames.empty(); }));
+  for (const Frame& f : frames.frames) EXPECT_EQ(f.tick, 7u);
+
+  // Motors for robot 1: the rogue's are dropped, robot 1's pass.
+  ASSERT_TRUE(eventually(
+      [&] {
+        rogue_robot.publish(MotorCommand{1, 7, Motor{1.0f, 1.0f}, false});
+        world.poll(DDS_MSECS(20));
+      },
+      [&] { return world.foreign(Drop::kMotor) >= 1; }));
+  EXPECT_TRUE(motors.motors.empty());
+  ASSERT_TRUE(eventually(
+      [&] {
+        robot.publish(MotorCommand{1, 7, Motor{0.5f, -0.25f}, false});
+        world.poll(DDS_MSECS(20));
+      },
+      [&] { return !motors.motors.empty(); }));
+  EXPECT_FLOAT_EQ(motors.motors[0].motor.right, -0.25f);
+
+  // The monitor saw the join: robot 1's reports are the robot's only. The
+  // first world it hears is the world (its status comes first here).
+  WorldStatus s;
+  s.tick = 7;
+  s.robots = 3;
+  ASSERT_TRUE(eventually(
+      [&] {
+        world.publish(s);
+        monitor.poll(DDS_MSECS(20));
+      },
+      [&] { return !mon.statuses.empty(); }));
+  EvaluationReport forged;
+  forged.robot_id = 1;
+  forged.tick = 8;
+  forged.tau = 64;
+  forged.fitness = 1e6;
+  EvaluationReport honest;
+  honest.robot_id = 1;
+  honest.tick = 9;
+  honest.tau = 64;
+  ASSERT_TRUE(eventually(
+      [&] {
+        rogue_robot.publish(forged);
+        rogue_world.publish(s);
+        monitor.poll(DDS_MSECS(20));
+      },
+      [&] { return monitor.foreign(Drop::kReport) >= 1 && monitor.foreign(Drop::kStatus) >= 1; }));
+  robot.publish(honest);
+  ASSERT_TRUE(eventually([&] { monitor.poll(DDS_MSECS(20)); }, [&] { return !mon.reports.empty(); }));
+  for (const EvaluationReport& r : mon.reports) EXPECT_EQ(r.tick, 9u);
+  EXPECT_NE(monitor.dropped_summary().find("from another process"), std::string::npos) << monitor.dropped_summary();
 }
 
 // A robot that reads only its own slot: nonsense elsewhere in the frame does

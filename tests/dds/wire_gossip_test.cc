@@ -3,6 +3,7 @@
 // refused, on samples built by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -126,6 +127,15 @@ TEST_F(WireGossipTest, EveryFieldSurvivesTheRoundTrip) {
 TEST_F(WireGossipTest, AMessageOfAnUnknownKindIsRefused) {
   w_.kind = 2;
   EXPECT_EQ(decode(), "gossip kind 2");
+}
+
+TEST_F(WireGossipTest, AMessageFromOrToNoRobotOfTheSwarmIsRefused) {
+  const uint32_t n = std::max(want_.sender, want_.destination) + 1;
+  EXPECT_EQ(decode(GossipLimits{64, 16, 1024, n}), "");
+  w_.sender = n;
+  EXPECT_EQ(decode(GossipLimits{64, 16, 1024, n}),
+            "gossip from robot " + std::to_string(n) + " to robot " + std::to_string(want_.destination) +
+                " in a swarm of " + std::to_string(n));
 }
 
 TEST_F(WireGossipTest, AMessageWithMoreItemsThanTheLimitIsRefused) {

@@ -1,12 +1,13 @@
 # Multi-process tests of the distributed swarm: shell scripts that start real
-# world_server, robot_node and monitor processes, each test on a DDS domain of
-# its own (so tests running at once cannot hear each other), and clean up
-# every process they start.
+# world_server, robot_node and monitor processes, each test in a network
+# namespace of its own (tests/in_netns.sh; so that two suites, or a user's
+# swarm, cannot hear it) and on a DDS domain of its own (where no namespace
+# can be made), and clean up every process they start.
 set(MP_BIN ${PROJECT_BINARY_DIR})
 set(MP_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 function(swarm_mp_test name script domain)
   add_test(NAME Multiprocess.${name}
-           COMMAND bash ${MP_DIR}/${script} ${MP_BIN} ${domain} ${PROJECT_SOURCE_DIR})
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/in_netns.sh bash ${MP_DIR}/${script} ${MP_BIN} ${domain} ${PROJECT_SOURCE_DIR})
   set_tests_properties(Multiprocess.${name} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
 endfunction()
 swarm_mp_test(FiveRobotsRunAndGossipOverDds five_robots_test.sh 180)

@@ -8,6 +8,8 @@
 //   report TICK       a report of robot --robot at that tick, honest in form
 //   fitness           a report at the swarm's current tick + 1 with fitness
 //                     1e300 (not 100 plants / tau)
+//   motor             motors of robot --robot for the swarm's current tick,
+//                     from this process (not the one that joined as it)
 //   genome            gossip to every robot: a fresh item of robot --robot
 //                     whose genome has fitness 999,999 (under newscast's
 //                     old limit of 1e6)
@@ -31,7 +33,7 @@ using swarm::dds::DdsBus;
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kUsage = R"(usage: rogue_publisher --domain D --robots N WHAT [TICK]
-WHAT: frame TICK | finished TICK | report TICK | fitness | genome
+WHAT: frame TICK | finished TICK | report TICK | fitness | motor | genome
 TICK: a tick, or +K: K ticks after the swarm's current one
 Options: --robot R (default 0) --count C (default 3)
   --secure DIR --identity NAME  join with NAME's certificate from DIR
@@ -123,7 +125,7 @@ int main(int argc, char** argv) {
   try {
     // TICK: absolute, or +K after the swarm's tick read just before the write.
     uint64_t tick = 0, offset = 0;
-    bool relative = what == "fitness" || what == "genome";
+    bool relative = what == "fitness" || what == "genome" || what == "motor";
     // A genome's item must be fresher than the real one the robots hold
     // (else newscast ignores it unread) and within their tolerance of 100
     // ticks ahead; a report must be later than its robot's last one.
@@ -186,6 +188,18 @@ int main(int argc, char** argv) {
         pace();
       }
       bus.wait_for_acks(DDS_SECS(10));  // bounded; every matched reader has it then
+    } else if (what == "motor") {
+      DdsBus bus(swarm::Role::kRobot, {body, net, n, false, "role=rogue"});
+      if (!await([&] { return bus.lockstep_matched() >= 1; })) return 1;
+      for (uint64_t i = 0; i < count; ++i) {
+        swarm::MotorCommand m;
+        m.robot_id = static_cast<uint32_t>(robot);
+        m.tick = tick_now();
+        m.motor = {1.0, -1.0};
+        bus.publish(m);
+        pace();
+      }
+      bus.wait_for_acks(DDS_SECS(10));  // bounded; the world has them then
     } else if (what == "genome") {
       swarm::dds::RadioDef def;
       def.domain = swarm::dds::radio_domain(body);

@@ -1,10 +1,13 @@
 # Forged samples of every class (tests/multiprocess/rogue_publisher.cc)
 # against a live 3-robot swarm: none stops it or enters its results. Frames
-# from the far future, final statuses ahead of the world, reports from the
-# future or past the run's end, a report whose fitness is not 100 plants /
-# tau, and a genome with fitness 999,999 in the gossip are each dropped and
-# counted by reason in the final lines; the swarm runs on and every process
-# ends with the status its end deserves.
+# and final statuses from a second "world", and motors and reports for
+# robots from a process that did not join as them (reports from the future,
+# past the run's end, and with a fitness that is not 100 plants / tau) are
+# dropped for who wrote them (issue 33); a genome with fitness 999,999 in
+# the gossip for what it holds. Each is counted by reason in the final
+# lines; the swarm runs on and every process ends with the status its end
+# deserves. (What the monitor's ReportLimits and the tick bounds refuse of
+# a sample from the right process is tests/monitor's and tests/robot_node's.)
 source "$(dirname "$0")/lib.sh" "$@"
 cat >"$WORK/exp.txtpb" <<CFG
 robots: 3
@@ -33,6 +36,7 @@ rogue report 1000000000000000 --robot 1
 # while the swarm discovers the rogue's writer.
 rogue report +1000000 --robot 1 --every-ms 300
 rogue fitness --robot 2 --every-ms 300
+rogue motor --robot 1 --count 20 --every-ms 20
 rogue genome --robot 0 --every-ms 300
 before=$(rows)
 for _ in $(seq 600); do [ "$(rows)" -ge $((before + 9)) ] && break; sleep 0.1; done
@@ -46,18 +50,19 @@ for i in 0 1 2; do wait_pid "${PIDS[$((i + 2))]}" 30 || fail "robot $i exited $?
 # Counted by reason in the final lines.
 mline=$(tail -1 "$WORK/monitor.err")
 count() { echo "$1" | grep -o "[0-9]* $2" | head -1 | grep -o "^[0-9]*"; }
-[ "$(count "$mline" "beyond the run's end")" -ge 1 ] || fail "monitor: no report beyond the run counted: $mline"
-[ "$(count "$mline" "reports and")" -ge 1 ] || fail "monitor: the reports from the future not counted: $mline"
-[ "$(count "$mline" "statuses ahead of time")" -ge 1 ] || fail "monitor: the final status from the future not counted: $mline"
-[ "$(count "$mline" "implausible")" -ge 1 ] || fail "monitor: the forged fitness not counted: $mline"
+# Reports from a process that did not join as their robot, and statuses
+# from one that is not the world, are dropped for who wrote them.
+[ "$(count "$mline" "evaluation report[,)]")" -ge 4 ] || fail "monitor: the forged reports not counted: $mline"
+[ "$(count "$mline" "world status")" -ge 1 ] || fail "monitor: the final status of a second world not counted: $mline"
 echo "$mline" | grep -q "exit 0 (done)" || fail "monitor's last line: $mline"
 for i in 0 1 2; do
   line=$(tail -1 "$WORK/robot$i.err")
-  [ "$(count "$line" "beyond the run")" -ge 1 ] || fail "robot $i: the frame near 2^64 not counted: $line"
-  [ "$(count "$line" "ahead of time; final")" -ge 1 ] || fail "robot $i: the frame from the future not counted: $line"
-  echo "$line" | grep -q "final statuses [1-9][0-9]* ahead of time" || fail "robot $i: the forged finished not counted: $line"
+  [ "$(count "$line" "frame[,)]")" -ge 1 ] || fail "robot $i: the frames of a second world not counted: $line"
+  [ "$(count "$line" "world status")" -ge 1 ] || fail "robot $i: the forged finished not counted: $line"
   echo "$line" | grep -q "exit 0 (done)" || fail "robot $i's last line: $line"
 done
+wline=$(tail -1 "$WORK/world.err")
+[ "$(count "$wline" "motor[,)]")" -ge 1 ] || fail "world: the motors for robot 1 from another process not counted: $wline"
 grep -q "dropped item: gene or fitness out of range" "$WORK"/run/robots/robot-[12].log ||
   fail "the genome with fitness 999,999 was not refused"
 # Nothing forged in the results: no fitness of 1e300, no child of the forged
@@ -69,4 +74,4 @@ awk -F, -v g="$forged" 'NR > 1 && ($8 == g || $9 == g)' "$EV" | grep -q . && fai
 last=$(tail -1 "$WORK/world.err" | grep -o "^world_server: [0-9]*" | grep -o "[0-9]*$")
 max_t=$(awk -F, 'NR > 1 && $1 > m {m = $1} END {print m + 0}' "$WORK/run/timeseries.csv")
 [ "$max_t" -le "$last" ] || fail "timeseries.csv holds tick $max_t, beyond the world's $last"
-echo "ok: 7 classes of forged samples dropped and counted; the swarm ran on ($last ticks); $mline"
+echo "ok: 8 classes of forged samples dropped and counted; the swarm ran on ($last ticks); $mline"

@@ -42,8 +42,10 @@ for i in 0 1 2; do wait_pid "${PIDS[$((i + 2))]}" 30 || fail "robot $i exited $?
 for i in 0 1 2; do
   line=$(tail -1 "$WORK/robot$i.err")
   # Frames from the rogue holding the world's certificate (of its 3, the
-  # frame writer's keep-last 2 may replace one before it leaves).
-  echo "$line" | grep -q " [1-3] ahead of time; final" || fail "robot $i: $line"
+  # frame writer's keep-last 2 may replace one before it leaves) get in, and
+  # are dropped for coming from another process than the world (issue 33).
+  echo "$line" | grep -q "from another process [1-3] ([1-3] frame)" || fail "robot $i: $line"
 done
+[ -e "$WORK/sec/ca.key.pem" ] && fail "the CA's key is left in the security folder"
 grep -q "radio: [1-9][0-9]* sent, [1-9][0-9]* received" "$WORK"/run/robots/robot-0.log || fail "no gossip in the secure swarm"
 echo "ok: the secure swarm ran ($(rows) evaluations); without a certificate or with another CA's, nothing got in"

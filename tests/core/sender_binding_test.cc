@@ -1,0 +1,53 @@
+#include "core/sender_binding.h"
+
+#include <gtest/gtest.h>
+
+namespace swarm {
+namespace {
+
+using V = SenderBinding::Verdict;
+const SenderId kRobot{1, 1}, kRogue{2, 2}, kRestarted{3, 3};
+
+// The world's side: robot 1 bound at its join; a second process writing as
+// robot 1 is refused and never displaces it; a new join (a restart) moves it.
+TEST(SenderBindingTest, ABoundIdHearsOnlyItsSenderUntilBoundAgain) {
+  SenderBinding b(4);
+  EXPECT_EQ(b.check(1, kRogue, false), V::kUnbound);  // no join yet: nobody speaks for it
+  b.bind(1, kRobot);
+  EXPECT_EQ(b.check(1, kRobot, false), V::kSame);
+  EXPECT_EQ(b.check(1, kRogue, false), V::kOther);
+  EXPECT_EQ(b.check(1, kRogue, true), V::kOther);
+  EXPECT_EQ(b.check(1, kRobot, false), V::kSame);
+  b.bind(1, kRestarted);
+  EXPECT_EQ(b.check(1, kRobot, false), V::kOther);
+  EXPECT_EQ(b.check(1, kRestarted, false), V::kSame);
+  EXPECT_EQ(b.check(7, kRobot, true), V::kUnbound);  // out of range
+  EXPECT_EQ(b.bound(2), SenderId{});
+}
+
+// The monitor's side for the world: the first to speak is believed.
+TEST(SenderBindingTest, TrustOnFirstUseBindsTheFirstKnownSender) {
+  SenderBinding b(1);
+  EXPECT_EQ(b.check(0, SenderId{}, true), V::kUnbound);  // an unknown sender binds nothing
+  EXPECT_EQ(b.check(0, kRobot, true), V::kFirst);
+  EXPECT_EQ(b.check(0, kRobot, true), V::kSame);
+  EXPECT_EQ(b.check(0, kRogue, true), V::kOther);
+  EXPECT_EQ(b.check(0, SenderId{}, true), V::kOther);
+}
+
+// The monitor's view of the joins: a nonce names the process that used it
+// first, and a flood of joins is forgotten oldest first.
+TEST(JoinAskersTest, TheFirstProcessToUseANonceKeepsItAndTheTableIsBounded) {
+  JoinAskers a;
+  a.note(42, kRobot);
+  a.note(42, kRogue);  // a copy of a sniffed nonce
+  EXPECT_EQ(a.sender(42), kRobot);
+  EXPECT_EQ(a.sender(43), SenderId{});
+  for (uint64_t n = 1000; n < 1000 + JoinAskers::kMax; ++n) a.note(n, kRogue);
+  EXPECT_EQ(a.size(), JoinAskers::kMax);
+  EXPECT_EQ(a.sender(42), SenderId{});  // the oldest, forgotten
+  EXPECT_EQ(a.sender(1000 + JoinAskers::kMax - 1), kRogue);
+}
+
+}  // namespace
+}  // namespace swarm
