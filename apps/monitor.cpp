@@ -86,7 +86,10 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  swarm::util::log_to_file(flags.get("log", setup.out_dir + "/monitor.log"), "monitor");
+  if (auto bad = swarm::util::log_to_file(flags.get("log", setup.out_dir + "/monitor.log"), "monitor"); !bad.empty()) {
+    std::cerr << "monitor: " << bad << "\n";
+    return 2;
+  }
   swarm::util::install_stop_handlers();
 
   swarm::monitor::MonitorProcessDef def = exp::monitor_process_def(setup);

@@ -9,6 +9,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <filesystem>
 #include <iostream>
 #include <random>
 
@@ -20,6 +21,7 @@
 #include "experiment/process_defs.h"
 #include "robot_node/robot_flags.h"
 #include "robot_node/robot_process.h"
+#include "util/file_io.h"
 #include "util/logging.h"
 #include "util/stop.h"
 #include "util/text.h"
@@ -65,6 +67,14 @@ int main(int argc, char** argv) {
   // robots' shared one (launch/make_security.sh).
   const std::string identity = def.id == Joiner::kAnyId ? std::string("robot") : "robot-" + std::to_string(def.id);
   if (!dds::set_security_identity("robot_node", identity, &net, std::cerr)) return 2;
+  // The log is opened once the id is known (after the join): its folder is
+  // checked now, so that a run folder nobody can write fails at start.
+  const std::string log_dir = flags.has("log") ? std::filesystem::path(flags.get("log")).parent_path().string()
+                                               : setup.out_dir + "/robots";
+  if (auto bad = swarm::util::check_writable_folder(log_dir.empty() ? "." : log_dir); !bad.empty()) {
+    std::cerr << "robot_node: " << bad << "\n";
+    return 2;
+  }
   swarm::util::install_stop_handlers();
 
   try {
@@ -94,8 +104,11 @@ int main(int argc, char** argv) {
     std::random_device rd;
     env.new_nonce = [&rd] { return ((static_cast<uint64_t>(rd()) << 32) ^ rd() ^ static_cast<uint64_t>(getpid())) | 1; };
     env.on_id = [&](uint32_t id) {
-      swarm::util::log_to_file(flags.get("log", setup.out_dir + "/robots/robot-" + std::to_string(id) + ".log"),
-                               "robot-" + std::to_string(id));
+      if (auto bad = swarm::util::log_to_file(
+              flags.get("log", setup.out_dir + "/robots/robot-" + std::to_string(id) + ".log"), "robot-" + std::to_string(id));
+          !bad.empty()) {
+        std::cerr << "robot_node: " << bad << "\n";  // its folder was writable at start
+      }
     };
     env.stop = &swarm::util::stop_flag();
     env.err = &std::cerr;

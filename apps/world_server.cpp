@@ -77,7 +77,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (!dds::set_security_identity("world_server", "world", &net, std::cerr)) return 2;
-  swarm::util::log_to_file(flags.get("log", setup.out_dir + "/world_server.log"), "world_server");
+  if (auto bad = swarm::util::log_to_file(flags.get("log", setup.out_dir + "/world_server.log"), "world_server"); !bad.empty()) {
+    std::cerr << "world_server: " << bad << "\n";
+    return 2;
+  }
   swarm::util::install_stop_handlers();
 
   swarm::world::WorldProcessDef def = swarm::experiment::world_process_def(setup);

@@ -105,6 +105,37 @@ bool run_name_is_plain(const std::string& name) {
   return true;
 }
 
+namespace {
+
+// Every enum field set to a number its type does not name, by path.
+std::vector<std::pair<std::string, int>> unknown_enum_values(const google::protobuf::Message& m,
+                                                             const std::string& prefix) {
+  using google::protobuf::FieldDescriptor;
+  std::vector<std::pair<std::string, int>> out;
+  const auto* refl = m.GetReflection();
+  std::vector<const FieldDescriptor*> fields;
+  refl->ListFields(m, &fields);
+  for (const FieldDescriptor* f : fields) {
+    const std::string path = prefix + f->name();
+    if (f->type() == FieldDescriptor::TYPE_ENUM) {
+      const int n = f->is_repeated() ? refl->FieldSize(m, f) : 1;
+      for (int i = 0; i < n; ++i) {
+        const int v = f->is_repeated() ? refl->GetRepeatedEnumValue(m, f, i) : refl->GetEnumValue(m, f);
+        if (f->enum_type()->FindValueByNumber(v) == nullptr) out.emplace_back(path, v);
+      }
+    } else if (f->type() == FieldDescriptor::TYPE_MESSAGE) {
+      const int n = f->is_repeated() ? refl->FieldSize(m, f) : 1;
+      for (int i = 0; i < n; ++i) {
+        const auto& sub = f->is_repeated() ? refl->GetRepeatedMessage(m, f, i) : refl->GetMessage(m, f);
+        for (auto& e : unknown_enum_values(sub, path + ".")) out.push_back(std::move(e));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<ConfigError> ExperimentFile::load(const std::string& path) {
   file_ = path;
   // A huge file is a mistake (a million obstacles would run until killed),
@@ -128,6 +159,12 @@ std::vector<ConfigError> ExperimentFile::parse(const std::string& text, const st
   if (!parser.ParseFromString(text, &exp_)) {
     if (errors.empty()) errors.push_back({file_, 0, 0, "", "cannot parse"});
     return errors;
+  }
+
+  // An enum given a number it does not name (proto3 keeps it) would run as
+  // the default: refused.
+  for (const auto& [field, value] : unknown_enum_values(exp_, "")) {
+    errors.push_back(error_at(field, "is " + std::to_string(value) + ", which names no value of it"));
   }
 
   // Each field's own range. Cross-field checks against defaults (such as

@@ -109,7 +109,12 @@ std::vector<ConfigError> make_setup(const ExperimentFile& f, Setup* out) {
       w.schedule.push_back({s.ticks * i / k, static_cast<int>(e.seasons(static_cast<int>(i)))});
     }
   }
-  if (DefError e = world::validate(w); !e.ok()) {
+  // The body's contact skin is no field of the file: a diameter too small
+  // for it is the diameter's fault.
+  if (w.body.diameter < 100.0 * w.body.contact_skin) {
+    errors.push_back(f.error_at("body.diameter", "must be at least " + util::format_number(100.0 * w.body.contact_skin) +
+                                                     " (got " + util::format_number(w.body.diameter) + ")"));
+  } else if (DefError e = world::validate(w); !e.ok()) {
     errors.push_back(def_error(f, e, world_field_in_file));
   }
 
@@ -139,6 +144,12 @@ std::vector<ConfigError> make_setup(const ExperimentFile& f, Setup* out) {
   }
   if (DefError e = robot::validate(ev); !e.ok()) {
     errors.push_back(def_error(f, e.within("evolution"), robot_field_in_file));
+  }
+  // Said where the file can change it, not as the newscast's limit.
+  if (ev.mu > s.robot.newscast.max_population) {
+    errors.push_back(f.error_at("evolution.mu", "must be at most " + std::to_string(s.robot.newscast.max_population) +
+                                                    ": a gossip item carries at most that many genomes (got " +
+                                                    std::to_string(ev.mu) + ")"));
   }
   auto& nc = s.robot.newscast;
   // Gossip from ids outside the swarm is refused (robot ids are 0..N-1).
@@ -226,6 +237,16 @@ std::vector<ConfigError> make_setup(const ExperimentFile& f, Setup* out) {
     if (o.view_spans_size() > 0 && s.outputs.view_every == 0) {
       errors.push_back(f.error_at("output.view_spans", "needs output.view_every (the ticks between views)"));
     }
+  }
+  // A sample step or window that the run never reaches makes a time series
+  // of only its header: refused when the file sets it.
+  if (e.output().has_sample_step() && s.metrics.sample_step > s.ticks) {
+    errors.push_back(f.error_at("output.sample_step", "must be at most the run's " + std::to_string(s.ticks) +
+                                                          " ticks (got " + std::to_string(s.metrics.sample_step) + ")"));
+  }
+  if (e.output().has_window() && s.metrics.window > s.ticks) {
+    errors.push_back(f.error_at("output.window", "must be at most the run's " + std::to_string(s.ticks) +
+                                                     " ticks (got " + std::to_string(s.metrics.window) + ")"));
   }
   if (s.metrics.window % s.metrics.sample_step != 0) {
     errors.push_back(f.error_at("output.window",

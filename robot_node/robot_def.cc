@@ -49,8 +49,11 @@ DefError validate(const EvolutionDef& d) {
   } else if (d.bounds != GeneBounds::kFloorOnly) {
     return {"bounds", "must be floor_only or bounded"};
   }
-  if (!(std::isfinite(d.x_tau_step) && d.x_tau_step >= 0.0)) {
-    return {"x_tau_step", "must be finite and >= 0 (got " + util::format_number(d.x_tau_step) + ")"};
+  // x_tau lives in [0, 1] (reflected there): with a step beyond that, a
+  // child's x_tau is all but uniform, its tau no longer inherited; it runs,
+  // but it is no self-adaptation.
+  if (!(std::isfinite(d.x_tau_step) && d.x_tau_step >= 0.0 && d.x_tau_step <= 1.0)) {
+    return {"x_tau_step", "must be in [0, 1], the range of x_tau (got " + util::format_number(d.x_tau_step) + ")"};
   }
   return {};
 }

@@ -1,7 +1,11 @@
 #include "util/file_io.h"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -57,6 +61,18 @@ bool read_file(const std::string& path, std::string* out) {
   if (in.bad()) return false;
   *out = ss.str();
   return true;
+}
+
+std::string check_writable_folder(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return dir + ": cannot create folder: " + ec.message();
+  const fs::path probe = fs::path(dir) / (".write-probe-" + std::to_string(::getpid()));
+  std::FILE* f = std::fopen(probe.c_str(), "w");
+  if (f == nullptr) return dir + ": cannot write there: " + std::strerror(errno);
+  std::fclose(f);
+  fs::remove(probe, ec);
+  return "";
 }
 
 std::string write_file_atomically(const std::string& dir, const std::string& name,

@@ -25,6 +25,10 @@ std::string read_input_file(const std::string& path, uint64_t max_bytes, const s
 std::string write_file_atomically(const std::string& dir, const std::string& name,
                                   const std::string& content);
 
+// "" if files can be made in `dir` (made if missing); else why not, naming
+// it. A program checks its output folders at start, not on its first write.
+std::string check_writable_folder(const std::string& dir);
+
 // Checkpoints: `payload` behind a header "swarm-checked 1 <FNV-1a 64 of the
 // payload, 16 hex digits>\n", written atomically, so that a damaged file
 // (flipped bits, a cut) is told from a good one instead of resumed.

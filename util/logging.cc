@@ -9,7 +9,7 @@
 
 namespace swarm::util {
 
-void log_to_file(const std::string& path, const std::string& name) {
+std::string log_to_file(const std::string& path, const std::string& name) {
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
   try {
@@ -21,8 +21,9 @@ void log_to_file(const std::string& path, const std::string& name) {
     logger->flush_on(spdlog::level::info);
     spdlog::set_default_logger(logger);
   } catch (const spdlog::spdlog_ex& e) {
-    std::cerr << name << ": cannot log to " << path << ": " << e.what() << "\n";
+    return "cannot write the log " + path + ": " + e.what();
   }
+  return "";
 }
 
 }  // namespace swarm::util

@@ -6,9 +6,9 @@
 
 namespace swarm::util {
 
-// Makes the default logger write to `path` (its folder made) under `name`;
-// if the file cannot be opened, says so on stderr and keeps logging to
-// stderr.
-void log_to_file(const std::string& path, const std::string& name);
+// Makes the default logger write to `path` (its folder made) under `name`:
+// "" or why the file cannot be written (the program's start then fails:
+// a run whose log is lost is not what was asked for).
+std::string log_to_file(const std::string& path, const std::string& name);
 
 }  // namespace swarm::util

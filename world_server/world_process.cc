@@ -84,12 +84,15 @@ WorldProcess::WorldProcess(const WorldProcessDef& def, World& world, NodeLink& l
 
 // Answers joins (world_server/join_desk.h); they come in poll().
 void WorldProcess::answer_joins(JoinDesk& desk) {
-  link_.on_join = [this, &desk](uint64_t nonce, uint32_t id, bool ready) {
+  // Refusals are said the first 10 times, then every 1000th: a robot (or a
+  // stranger) asking again and again filled the log with 990 lines.
+  link_.on_join = [this, &desk, refused = uint64_t{0}](uint64_t nonce, uint32_t id, bool ready) mutable {
     const auto a = desk.on_join(nonce, id, ready);
     link_.publish_join_reply(nonce, a.id, ready);
     if (a.joined) spdlog::info("robot {} joined", a.id);
-    if (!a.why.empty()) {
-      spdlog::warn("join refused (asked for {}): {}", id == JoinDesk::kAnyId ? "any id" : std::to_string(id), a.why);
+    if (!a.why.empty() && (++refused <= 10 || refused % 1000 == 0)) {
+      spdlog::warn("join refused (asked for {}): {}{}", id == JoinDesk::kAnyId ? "any id" : std::to_string(id), a.why,
+                   refused == 10 ? " (the next are said every 1000th)" : "");
     }
   };
 }

@@ -130,6 +130,13 @@ done
 want 2 "--dds-config /dev/zero: is not a regular file" "$BIN/swarm_inspect" ls --dds-config /dev/zero
 want 2 "$W/fifo: is not a regular file" "$BIN/swarm_inspect" replay "$W/fifo" --domain 94
 want 1 "$W/fifo: is not a regular file" "$BIN/swarm_view" render "$W/fifo" --png "$W/v.png"
+# A log or run folder that cannot be written is refused at start, not
+# warned about while the run goes on.
+for p in world_server monitor; do
+  want 2 "cannot write the log /proc/nope.log" "$BIN/$p" --log /proc/nope.log --domain 94
+done
+want 2 "/proc/nope: cannot create folder" "$BIN/robot_node" --log /proc/nope/r.log --domain 94
+want 2 "/proc/nope/robots: cannot create folder" "$BIN/robot_node" --out /proc/nope --domain 94
 # The launcher: what no program takes is refused before anything starts,
 # and a robot that fails at once stops the swarm (not the world's start
 # timeout later).
