@@ -67,8 +67,7 @@ int main(int argc, char** argv) {
   // robots' shared one (launch/make_security.sh).
   const std::string identity = def.id == Joiner::kAnyId ? std::string("robot") : "robot-" + std::to_string(def.id);
   if (!dds::set_security_identity("robot_node", identity, &net, std::cerr)) return 2;
-  // The log is opened once the id is known (after the join): its folder is
-  // checked now, so that a run folder nobody can write fails at start.
+  // The log opens once the id is known (after the join): its folder is checked now.
   const std::string log_dir = flags.has("log") ? std::filesystem::path(flags.get("log")).parent_path().string()
                                                : setup.out_dir + "/robots";
   if (auto bad = swarm::util::check_writable_folder(log_dir.empty() ? "." : log_dir); !bad.empty()) {
