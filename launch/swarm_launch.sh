@@ -277,8 +277,8 @@ failed=0
 for k in "${!pids[@]}"; do
   if [ -n "${rcs[${pids[$k]}]:-}" ]; then rc=${rcs[${pids[$k]}]}; else wait "${pids[$k]}" 2>/dev/null; rc=$?; fi
   [ "${names[$k]}" = world_server ] && rc=$world_rc
-  # Those stopped because $early failed were said with it.
-  if [ -n "$early" ] && [ "${names[$k]}" != "$early" ] && { [ $rc -eq 130 ] || [ $rc -eq 143 ]; }; then continue; fi
+  # The others were stopped because $early failed: it was said with it.
+  if [ -n "$early" ] && [ "${names[$k]}" != "$early" ]; then continue; fi
   if [ $rc -ne 0 ] && [ $interrupted -eq 0 ]; then
     echo "swarm_launch: ${names[$k]} failed (exit $rc), see $out/logs/${names[$k]}.stderr" >&2
     failed=1
