@@ -25,6 +25,16 @@ const char* drop_name(Drop d) {
   return "?";
 }
 
+// "2 frame, 1 join": the non-zero counts, by topic.
+std::string by_topic(const std::array<uint64_t, static_cast<int>(Drop::kCount)>& counts) {
+  std::string by;
+  for (int d = 0; d < static_cast<int>(Drop::kCount); ++d) {
+    if (counts[d] == 0) continue;
+    by += (by.empty() ? "" : ", ") + std::to_string(counts[d]) + " " + drop_name(static_cast<Drop>(d));
+  }
+  return by;
+}
+
 }  // namespace
 
 std::shared_ptr<Entity> acquire_domain(uint32_t id, const std::string& config_xml) {
@@ -211,18 +221,13 @@ int DdsBus::take_motors() {
   });
 }
 
-void DdsBus::drop(Drop d, const std::string& why) {
-  const uint64_t n = ++dropped_[static_cast<int>(d)];
-  if (n == 1 || n % 1000 == 0) {
-    spdlog::warn("dropped {} sample #{}: {}", drop_name(d), n, why);
-  }
-}
+void DdsBus::drop(Drop d, const std::string& why) { count_drop(dropped_, d, "", why); }
 
-void DdsBus::drop_foreign(Drop d, const std::string& why) {
-  const uint64_t n = ++foreign_[static_cast<int>(d)];
-  if (n == 1 || n % 1000 == 0) {
-    spdlog::warn("dropped {} sample #{} from another process: {}", drop_name(d), n, why);
-  }
+void DdsBus::drop_foreign(Drop d, const std::string& why) { count_drop(foreign_, d, " from another process", why); }
+
+void DdsBus::count_drop(DropCounts& counts, Drop d, const char* from, const std::string& why) {
+  const uint64_t n = ++counts[static_cast<int>(d)];
+  if (n == 1 || n % 1000 == 0) spdlog::warn("dropped {} sample #{}{}: {}", drop_name(d), n, from, why);
 }
 
 uint64_t DdsBus::dropped_total() const {
@@ -232,20 +237,11 @@ uint64_t DdsBus::dropped_total() const {
 }
 
 std::string DdsBus::dropped_summary() const {
-  std::string by;
-  for (int d = 0; d < static_cast<int>(Drop::kCount); ++d) {
-    if (dropped_[d] == 0) continue;
-    by += (by.empty() ? "" : ", ") + std::to_string(dropped_[d]) + " " + drop_name(static_cast<Drop>(d));
-  }
+  const std::string by = by_topic(dropped_);
   std::string line = "malformed samples " + std::to_string(dropped_total()) + (by.empty() ? "" : " (" + by + ")");
   uint64_t foreign = 0;
-  std::string from;
-  for (int d = 0; d < static_cast<int>(Drop::kCount); ++d) {
-    if (foreign_[d] == 0) continue;
-    foreign += foreign_[d];
-    from += (from.empty() ? "" : ", ") + std::to_string(foreign_[d]) + " " + drop_name(static_cast<Drop>(d));
-  }
-  if (foreign > 0) line += ", from another process " + std::to_string(foreign) + " (" + from + ")";
+  for (uint64_t d : foreign_) foreign += d;
+  if (foreign > 0) line += ", from another process " + std::to_string(foreign) + " (" + by_topic(foreign_) + ")";
   return line;
 }
 

@@ -9,8 +9,9 @@
 // Samples are believed for who wrote them (issue 33; core/sender_binding.h):
 // the world takes robot k's motors only from the process whose join it
 // granted k; a robot takes frames and the final status only from the world
-// that answered its join; the monitor takes statuses only from the first
-// world it hears. Samples from any other process are dropped, counted by
+// that answered its join; the monitor takes robot k's reports and stats only
+// from the process granted k (seen in the joins) and statuses only from the
+// first world it hears. Samples from any other process are dropped, counted by
 // topic ("from another process" in dropped_summary) and warned about.
 
 #include <array>
@@ -109,6 +110,9 @@ class DdsBus : public NodeLink {
  private:
   void drop(Drop d, const std::string& why);
   void drop_foreign(Drop d, const std::string& why);
+  using DropCounts = std::array<uint64_t, static_cast<int>(Drop::kCount)>;
+  // Counts a drop in `counts`, warning at the first and every 1000th.
+  static void count_drop(DropCounts& counts, Drop d, const char* from, const std::string& why);
   // The world's process: whether a sample that `reader` took (with `info`)
   // is from it. A robot believes the world that answered its join (anyone
   // before that), the monitor the first world it hears.
@@ -135,8 +139,8 @@ class DdsBus : public NodeLink {
   WireView wire_view_;
   Frame frame_in_;
   uint32_t frame_slot_ = kAllSlots;
-  std::array<uint64_t, static_cast<int>(Drop::kCount)> dropped_{};
-  std::array<uint64_t, static_cast<int>(Drop::kCount)> foreign_{};
+  DropCounts dropped_{};  // malformed
+  DropCounts foreign_{};  // from another process
   SenderOf sender_of_;
   SenderBinding robots_;                // world, monitor: robot k's process, bound at its join
   JoinAskers asked_;                    // monitor: who asked with which nonce

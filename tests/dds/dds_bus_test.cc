@@ -66,19 +66,31 @@ void join(DdsBus& world, DdsBus& robot, uint32_t id, uint64_t nonce = 42) {
       [&] { return answered; }));
 }
 
-TEST(DdsBusTest, FrameMotorReportAndStatusTravelBetweenRoles) {
-  DdsBus world(Role::kWorld, def_for(150));
-  DdsBus robot(Role::kRobot, def_for(150));
-  DdsBus monitor(Role::kMonitor, def_for(150));
+// A world, a robot and a monitor on `domain`, each with a sink.
+struct Roles {
+  explicit Roles(uint32_t domain)
+      : world(Role::kWorld, def_for(domain)), robot(Role::kRobot, def_for(domain)),
+        monitor(Role::kMonitor, def_for(domain)) {
+    robot.add(&frames);
+    world.add(&motors);
+    monitor.add(static_cast<ReportHandler*>(&mon));
+    monitor.add(static_cast<StatusHandler*>(&mon));
+  }
+  // Once the world's lockstep knows `robots` robot processes, robot 1 joins.
+  void start(uint32_t robots) {
+    ASSERT_TRUE(eventually([&] { world.poll(DDS_MSECS(20)); }, [&] { return world.lockstep_matched() >= robots; }));
+    join(world, robot, 1);
+  }
+  DdsBus world, robot, monitor;
   FrameSink frames;
   MotorSink motors;
   ReportSink mon;
-  robot.add(&frames);
-  world.add(&motors);
-  monitor.add(static_cast<ReportHandler*>(&mon));
-  monitor.add(static_cast<StatusHandler*>(&mon));
-  ASSERT_TRUE(eventually([&] { world.poll(DDS_MSECS(20)); }, [&] { return world.lockstep_matched() >= 1; }));
-  join(world, robot, 1);
+};
+
+TEST(DdsBusTest, FrameMotorReportAndStatusTravelBetweenRoles) {
+  Roles roles(150);
+  auto& [world, robot, monitor, frames, motors, mon] = roles;
+  roles.start(1);
 
   // The world republishes until the robot has it (discovery may lag).
   ASSERT_TRUE(eventually(
@@ -124,20 +136,11 @@ TEST(DdsBusTest, FrameMotorReportAndStatusTravelBetweenRoles) {
 // "world", and reports for robot 1 from another process are dropped and
 // counted; the honest ones still pass.
 TEST(DdsBusTest, SamplesAreBelievedForWhoWroteThem) {
-  DdsBus world(Role::kWorld, def_for(176));
-  DdsBus robot(Role::kRobot, def_for(176));
-  DdsBus monitor(Role::kMonitor, def_for(176));
+  Roles roles(176);
+  auto& [world, robot, monitor, frames, motors, mon] = roles;
   DdsBus rogue_world(Role::kWorld, def_for(176));
   DdsBus rogue_robot(Role::kRobot, def_for(176));
-  FrameSink frames;
-  MotorSink motors;
-  ReportSink mon;
-  robot.add(&frames);
-  world.add(&motors);
-  monitor.add(static_cast<ReportHandler*>(&mon));
-  monitor.add(static_cast<StatusHandler*>(&mon));
-  ASSERT_TRUE(eventually([&] { world.poll(DDS_MSECS(20)); }, [&] { return world.lockstep_matched() >= 2; }));
-  join(world, robot, 1);
+  roles.start(2);  // the robot and the rogue one
 
   // Frames: the rogue world's are dropped, the world's pass.
   ASSERT_TRUE(eventually(
