@@ -19,18 +19,35 @@ SenderBinding::Verdict SenderBinding::check(uint32_t id, SenderId s, bool trust_
 
 SenderId SenderBinding::bound(uint32_t id) const { return id < bound_.size() ? bound_[id] : SenderId{}; }
 
-void JoinAskers::note(uint64_t nonce, SenderId s) {
-  if (!s.known() || !by_nonce_.emplace(nonce, s).second) return;
-  order_.push_back(nonce);
-  if (order_.size() > kMax) {
-    by_nonce_.erase(order_.front());
-    order_.pop_front();
+JoinAskers::Entry& JoinAskers::entry(uint64_t nonce) {
+  const auto [it, fresh] = by_nonce_.try_emplace(nonce);
+  if (fresh) {
+    order_.push_back(nonce);
+    if (order_.size() > kMax) {
+      by_nonce_.erase(order_.front());  // never `nonce`: it is the newest
+      order_.pop_front();
+    }
   }
+  return it->second;
+}
+
+uint32_t JoinAskers::note(uint64_t nonce, SenderId s) {
+  if (!s.known()) return kNoRobot;
+  Entry& e = entry(nonce);
+  if (e.sender.known()) return kNoRobot;
+  e.sender = s;
+  return e.robot;
+}
+
+SenderId JoinAskers::grant(uint64_t nonce, uint32_t robot) {
+  Entry& e = entry(nonce);
+  e.robot = robot;
+  return e.sender;
 }
 
 SenderId JoinAskers::sender(uint64_t nonce) const {
   const auto it = by_nonce_.find(nonce);
-  return it == by_nonce_.end() ? SenderId{} : it->second;
+  return it == by_nonce_.end() ? SenderId{} : it->second.sender;
 }
 
 }  // namespace swarm

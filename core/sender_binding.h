@@ -47,21 +47,35 @@ class SenderBinding {
   std::vector<SenderId> bound_;
 };
 
-// Who asked to join with which nonce, as a watcher sees the joins (the
-// monitor, to learn from the world's answer which process is robot k). The
+// Who asked to join with which nonce, as a watcher sees the joins and the
+// world's grants (the monitor, to learn which process is robot k). The
 // first process to use a nonce keeps it (a copy of a sniffed nonce from
-// another process changes nothing), and at most kMax nonces are kept, the
-// oldest forgotten first: a stranger sending joins costs no memory.
+// another process changes nothing). A grant can come before the join it
+// answers (they come from two processes, and a robot just started may be
+// matched by the world before the watcher), so a grant is kept until its
+// join comes. At most kMax nonces are kept, the oldest forgotten first: a
+// stranger sending joins costs no memory.
 class JoinAskers {
  public:
   static constexpr size_t kMax = 4096;
-  void note(uint64_t nonce, SenderId s);
+  static constexpr uint32_t kNoRobot = UINT32_MAX;
+  // `s` asked with `nonce`. If the world already granted it a robot, that
+  // robot (now `s`'s); else kNoRobot.
+  uint32_t note(uint64_t nonce, SenderId s);
+  // The world granted `robot` to `nonce`: who asked with it ({0, 0}: its
+  // join has not come yet; note() names the robot when it does).
+  SenderId grant(uint64_t nonce, uint32_t robot);
   // Who asked with `nonce` ({0, 0}: nobody we remember).
   SenderId sender(uint64_t nonce) const;
   size_t size() const { return by_nonce_.size(); }
 
  private:
-  std::unordered_map<uint64_t, SenderId> by_nonce_;
+  struct Entry {
+    SenderId sender;
+    uint32_t robot = kNoRobot;
+  };
+  Entry& entry(uint64_t nonce);
+  std::unordered_map<uint64_t, Entry> by_nonce_;
   std::deque<uint64_t> order_;
 };
 

@@ -348,7 +348,11 @@ int DdsBus::poll(int64_t timeout_ns) {
       JoinSample j;
       if (auto why = from_wire(w, def_.robots, &j); !why.empty()) return drop(Drop::kJoin, why);
       const SenderId from = sender_of_(r_join_.get(), info.publication_handle);
-      if (role_ == Role::kMonitor) return asked_.note(j.nonce, from);
+      if (role_ == Role::kMonitor) {
+        // A grant that came before this join binds its robot now.
+        if (const uint32_t k = asked_.note(j.nonce, from); k != JoinAskers::kNoRobot) robots_.bind(k, from);
+        return;
+      }
       joining_ = from;
       joining_nonce_ = j.nonce;
       if (on_join) on_join(j.nonce, j.robot_id, j.ready);
@@ -363,9 +367,11 @@ int DdsBus::poll(int64_t timeout_ns) {
           if (role_ == Role::kMonitor) {
             // The world granted robot k to the process that asked with
             // this nonce: its reports and stats are robot k's from now on.
+            // If that join has not come yet, robot k is some new process:
+            // unbound until the join comes (the first to speak for it is
+            // trusted meanwhile, as by a monitor started after the joins).
             if (!from_world(r_join_reply_.get(), info, Drop::kJoin)) return;
-            const SenderId asker = asked_.sender(j.nonce);
-            if (j.robot_id < def_.robots && asker.known()) robots_.bind(j.robot_id, asker);
+            if (j.robot_id < def_.robots) robots_.bind(j.robot_id, asked_.grant(j.nonce, j.robot_id));
             return;
           }
           // The world is the process that answers our join (again at each

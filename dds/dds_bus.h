@@ -103,6 +103,9 @@ class DdsBus : public NodeLink {
   uint64_t dropped(Drop d) const { return dropped_[static_cast<int>(d)]; }
   // Dropped: written by another process than the one bound to speak.
   uint64_t foreign(Drop d) const { return foreign_[static_cast<int>(d)]; }
+  // World, monitor: the process robot k's samples are believed from ({0,
+  // 0}: none yet, or granted anew and its join not yet seen).
+  SenderId speaker(uint32_t robot) const { return robots_.bound(robot); }
   uint64_t dropped_total() const;
   std::string dropped_summary() const override;
   double now_s() const override;

@@ -49,5 +49,21 @@ TEST(JoinAskersTest, TheFirstProcessToUseANonceKeepsItAndTheTableIsBounded) {
   EXPECT_EQ(a.sender(1000 + JoinAskers::kMax - 1), kRogue);
 }
 
+// A restarted robot's join can reach the monitor after the world's grant
+// of it (CI, sanitized build: every report of the restarted robot was
+// refused as from the crashed one). The grant names nobody yet; the join,
+// when it comes, names the robot to bind.
+TEST(JoinAskersTest, AGrantThatOvertakesItsJoinBindsWhenTheJoinComes) {
+  JoinAskers a;
+  EXPECT_EQ(a.note(5, kRobot), JoinAskers::kNoRobot);  // join first: no grant yet
+  EXPECT_EQ(a.grant(5, 6), kRobot);
+  EXPECT_EQ(a.grant(9, 6), SenderId{});              // the restart's grant first
+  EXPECT_EQ(a.note(9, kRestarted), 6u);
+  EXPECT_EQ(a.note(9, kRogue), JoinAskers::kNoRobot);  // a copy of its nonce: nothing
+  EXPECT_EQ(a.sender(9), kRestarted);
+  EXPECT_EQ(a.note(11, SenderId{}), JoinAskers::kNoRobot);
+  EXPECT_EQ(a.size(), 2u);  // an unknown sender is not kept
+}
+
 }  // namespace
 }  // namespace swarm

@@ -206,6 +206,58 @@ TEST(DdsBusTest, SamplesAreBelievedForWhoWroteThem) {
   EXPECT_NE(monitor.dropped_summary().find("from another process"), std::string::npos) << monitor.dropped_summary();
 }
 
+// A robot restarted after a crash is a new process. The world's grant of
+// its id can reach the monitor before its join does (CI, sanitized build:
+// every report of the restarted robot was refused as from the crashed
+// one). The restarted robot's reports are believed; the crashed one's, no
+// longer.
+TEST(DdsBusTest, ARestartedRobotIsBelievedWhenTheGrantOvertakesItsJoin) {
+  Roles roles(162);
+  auto& [world, robot, monitor, frames, motors, mon] = roles;
+  roles.start(1);
+  EvaluationReport r;
+  r.robot_id = 1;
+  r.tau = 64;
+  r.tick = 5;
+  ASSERT_TRUE(eventually(
+      [&] {
+        robot.publish(r);
+        monitor.poll(DDS_MSECS(20));
+      },
+      [&] { return !mon.reports.empty(); }));
+
+  // The grant first: the monitor has taken it before the new process exists.
+  const uint64_t restart_nonce = 77;
+  world.publish_join_reply(restart_nonce, 1, true);
+  const SenderId crashed = monitor.speaker(1);
+  ASSERT_TRUE(crashed.known());
+  ASSERT_TRUE(eventually([&] { monitor.poll(DDS_MSECS(20)); }, [&] { return !monitor.speaker(1).known(); }));
+  DdsBus restarted(Role::kRobot, def_for(162));
+  ASSERT_TRUE(eventually([&] { world.poll(DDS_MSECS(20)); }, [&] { return world.lockstep_matched() >= 2; }));
+  join(world, restarted, 1, restart_nonce);
+  r.tick = 9;
+  mon.reports.clear();
+  ASSERT_TRUE(eventually(
+      [&] {
+        restarted.publish(r);
+        monitor.poll(DDS_MSECS(20));
+      },
+      [&] { return !mon.reports.empty(); }));
+  EXPECT_EQ(mon.reports[0].tick, 9u);
+  EXPECT_EQ(monitor.foreign(Drop::kReport), 0u);
+  EXPECT_NE(monitor.speaker(1), crashed);
+
+  // The crashed process (still writing here) is another process now.
+  r.tick = 13;
+  ASSERT_TRUE(eventually(
+      [&] {
+        robot.publish(r);
+        monitor.poll(DDS_MSECS(20));
+      },
+      [&] { return monitor.foreign(Drop::kReport) >= 1; }));
+  for (const EvaluationReport& got : mon.reports) EXPECT_EQ(got.tick, 9u);
+}
+
 // A robot that reads only its own slot: nonsense elsewhere in the frame does
 // not concern it; nonsense in its slot drops the frame.
 TEST(DdsBusTest, RobotChecksAndCopiesOnlyItsOwnSlot) {
