@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
 
   try {
     dds::DdsBus bus(swarm::Role::kRobot, {dds::body_domain(domain), net, robots, true,
-                                          swarm::format_identity(swarm::this_process("robot"))});
+                                          swarm::format_identity(swarm::this_process("robot")), setup.world.plants.most()});
     swarm::robot::RobotProcessEnv env;
     // The radio, once it has discovered the swarm (DdsRadio::ready()): with a
     // writer per destination, discovering the 2 x N x (N-1) gossip endpoints

@@ -197,7 +197,7 @@ bool DdsBus::from_world(dds_entity_t reader, const dds_sample_info_t& info, Drop
 int DdsBus::take_frames() {
   return take_all<swarm_dds_Frame>(r_frame_, [&](const swarm_dds_Frame& w, const dds_sample_info_t& info) {
     if (!from_world(r_frame_.get(), info, Drop::kFrame)) return;
-    if (auto why = from_wire(w, def_.robots, &frame_in_, frame_slot_); !why.empty()) {
+    if (auto why = from_wire(w, def_.robots, &frame_in_, frame_slot_, def_.max_plants); !why.empty()) {
       return drop(Drop::kFrame, why);
     }
     dispatch(frame_in_);

@@ -48,6 +48,9 @@ struct BusDef {
   bool listeners = true;
   // The participant's USER_DATA (core/identity.h); "" for none.
   std::string identity{};
+  // Robot: a frame whose robot ate more plants in one tick is refused (the
+  // most the run's arena holds: PlantDef::most()).
+  int32_t max_plants = kMaxPlantsEaten;
 };
 
 // The lockstep's readers and writers: Frame and Motor (shared with

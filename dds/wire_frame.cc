@@ -19,7 +19,7 @@ void to_wire(const Frame& f, WireFrame* out) {
 }
 
 std::string from_wire(const swarm_dds_Frame& in, uint32_t expected_robots, Frame* out,
-                      uint32_t only) {
+                      uint32_t only, int32_t max_plants) {
   if (in.robots != expected_robots) {
     return "frame for " + std::to_string(in.robots) + " robots, expected " +
            std::to_string(expected_robots);
@@ -42,7 +42,10 @@ std::string from_wire(const swarm_dds_Frame& in, uint32_t expected_robots, Frame
       out->sensors[i][k] = v;
     }
     const int32_t e = in.plants_eaten._buffer[i];
-    if (e < 0 || e > 1000) return "plants eaten out of range";
+    if (e < 0 || e > max_plants) {
+      return "robot " + std::to_string(i) + " ate " + std::to_string(e) + " plants in one tick, outside [0, " +
+             std::to_string(max_plants) + "]";
+    }
     out->plants_eaten[i] = e;
   }
   return "";

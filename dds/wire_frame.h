@@ -22,11 +22,14 @@ void to_wire(const Frame& f, WireFrame* out);
 
 // Refuses a frame for another robot count, with arrays that do not match
 // it, a season outside 1-3, a sensor outside [0, 1] or NaN, or plants eaten
-// outside [0, 1000]. `only`: a robot reads its own slot of the frame only,
-// so only that slot is checked and copied (the shape is checked whole); the
-// other slots of `out` keep what they held. kAllSlots: every slot.
+// in the tick outside [0, max_plants] (the most the arena holds: the
+// run's PlantDef::most()). `only`: a robot reads its own slot of the frame
+// only, so only that slot is checked and copied (the shape is checked
+// whole); the other slots of `out` keep what they held. kAllSlots: every
+// slot.
 constexpr uint32_t kAllSlots = 0xFFFFFFFFu;
+constexpr int32_t kMaxPlantsEaten = 1000;
 std::string from_wire(const swarm_dds_Frame& in, uint32_t expected_robots, Frame* out,
-                      uint32_t only = kAllSlots);
+                      uint32_t only = kAllSlots, int32_t max_plants = kMaxPlantsEaten);
 
 }  // namespace swarm::dds

@@ -156,8 +156,7 @@ std::vector<ConfigError> make_setup(const ExperimentFile& f, Setup* out) {
   nc.max_robot_id = static_cast<uint32_t>(std::max(w.robot_count, 1) - 1);
   // F = 100 plants / tau (paper §3.4), and a robot eats at most every plant
   // in one tick: the largest fitness an honest evaluation can have.
-  nc.max_fitness = 100.0 * std::max({w.plants.count_season1, w.plants.count_season2,
-                                     w.plants.count_season3, 1});
+  nc.max_fitness = 100.0 * w.plants.most();
   if (e.has_newscast()) {
     const auto& n = e.newscast();
     if (n.has_enabled()) s.gossip = n.enabled();

@@ -56,7 +56,12 @@ bool run_until_finished(NodeLink& link, const RobotNode& node, uint64_t ticks, d
   const double t0 = link.now_s();
   double stats_at = -1.0;
   WorldWatch world(ticks, idle, 0.0);
-  while (!stop.load(std::memory_order_relaxed) && !node.finished()) {
+  // The node is written on the link's thread: read it with the mutex held.
+  const auto finished = [&] {
+    std::lock_guard<std::mutex> lock(link.mutex());
+    return node.finished();
+  };
+  while (!stop.load(std::memory_order_relaxed) && !finished()) {
     link.poll(500 * kMs);
     std::lock_guard<std::mutex> lock(link.mutex());
     const double now = link.now_s() - t0;
@@ -258,14 +263,12 @@ int RobotProcess::run() {
     }
   };
   const bool ended = run_until_finished(link_, node, def_.ticks, def_.idle_s, *env_.stop, publish_stats);
-  {
-    std::lock_guard<std::mutex> lock(link_.mutex());
-    publish_stats();  // the final counts
-  }
-  {
-    std::lock_guard<std::mutex> lock(link_.mutex());
-    if (auto why = checkpoint.save(robot, node.last_report()); !why.empty()) spdlog::error("checkpoint: {}", why);
-  }
+  // No frame reaches the node from here on: what follows reads its last
+  // state on this thread alone (ThreadSanitizer, stop storm: the final
+  // line read the node and the checkpoint while frames still came in).
+  link_.clear_handlers();
+  publish_stats();  // the final counts
+  if (auto why = checkpoint.save(robot, node.last_report()); !why.empty()) spdlog::error("checkpoint: {}", why);
   link_.wait_for_acks(2000 * kMs);
   if (radio) spdlog::info("radio: {}", radio->summary());
   if (!ended) {

@@ -6,6 +6,7 @@
 // ticks. Coordinates: x to the right in [0, width], y in [0, height], angles
 // in radians counter-clockwise from +x (degrees only in the Def fields).
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -80,6 +81,10 @@ struct PlantDef {
   // max_draws more ignoring robots (walls are always respected), then falls
   // back to a free spot found by a lattice scan at construction.
   int max_draws = 100000;
+  // The most plants the arena holds in any season: no robot eats more in
+  // one tick (frames saying otherwise are forged), nor more than tau times
+  // that in an evaluation.
+  int most() const { return std::max({count_season1, count_season2, count_season3, 1}); }
 };
 
 struct WorldDef {

@@ -124,14 +124,28 @@ TEST_F(WireFrameTest, ASensorOutsideZeroToOneOrNaNIsRefused) {
 }
 
 TEST_F(WireFrameTest, PlantsEatenOutsideZeroToAThousandAreRefused) {
+  const std::string last = std::to_string(robots() - 1);
   for (int32_t bad : {-1, 1001}) {
     plants_.back() = bad;
-    EXPECT_EQ(decode(), "plants eaten out of range") << bad;
+    EXPECT_EQ(decode(), "robot " + last + " ate " + std::to_string(bad) + " plants in one tick, outside [0, 1000]");
   }
   for (int32_t edge : {0, 1000}) {
     plants_.back() = edge;
     EXPECT_EQ(decode(), "") << edge;
   }
+}
+
+// Issue 33: a forged frame had every robot eat 1,000 plants a tick in an
+// arena of 50. A robot bounds them by what its run's arena holds.
+TEST_F(WireFrameTest, PlantsEatenBeyondWhatTheArenaHoldsAreRefused) {
+  point_at(w_.sensors, sensors_);
+  plants_.back() = 51;
+  point_at(w_.plants_eaten, plants_);
+  EXPECT_EQ(from_wire(w_, robots(), &got_, kAllSlots, 50),
+            "robot " + std::to_string(robots() - 1) + " ate 51 plants in one tick, outside [0, 50]");
+  plants_.back() = 50;
+  point_at(w_.plants_eaten, plants_);
+  EXPECT_EQ(from_wire(w_, robots(), &got_, kAllSlots, 50), "");
 }
 
 }  // namespace
