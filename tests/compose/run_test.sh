@@ -22,6 +22,17 @@ start=$(date +%s)
 timeout 300 "$COMPOSE" -p "$PROJECT" up --scale robot=5 --exit-code-from world >"$WORK/up.log" 2>&1
 rc=$?
 echo "up exited $rc after $(( $(date +%s) - start )) s"
+if [ $rc -ne 0 ] && grep -q "object has no attribute 'log_stream'" "$WORK/up.log"; then
+  # docker-compose 1.29's log printer can crash on a container event it
+  # cannot look up (seen once in CI, 2026-12-25, after every robot had
+  # printed its done line). That is compose's failure, not the run's: wait
+  # (bounded) for the project's containers, then judge the run by its
+  # logs and files below.
+  echo "docker-compose's log printer crashed; the run is judged by its logs and files" >&2
+  for c in $($ENGINE ps -q --filter "label=com.docker.compose.project=$PROJECT"); do timeout 120 $ENGINE wait "$c" >/dev/null; done
+  "$COMPOSE" -p "$PROJECT" logs --no-color >"$WORK/up.log" 2>&1
+  rc=0
+fi
 if [ $rc -ne 0 ]; then
   tail -30 "$WORK/up.log" >&2
   fail "compose up exited $rc"

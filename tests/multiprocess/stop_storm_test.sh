@@ -64,15 +64,14 @@ for s in $(seq "$STOPS"); do
     [ "$(awk -F, 'NR > 1 { print $1 }' "$run/evaluations.csv" 2>/dev/null | sort -u | wc -l)" = 10 ] ||
       fail "stop $s (${WAYS[$way]}): not every robot reported within 120 s"
   fi
-  case $way in
-    0)
-      kill -TERM "${ROBOTS[@]}"
-      for i in $(seq 0 9); do ended "s$s-robot$i" "${ROBOTS[$i]}"; done
-      kill -TERM "$WORLD" "$MON"
-      ;;
-    *) kill -TERM "${ROBOTS[@]}" "$WORLD" "$MON" ;;
-  esac
-  for i in $(seq 0 9); do ended "s$s-robot$i" "${ROBOTS[$i]}"; done
+  if [ "$way" = 0 ]; then
+    kill -TERM "${ROBOTS[@]}"
+    for i in $(seq 0 9); do ended "s$s-robot$i" "${ROBOTS[$i]}"; done
+    kill -TERM "$WORLD" "$MON"
+  else
+    kill -TERM "${ROBOTS[@]}" "$WORLD" "$MON"
+    for i in $(seq 0 9); do ended "s$s-robot$i" "${ROBOTS[$i]}"; done
+  fi
   ended "s$s-world" "$WORLD"
   ended "s$s-monitor" "$MON"
   if [ "$way" != 2 ]; then
