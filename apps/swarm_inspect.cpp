@@ -21,7 +21,7 @@
 namespace inspect = swarm::inspect;
 
 int main(int argc, char** argv) {
-  swarm::util::Flags flags({"domain", "dds-config", "secure", "seconds", "robot", "field", "count", "dot", "png",
+  swarm::util::Flags flags({"domain", "dds-config", "secure", "run", "seconds", "robot", "field", "count", "dot", "png",
                             "topic", "rate", "wait-readers", "duty", "receivers", "gossip-groups"},
                            {"multicast", "json", "csv", "genes", "reliable"});
   if (auto err = flags.parse(argc, argv); !err.empty()) {

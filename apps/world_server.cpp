@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
     swarm::world::World world(setup.world);
     dds::DdsBus bus(swarm::Role::kWorld, {dds::body_domain(domain), net, robots, true,
                                           swarm::format_identity(swarm::this_process("world"))});
-    spdlog::info("world_server: domain {}", domain);
+    spdlog::info("world_server: domain {}{}", domain, net.run.empty() ? "" : ", run " + net.run);
     swarm::util::ProgressLine progress(flags.has("quiet"));
     return swarm::world::WorldProcess(def, world, bus, swarm::util::stop_flag(), std::cerr).run(progress);
   } catch (const std::exception& e) {

@@ -12,6 +12,7 @@ add_library(swarm_core STATIC
   memory_link.cc
   radio_faults.cc
   radio_memory.cc
+  run_partition.cc
   sender_binding.cc
 )
 add_library(swarm::core ALIAS swarm_core)

@@ -7,6 +7,7 @@
 #include <map>
 #include <mutex>
 
+#include "core/run_partition.h"
 #include "util/wall_clock.h"
 
 namespace swarm::dds {
@@ -62,6 +63,13 @@ DdsBus::DdsBus(Role role, const BusDef& def)
   for (const auto& [name, value] : security_properties(def.net.security)) pq.property(name, value);
   participant_ = create_participant(def.domain, &pq);
   waitset_ = std::make_unique<WaitSet>(participant_);
+  // A run's endpoints are in its partition (core/run_partition.h), so two
+  // swarms on one domain never match: every reader and writer hangs from a
+  // subscriber and a publisher made for it (without a run, the default).
+  Qos gq;
+  if (!def.net.run.empty()) gq.partitions(body_partitions(def.net.run));
+  pub_ = create_publisher(participant_, &gq);
+  sub_ = create_subscriber(participant_, &gq);
 
   Qos topic_qos;
   topic_qos.reliable().volatile_durability();
@@ -99,59 +107,59 @@ DdsBus::DdsBus(Role role, const BusDef& def)
   auto listened = [&](const Entity& topic, const Qos& qos) {
     dds_listener_t* l = dds_create_listener(this);
     dds_lset_data_available(l, &DdsBus::on_data_available);
-    const dds_entity_t r = dds_create_reader(participant_.get(), topic.get(), qos.get(), l);
+    const dds_entity_t r = dds_create_reader(sub_.get(), topic.get(), qos.get(), l);
     dds_delete_listener(l);
     check(r, "dds_create_reader(listener)");
     return Entity(r);
   };
   switch (role) {
     case Role::kWorld:
-      w_frame_ = create_writer(participant_, t_frame_, frame_qos);
-      w_status_ = create_writer(participant_, t_status_, status_qos);
-      w_control_ = create_writer(participant_, t_control_, join_qos);
-      w_join_reply_ = create_writer(participant_, t_join_reply_, join_qos);
+      w_frame_ = create_writer(pub_, t_frame_, frame_qos);
+      w_status_ = create_writer(pub_, t_status_, status_qos);
+      w_control_ = create_writer(pub_, t_control_, join_qos);
+      w_join_reply_ = create_writer(pub_, t_join_reply_, join_qos);
       // For watchers (swarm_inspect ticks); nobody in the swarm reads it.
-      w_lockstep_ = create_writer(participant_, t_lockstep_, join_qos);
+      w_lockstep_ = create_writer(pub_, t_lockstep_, join_qos);
       {
         Qos view_qos;
         view_qos.best_effort().keep_last(1);
-        w_view_ = create_writer(participant_, t_view_, view_qos);
+        w_view_ = create_writer(pub_, t_view_, view_qos);
       }
       if (def.listeners) {
         r_motor_ = listened(t_motor_, motor_qos);
       } else {
-        r_motor_ = create_reader(participant_, t_motor_, motor_qos);
+        r_motor_ = create_reader(sub_, t_motor_, motor_qos);
         attach(r_motor_);
       }
-      r_join_ = create_reader(participant_, t_join_, join_qos);
+      r_join_ = create_reader(sub_, t_join_, join_qos);
       attach(r_join_);
       break;
     case Role::kRobot:
-      w_motor_ = create_writer(participant_, t_motor_, motor_qos);
-      w_report_ = create_writer(participant_, t_report_, report_qos);
-      w_join_ = create_writer(participant_, t_join_, join_qos);
+      w_motor_ = create_writer(pub_, t_motor_, motor_qos);
+      w_report_ = create_writer(pub_, t_report_, report_qos);
+      w_join_ = create_writer(pub_, t_join_, join_qos);
       if (def.listeners) {
         r_frame_ = listened(t_frame_, frame_qos);
       } else {
-        r_frame_ = create_reader(participant_, t_frame_, frame_qos);
+        r_frame_ = create_reader(sub_, t_frame_, frame_qos);
         attach(r_frame_);
       }
-      r_status_ = create_reader(participant_, t_control_, join_qos);
-      r_join_reply_ = create_reader(participant_, t_join_reply_, join_qos);
+      r_status_ = create_reader(sub_, t_control_, join_qos);
+      r_join_reply_ = create_reader(sub_, t_join_reply_, join_qos);
       // Keyed by robot, the latest counts: cumulative, so none is missed.
-      w_stats_ = create_writer(participant_, t_stats_, join_qos);
+      w_stats_ = create_writer(pub_, t_stats_, join_qos);
       attach(r_status_);
       attach(r_join_reply_);
       break;
     case Role::kMonitor:
       // Joins and the world's answers: which process is robot k.
-      r_join_ = create_reader(participant_, t_join_, join_qos);
-      r_join_reply_ = create_reader(participant_, t_join_reply_, join_qos);
+      r_join_ = create_reader(sub_, t_join_, join_qos);
+      r_join_reply_ = create_reader(sub_, t_join_reply_, join_qos);
       attach(r_join_);
       attach(r_join_reply_);
-      r_report_ = create_reader(participant_, t_report_, report_qos);
-      r_status_ = create_reader(participant_, t_status_, status_qos);
-      r_stats_ = create_reader(participant_, t_stats_, join_qos);
+      r_report_ = create_reader(sub_, t_report_, report_qos);
+      r_status_ = create_reader(sub_, t_status_, status_qos);
+      r_stats_ = create_reader(sub_, t_stats_, join_qos);
       attach(r_report_);
       attach(r_status_);
       attach(r_stats_);

@@ -135,6 +135,7 @@ class DdsBus : public NodeLink {
   BusDef def_;
   std::shared_ptr<Entity> domain_;  // declared first: destroyed last
   Entity participant_;
+  Entity pub_, sub_;  // in the run's partition; before the endpoints: deleted after them
   Entity t_frame_, t_motor_, t_report_, t_status_, t_control_, t_join_, t_join_reply_, t_stats_,
       t_lockstep_, t_view_;
   Entity w_frame_, w_motor_, w_report_, w_status_, w_control_, w_join_, w_join_reply_, w_stats_,

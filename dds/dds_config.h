@@ -54,6 +54,9 @@ struct NetworkDef {
   // General/AllowMulticast for this role; "" = the base's. The radio's
   // groups take "spdp" (DdsRadio).
   std::string role_allow_multicast;
+  // The run's name (core/run_partition.h): every endpoint is in partitions
+  // named for it, so that two swarms on one domain never mix. "": none.
+  std::string run;
   // DDS Security (docs/distributed.md, "Secure mode"): a folder made by
   // launch/make_security.sh, and the certificate this participant presents
   // (world, monitor, inspect, robot-<id>). Empty dir: no security.

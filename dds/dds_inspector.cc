@@ -5,6 +5,7 @@
 #include <cstring>
 #include <map>
 
+#include "core/run_partition.h"
 #include "dds/dds_bus.h"
 #include "dds/dds_radio.h"
 #include "dds/dds_topics.h"
@@ -50,6 +51,7 @@ struct DdsInspector::Impl {
   std::map<std::string, const Side*> side_of;
 
   bool reliable = false;
+  std::string run;  // the swarm's run name (core/run_partition.h)
   uint32_t gossip_receivers = 0;
   uint32_t gossip_groups = 0;
 
@@ -60,7 +62,12 @@ struct DdsInspector::Impl {
     Qos sq;
     // Gossip is addressed (a partition per robot or per group of robots,
     // dds/dds_radio.h): every robot's, or the first few robots'.
-    if (r.def->radio) sq.partitions(gossip_partitions(gossip_receivers, gossip_groups));
+    // Without --run, every run's on the domain (core/run_partition.h).
+    if (r.def->radio) {
+      sq.partitions(watched_partitions(run, gossip_partitions(gossip_receivers, gossip_groups)));
+    } else {
+      sq.partitions(watched_body_partitions(run));
+    }
     r.subscriber = create_subscriber(s.participant, &sq);
     Qos rq;
     if (reliable && !r.def->radio) {
@@ -104,6 +111,7 @@ DdsInspector::DdsInspector(const InspectDef& def) : impl_(std::make_unique<Impl>
   m.open(m.radio, radio_domain(def.domain),
          domain_config(radio_domain(def.domain), radio_network(def.net)), def.net.security);
   m.reliable = def.reliable;
+  m.run = def.net.run;
   m.gossip_receivers = def.gossip_receivers;
   m.gossip_groups = def.gossip_groups;
   for (const std::string& name : def.topics) {

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <random>
 
+#include "core/run_partition.h"
 #include "dds/dds_bus.h"
 #include "util/text.h"
 #include "util/wall_clock.h"
@@ -75,7 +76,7 @@ DdsRadio::DdsRadio(uint32_t self, const RadioDef& def)
   tq.best_effort();
   topic_ = create_topic(participant_, &swarm_dds_Gossip_desc, kTopic, &tq);
   Qos sq;
-  sq.partition(def_.partition(def_.group_of(self)));
+  sq.partition(in_run(def_.net.run, def_.partition(def_.group_of(self))));
   subscriber_ = create_subscriber(participant_, &sq);
   Qos rq;
   rq.best_effort().keep_last(32);
@@ -211,7 +212,7 @@ Entity& DdsRadio::writer_for(uint32_t group) {
     ++counters_.writers_evicted;
   }
   Qos pq;
-  pq.partition(def_.partition(group));
+  pq.partition(in_run(def_.net.run, def_.partition(group)));
   Entity pub = create_publisher(participant_, &pq);
   Qos wq;
   wq.best_effort().keep_last(8);

@@ -4,6 +4,7 @@
 
 #include <map>
 
+#include "core/run_partition.h"
 #include "dds/dds_bus.h"
 #include "dds/dds_topics.h"
 #include "util/wall_clock.h"
@@ -41,7 +42,11 @@ DdsReplayer::DdsReplayer(uint32_t domain, const NetworkDef& net, const std::vect
     if (td->radio) tq.best_effort();
     o.topic = create_topic(part, td->desc, name, &tq);
     Qos gq;
-    if (td->radio) gq.partition("robot.replay");
+    if (td->radio) {
+      gq.partition(in_run(net.run, "robot.replay"));
+    } else if (!net.run.empty()) {
+      gq.partitions(body_partitions(net.run));
+    }
     o.publisher = create_publisher(part, &gq);
     Qos wq;
     if (td->radio) {

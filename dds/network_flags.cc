@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 
+#include "core/run_partition.h"
 #include "util/file_io.h"
 #include "util/text.h"
 
@@ -11,7 +12,7 @@ namespace {
 constexpr uint64_t kMaxDdsConfigBytes = 1u << 20;
 }  // namespace
 
-std::vector<std::string> network_flag_names() { return {"domain", "dds-config", "secure"}; }
+std::vector<std::string> network_flag_names() { return {"domain", "dds-config", "secure", "run"}; }
 std::vector<std::string> network_bool_flag_names() { return {"multicast"}; }
 
 std::string load_network_flags(const util::Flags& flags, uint32_t* domain_out, NetworkDef* net_out) {
@@ -33,6 +34,9 @@ std::string load_network_flags(const util::Flags& flags, uint32_t* domain_out, N
       return "--dds-config " + path + ": " + why;
     }
   }
+  const char* run = std::getenv("SWARM_RUN");
+  net.run = flags.get("run", run ? run : "");
+  if (auto why = run_name_problem(net.run); !why.empty()) return "--run '" + net.run + "' " + why;
   const char* secure = std::getenv("SWARM_SECURE");
   net.security.dir = flags.get("secure", secure ? secure : "");
   *domain_out = static_cast<uint32_t>(d);

@@ -15,7 +15,7 @@
 
 namespace swarm::dds {
 
-// --domain, --dds-config, --secure (values) and --multicast (a switch).
+// --domain, --dds-config, --secure, --run (values) and --multicast (a switch).
 std::vector<std::string> network_flag_names();
 std::vector<std::string> network_bool_flag_names();
 
@@ -26,6 +26,10 @@ inline constexpr const char* kProcessFlagsHelp = R"(  --config FILE     experime
                     --evaluations --compress (what the monitor writes)
   --domain N        DDS domain id of the body; the radio uses N+1 (default 0,
                     or $SWARM_DOMAIN); every process of one swarm needs the same
+  --run NAME        the run's name (or $SWARM_RUN; letters, digits, _ and -):
+                    every process of one swarm needs the same, and swarms with
+                    different names share a domain without hearing each other
+                    (launch/swarm_launch.sh gives each swarm its own)
   --dds-config FILE Cyclone XML to use instead of the built-in loopback one
                     (launch/cyclonedds-lan.xml for a normal LAN)
   --multicast       the built-in configuration with multicast on lo (inside a
@@ -37,8 +41,8 @@ inline constexpr const char* kProcessFlagsHelp = R"(  --config FILE     experime
   --log FILE        log file (default: <run folder>/<process>.log)
 )";
 
-// --domain (or $SWARM_DOMAIN), --multicast, --dds-config and --secure (or
-// $SWARM_SECURE) into `domain` and `net`; the security identity is the
+// --domain (or $SWARM_DOMAIN), --multicast, --dds-config, --secure (or
+// $SWARM_SECURE) and --run (or $SWARM_RUN) into `domain` and `net`; the security identity is the
 // program's to set (set_security_identity).
 std::string load_network_flags(const util::Flags& flags, uint32_t* domain, NetworkDef* net);
 

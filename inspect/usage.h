@@ -40,6 +40,9 @@ Options:
   --multicast       the built-in configuration with multicast on lo
   --secure DIR      a DDS Security swarm's folder (launch/make_security.sh):
                     the inspector presents its `inspect` certificate
+  --run NAME        only the swarm of that run name (or $SWARM_RUN;
+                    launch/swarm_launch.sh prints it); default: every swarm
+                    on the domain
   --seconds S       watch S seconds, print, exit (default: refresh every
                     second until Ctrl-C)
   --json            JSON Lines: one object per line

@@ -14,6 +14,9 @@ usage: launch/swarm_launch.sh [options] [-- experiment flags for every process]
                      fresh random even id in [10, 98] (higher ids use ports
                      in the kernel's ephemeral range, which may be taken)
   --out DIR          run folder (default runs/distributed/<time>)
+  --run NAME         the run's name, in every DDS partition of the swarm, so
+                     that swarms on one domain never mix (default: a fresh
+                     random one, printed at start; letters, digits, _ and -)
   --bin DIR          build folder holding the programs (default: build)
   --lan              use launch/cyclonedds-lan.xml (multicast on a real LAN)
                      instead of the built-in loopback configuration
@@ -62,6 +65,7 @@ here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/.." && pwd)"
 robots=50
 domain=""
+run=""
 out=""
 bin="$root/build"
 dds_config=""
@@ -81,6 +85,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --robots) robots="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
+    --run) run="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --bin) bin="$2"; shift 2 ;;
     --lan) dds_config="$here/cyclonedds-lan.xml"; shift ;;
@@ -113,7 +118,7 @@ if [ "${#radio_loss}" -gt 4 ] || [ "$radio_loss" -gt 1000 ]; then
 fi
 for a in "${extra[@]}"; do
   case "$a" in
-    --robots|--robots=*|--domain|--domain=*|--out|--out=*)
+    --robots|--robots=*|--domain|--domain=*|--out|--out=*|--run|--run=*)
       echo "swarm_launch: ${a%%=*} after --: give it to the launcher (it passes it to every process)" >&2; exit 2 ;;
   esac
 done
@@ -125,6 +130,8 @@ case "$gossip_writers" in groups|all|cache) ;; *) echo "swarm_launch: --gossip-w
 # domain 117 once failed to bind 36651, taken by another participant).
 if [ -z "$domain" ]; then domain=$(( (RANDOM % 45) * 2 + 10 )); fi
 if [ -z "$out" ]; then out="runs/distributed/$(date +%Y%m%d-%H%M%S)"; fi
+if [ -z "$run" ]; then run="run-$(od -An -N4 -tx4 /dev/urandom | tr -d ' ')"; fi
+case "$run" in *[!A-Za-z0-9_-]*) echo "swarm_launch: --run $run: letters, digits, _ and - only" >&2; exit 2 ;; esac
 for p in bin/world_server bin/robot_node bin/monitor; do
   if [ ! -x "$bin/$p" ]; then echo "swarm_launch: $bin/$p not built (bash scripts/build.sh)" >&2; exit 2; fi
 done
@@ -139,7 +146,7 @@ if [ -d "$out" ] && [ -n "$(ls -A "$out" 2>/dev/null)" ]; then
 fi
 mkdir -p "$out/logs"
 
-common=(--robots "$robots" --domain "$domain" --out "$out" "${extra[@]}")
+common=(--robots "$robots" --domain "$domain" --run "$run" --out "$out" "${extra[@]}")
 if [ $secure -eq 1 ]; then
   bash "$here/make_security.sh" "$out/security" "$robots" "$domain" ||
     { echo "swarm_launch: cannot make the security folder" >&2; exit 2; }
@@ -219,7 +226,7 @@ stop_all() {
 interrupted=0
 trap 'interrupted=1; stop_all' INT TERM
 
-echo "swarm_launch: $robots robots on DDS domain $domain${netns:+ in network namespace $netns}, run folder $out" >&2
+echo "swarm_launch: $robots robots on DDS domain $domain, run $run${netns:+, in network namespace $netns}, run folder $out" >&2
 start monitor "$bin/bin/monitor" "${common[@]}" --start-timeout $((start_timeout + 180))
 start world_server "$bin/bin/world_server" "${common[@]}" --start-timeout "$start_timeout" --view-hz "$view_hz"
 world_pid="${pids[1]}"

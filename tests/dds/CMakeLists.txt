@@ -3,6 +3,7 @@
 swarm_add_test(dds_tests
   SOURCES
     dds_bus_test.cc
+    dds_config_test.cc
     dds_radio_test.cc
     dds_inspect_test.cc
     network_flags_test.cc

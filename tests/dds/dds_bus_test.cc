@@ -6,7 +6,6 @@
 #include <functional>
 #include <limits>
 
-#include "util/file_io.h"
 #include "dds_test_util.h"
 
 namespace swarm::dds {
@@ -258,6 +257,35 @@ TEST(DdsBusTest, ARestartedRobotIsBelievedWhenTheGrantOvertakesItsJoin) {
   for (const EvaluationReport& got : mon.reports) EXPECT_EQ(got.tick, 9u);
 }
 
+// Issue 33: two swarms on one domain, each with a run of its own, never
+// hear each other. A robot's join reaches its run's world only, and the
+// other world's frame writer never matches it (so nothing of it arrives,
+// not even to be dropped).
+TEST(DdsBusTest, TwoRunsOnOneDomainNeverHearEachOther) {
+  BusDef a = def_for(163), b = def_for(163);
+  a.net.run = "run-a";
+  b.net.run = "run-b";
+  DdsBus world_a(Role::kWorld, a), world_b(Role::kWorld, b), robot_a(Role::kRobot, a);
+  FrameSink frames;
+  robot_a.add(&frames);
+  int heard_by_b = 0;
+  world_b.on_join = [&](uint64_t, uint32_t, bool) { ++heard_by_b; };
+  join(world_a, robot_a, 1);
+  ASSERT_TRUE(eventually(
+      [&] {
+        world_a.publish(frame(7, 3));
+        world_b.publish(frame(9, 3));
+        robot_a.poll(DDS_MSECS(20));
+        world_b.poll(DDS_MSECS(20));
+      },
+      [&] { return !frames.frames.empty(); }));
+  EXPECT_EQ(world_a.lockstep_matched(), 1u);
+  EXPECT_EQ(world_b.lockstep_matched(), 0u);
+  EXPECT_EQ(heard_by_b, 0);
+  for (const Frame& f : frames.frames) EXPECT_EQ(f.tick, 7u);
+  EXPECT_EQ(robot_a.foreign(Drop::kFrame), 0u);
+}
+
 // A robot that reads only its own slot: nonsense elsewhere in the frame does
 // not concern it; nonsense in its slot drops the frame.
 TEST(DdsBusTest, RobotChecksAndCopiesOnlyItsOwnSlot) {
@@ -347,75 +375,6 @@ TEST(DdsEntitiesTest, CreatingAndDestroyingManyLeavesNothingBehind) {
   EXPECT_EQ(dds_lookup_participant(154, pps, 8), 0);
   DdsBus w(Role::kWorld, def_for(154));
   EXPECT_EQ(dds_lookup_participant(154, pps, 8), 1);
-}
-
-TEST(DdsConfigTest, LoopbackConfigHasUnicastDiscoveryAndEnoughParticipantIndices) {
-  const std::string xml = domain_config(7, NetworkDef{}, 300);
-  EXPECT_NE(xml.find("<Domain id=\"7\">"), std::string::npos);
-  EXPECT_NE(xml.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos);
-  EXPECT_NE(xml.find("<MaxAutoParticipantIndex>120</MaxAutoParticipantIndex>"), std::string::npos);
-  EXPECT_NE(xml.find("<XmitLossiness>300</XmitLossiness>"), std::string::npos);
-  EXPECT_EQ(domain_config(7, NetworkDef{}).find("XmitLossiness"), std::string::npos);
-}
-
-TEST(DdsConfigTest, RadioHasOneReceiveThreadItsLossAndItsDatagramSize) {
-  const std::string radio = domain_config(7, radio_network(NetworkDef{}), 300);
-  EXPECT_NE(radio.find(",<CycloneDDS><Domain id=\"7\"><General><FragmentSize>62000B</FragmentSize>"
-                       "<MaxMessageSize>64000B</MaxMessageSize></General>"
-                       "<Internal><MultipleReceiveThreads>false</MultipleReceiveThreads>"
-                       "<HeartbeatInterval>1 s</HeartbeatInterval>"
-                       "<SocketReceiveBufferSize max=\"16MiB\"/>"
-                       "<Test><XmitLossiness>300</XmitLossiness></Test></Internal>"),
-            std::string::npos);
-  EXPECT_EQ(radio.find("SharedMemory"), std::string::npos);
-  // The body has no role settings: one source only.
-  EXPECT_EQ(domain_config(7, NetworkDef{}).find(','), std::string::npos);
-}
-
-// The radio's groups over multicast: discovery by multicast, data unicast.
-TEST(DdsConfigTest, ARoleMayAllowMulticastForDiscoveryOnly) {
-  NetworkDef net = radio_network(NetworkDef{});
-  net.multicast = true;
-  net.role_allow_multicast = "spdp";
-  const std::string xml = domain_config(7, net);
-  const size_t role = xml.find(",<CycloneDDS>");
-  ASSERT_NE(role, std::string::npos);
-  EXPECT_NE(xml.find("<AllowMulticast>true</AllowMulticast>"), std::string::npos);
-  EXPECT_NE(xml.find("<General><AllowMulticast>spdp</AllowMulticast>", role), std::string::npos);
-  // No numbered ports with multicast: any number of participants.
-  EXPECT_NE(xml.find("<ParticipantIndex>none</ParticipantIndex>"), std::string::npos);
-  EXPECT_EQ(xml.find("MaxAutoParticipantIndex"), std::string::npos);
-}
-
-TEST(DdsConfigTest, AGivenFileKeepsTheRadiosSettingsAndLosesItsSharedMemory) {
-  NetworkDef given;
-  given.config_xml = "<?xml version=\"1.0\"?><!-- a, b --><CycloneDDS><Domain id=\"any\">"
-                     "<SharedMemory><Enable>true</Enable></SharedMemory></Domain></CycloneDDS>";
-  EXPECT_EQ(domain_config(7, given), given.config_xml);
-  const std::string radio = domain_config(7, radio_network(given), 300);
-  EXPECT_EQ(radio.rfind(given.config_xml, 0), 0u);
-  EXPECT_NE(radio.find("<FragmentSize>62000B</FragmentSize>"), std::string::npos);
-  EXPECT_NE(radio.find("<SharedMemory><Enable>false</Enable></SharedMemory>"), std::string::npos);
-}
-
-TEST(DdsConfigTest, CycloneAcceptsTheLayeredConfigurations) {
-  // Cyclone parses both sources (an unknown element or a clash fails here).
-  NetworkDef given;
-  given.config_xml = "<?xml version=\"1.0\"?><!-- a, b --><CycloneDDS><Domain id=\"any\">"
-                     "<General><FragmentSize>4000B</FragmentSize></General></Domain></CycloneDDS>";
-  NetworkDef loopback, lan;
-  ASSERT_TRUE(util::read_file(SWARM_LAUNCH_DIR "/cyclonedds-loopback.xml", &loopback.config_xml));
-  ASSERT_TRUE(util::read_file(SWARM_LAUNCH_DIR "/cyclonedds-lan.xml", &lan.config_xml));
-  NetworkDef multicast;
-  multicast.multicast = true;
-  for (const NetworkDef& net : {radio_network(NetworkDef{}), radio_network(given), NetworkDef{},
-                                loopback, radio_network(loopback), lan, radio_network(lan),
-                                multicast, radio_network(multicast)}) {
-    const std::string xml = domain_config(157, net, 100);
-    const dds_entity_t d = dds_create_domain(157, xml.c_str());
-    ASSERT_GT(d, 0) << xml;
-    EXPECT_EQ(dds_delete(d), DDS_RETCODE_OK);
-  }
 }
 
 }  // namespace

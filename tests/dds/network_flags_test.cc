@@ -56,6 +56,23 @@ TEST(NetworkFlagsTest, AConfigurationMustBeARegularFileOfBoundedSize) {
             "--dds-config /: is a folder, not a Cyclone configuration");
 }
 
+// Issue 33: a run's name, from the flag or $SWARM_RUN, refused with the
+// flag and the value when a partition could not carry it.
+TEST(NetworkFlagsTest, TheRunComesFromTheFlagOrSwarmRunAndMustBePlain) {
+  uint32_t d = 0;
+  NetworkDef net;
+  EXPECT_EQ(load_network_flags(parsed({}), &d, &net), "");
+  EXPECT_EQ(net.run, "");
+  ::setenv("SWARM_RUN", "from-env", 1);
+  EXPECT_EQ(load_network_flags(parsed({}), &d, &net), "");
+  EXPECT_EQ(net.run, "from-env");
+  EXPECT_EQ(load_network_flags(parsed({"--run", "from_flag"}), &d, &net), "");
+  EXPECT_EQ(net.run, "from_flag");
+  ::unsetenv("SWARM_RUN");
+  EXPECT_EQ(load_network_flags(parsed({"--run", "a*"}), &d, &net),
+            "--run 'a*' may hold only letters, digits, '_' and '-'");
+}
+
 TEST(NetworkFlagsTest, SecurityComesFromTheFlagOrSwarmSecure) {
   uint32_t d = 0;
   NetworkDef net;

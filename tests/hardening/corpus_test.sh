@@ -73,8 +73,10 @@ for p in swarm_run world_server robot_node monitor; do
 done
 for p in world_server robot_node monitor; do
   want 2 "--domain" "$BIN/$p" --domain 300
+  want 2 "--run 'a*b' may hold only" "$BIN/$p" --run 'a*b'
 done
 want 2 "--domain" "$BIN/swarm_inspect" ls --domain 300
+want 2 "--run 'r.1' may hold only" "$BIN/swarm_inspect" ls --run r.1
 want 1 "File name too long" "$BIN/swarm_run" --ticks 100 --out "$(head -c 300 /dev/zero | tr '\0' d)/x/$(head -c 300 /dev/zero | tr '\0' e)"
 want 2 "--deadline-ms" "$BIN/world_server" --deadline-ms 0
 # One message per flag, naming the flag, its range and the value (issue 33).
@@ -144,6 +146,8 @@ L=(bash "$SRC/launch/swarm_launch.sh" --bin "$(dirname "$BIN")")
 want 2 "--robots 100000: must be in [1, 1000]" "${L[@]}" --robots 100000 --out "$W/l1"
 want 2 "--radio-loss 5000: per mille" "${L[@]}" --robots 2 --radio-loss 5000 --out "$W/l2"
 want 2 "--robots after --" "${L[@]}" --robots 2 --out "$W/l3" -- --robots 3
+want 2 "--run after --" "${L[@]}" --robots 2 --out "$W/l5" -- --run x
+want 2 "--run a?: letters, digits" "${L[@]}" --robots 2 --out "$W/l6" --run 'a?'
 want 1 "robot-0 failed (exit 2) before the world ended" "${L[@]}" --robots 1 --domain 94 --out "$W/l4" \
   --gossip-groups 0 -- --ticks 1000
 
@@ -188,7 +192,7 @@ spoil vtext; rm -f "$W/vtext/view.pb.zst"; echo "robots: 5" >"$W/vtext/view.pb";
 # --- hostile traffic and kills: counted by their own tests (see above).
 multiprocess=(rogue:frame-ahead rogue:frame-near-2^64 rogue:finished-ahead rogue:report-past-run
   rogue:report-ahead rogue:report-fitness rogue:genome-fitness kill:world kill:monitor kill:robot
-  kill:2-of-8-robots stop:robot stop:world kill:monitor-3-times)
+  kill:2-of-8-robots stop:robot stop:world kill:monitor-3-times stop:4-ways two-runs-one-domain)
 
 echo "corpus: $n inputs here and ${#multiprocess[@]} in the multi-process tests; $crashes crashes, $hangs hangs, $silent accepted, $wrong with another exit status, $vague vague"
 [ $((crashes + hangs + silent + wrong + vague)) -eq 0 ]

@@ -22,6 +22,8 @@ swarm_mp_test(ADuplicateIdIsRefused duplicate_id_test.sh 208)
 swarm_mp_test(AKilledWorldEndsEveryProcessWithAReason world_killed_test.sh 210)
 # SIGTERM stops of 10 robots: robots first, at once, in discovery, in a checkpoint.
 swarm_mp_test(StopsOfEveryKindEndEveryProcessCleanly stop_storm_test.sh 212)
+# Two swarms on one domain, each with a --run of its own.
+swarm_mp_test(TwoRunsOnOneDomainNeverMix two_runs_test.sh 216)
 swarm_mp_test(HalfTheRadioLostTheOverlayHolds gossip_loss_test.sh 214)
 swarm_mp_test(APartitionOverDdsSplitsTheOverlayAndItHeals partition_test.sh 186)
 swarm_mp_test(TwoOfEightCrashedTheirItemsAgeOutTheyRejoin crash_restart_test.sh 198)

@@ -27,8 +27,7 @@ for r in 0 1 2 3 4; do
   n=$(awk -F, -v r=$r 'NR > 1 && $1 == r' "$ev" | wc -l)
   [ "$n" -ge 30 ] || fail "robot $r reported $n evaluations"
 done
-fill=$(col "$WORK/run/timeseries.csv" mean_cache_fill)
-last_fill=$(tail -1 "$WORK/run/timeseries.csv" | cut -d, -f"$fill")
-[ "$last_fill" = 4 ] || fail "mean cache fill at the end is $last_fill, not 4"
+fill=$(last_fill "$WORK/run")
+[ "$fill" = 4 ] || fail "mean cache fill at the end is $fill, not 4"
 grep -q '"complete": true' "$WORK/run/summary.json" || fail "summary not complete"
 echo "ok: $rows reports, caches full (4 of 4 peers)"

@@ -24,7 +24,6 @@ grep -q "in network namespace swarm-" "$WORK/netns.log" || fail "no namespace an
 [ "$(pgrep -f -- "--out $out" | wc -l)" -eq 0 ] || fail "processes left behind"
 [ "$(ip netns list | sort)" = "$before" ] || fail "namespace left behind: $(ip netns list)"
 grep -q '"complete": true' "$out/summary.json" || fail "no complete summary"
-fill=$(col "$out/timeseries.csv" mean_cache_fill)
-last_fill=$(tail -1 "$out/timeseries.csv" | cut -d, -f"$fill")
-[ "$last_fill" = 2 ] || fail "mean cache fill at the end is $last_fill, not 2"
+fill=$(last_fill "$out")
+[ "$fill" = 2 ] || fail "mean cache fill at the end is $fill, not 2"
 echo "ok: multicast swarm in its own namespace, caches full, nothing left"

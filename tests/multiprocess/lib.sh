@@ -39,6 +39,8 @@ wait_pid() {
 }
 # col FILE NAME: the index (1-based) of column NAME in a CSV header
 col() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
+# last_fill RUN: the mean cache fill in the last row of RUN/timeseries.csv
+last_fill() { tail -1 "$1/timeseries.csv" | cut -d, -f"$(col "$1/timeseries.csv" mean_cache_fill)"; }
 # start_swarm CONFIG OUT [WORLD FLAGS...]: a monitor and a world server on
 # $DOMAIN writing to OUT; sets ARGS (the flags every process of the run
 # takes; start robots with "${ARGS[@]}"), MON and WORLD.
