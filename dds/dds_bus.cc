@@ -133,6 +133,14 @@ DdsBus::DdsBus(Role role, const BusDef& def)
       }
       r_join_ = create_reader(sub_, t_join_, join_qos);
       attach(r_join_);
+      {
+        // Answers to joins from any other process: a second world in this
+        // run, which the robots may join instead (said and counted).
+        Qos others;
+        others.reliable().keep_last(1).ignore_local();
+        r_join_reply_ = create_reader(sub_, t_join_reply_, others);
+        attach(r_join_reply_);
+      }
       break;
     case Role::kRobot:
       w_motor_ = create_writer(pub_, t_motor_, motor_qos);
@@ -372,6 +380,12 @@ int DdsBus::poll(int64_t timeout_ns) {
         r_join_reply_, [&](const swarm_dds_JoinReply& w, const dds_sample_info_t& info) {
           JoinSample j;
           if (auto why = from_wire(w, &j); !why.empty()) return drop(Drop::kJoin, why);
+          if (role_ == Role::kWorld) {
+            return drop_foreign(Drop::kJoin, "a second world on domain " + std::to_string(def_.domain) +
+                                                 (def_.net.run.empty() ? "" : " in run " + def_.net.run) +
+                                                 " answers this swarm's joins: give each swarm a --run (or a --domain) "
+                                                 "of its own");
+          }
           if (role_ == Role::kMonitor) {
             // The world granted robot k to the process that asked with
             // this nonce: its reports and stats are robot k's from now on.

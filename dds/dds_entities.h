@@ -89,6 +89,11 @@ class Qos {
     dds_qset_durability(q_, DDS_DURABILITY_VOLATILE);
     return *this;
   }
+  // Not matched with this participant's own writers.
+  Qos& ignore_local() {
+    dds_qset_ignorelocal(q_, DDS_IGNORELOCAL_PARTICIPANT);
+    return *this;
+  }
   Qos& transient_local() {
     dds_qset_durability(q_, DDS_DURABILITY_TRANSIENT_LOCAL);
     return *this;

@@ -128,6 +128,8 @@ TEST(DdsBusTest, FrameMotorReportAndStatusTravelBetweenRoles) {
                          [&] { return !mon.reports.empty() && !mon.statuses.empty(); }));
   EXPECT_EQ(mon.reports[0], r);
   EXPECT_EQ(mon.statuses[0].reports_total, 1u);
+  world.poll(DDS_MSECS(20));
+  EXPECT_EQ(world.foreign(Drop::kJoin), 0u);  // its own answers are not another world's
 }
 
 // Issue 33: a sample is believed for who wrote it. Motors for robot 1 from
@@ -284,6 +286,23 @@ TEST(DdsBusTest, TwoRunsOnOneDomainNeverHearEachOther) {
   EXPECT_EQ(heard_by_b, 0);
   for (const Frame& f : frames.frames) EXPECT_EQ(f.tick, 7u);
   EXPECT_EQ(robot_a.foreign(Drop::kFrame), 0u);
+}
+
+// Two worlds in one run on one domain (a user's mistake): each answers the
+// robots' joins. The world says so and counts the other's answers.
+TEST(DdsBusTest, ASecondWorldThatAnswersTheJoinsIsSaid) {
+  Roles roles(161);
+  DdsBus other(Role::kWorld, def_for(161));
+  other.on_join = [&other](uint64_t n, uint32_t i, bool ready) { other.publish_join_reply(n, i, ready); };
+  roles.start(1);
+  ASSERT_TRUE(eventually(
+      [&] {
+        roles.robot.publish_join(43, 2, false);
+        other.poll(DDS_MSECS(20));
+        roles.world.poll(DDS_MSECS(20));
+      },
+      [&] { return roles.world.foreign(Drop::kJoin) >= 1; }));
+  EXPECT_NE(roles.world.dropped_summary().find("join"), std::string::npos) << roles.world.dropped_summary();
 }
 
 // A robot that reads only its own slot: nonsense elsewhere in the frame does
