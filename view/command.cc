@@ -31,8 +31,9 @@ is waiting for a swarm or the swarm has ended.
                  only; 0.0.0.0 shows it to the network)
   --memory MB    a replay's frames held (default 1024); a longer file shows
                  every 2nd, 4th, ... frame, and says so
-  --domain N, --dds-config FILE, --multicast, --secure DIR: as for
-                 swarm_inspect (the swarm's network)
+  --domain N, --dds-config FILE, --multicast, --secure DIR, --run NAME:
+                 as for swarm_inspect (the swarm's network; without --run,
+                 every run on the domain)
 
 render draws a one-process run's arena (its view file: output { view_every: N },
 swarm_run --view-every N) without a display: cairo draws, ffmpeg encodes.

@@ -15,6 +15,18 @@ tau { fixed: 64 }
 newscast { period: 20 }
 output { sample_step: 500 window: 1000 evaluations: "all" }
 CFG
+# The inspectors start first, so that they know the domain before the
+# swarms report (a loaded machine takes seconds to discover it).
+INSPECTORS=()
+watch() {  # NAME RUN-FLAGS...: the next 6 reports' taus into $WORK/NAME.jsonl
+  local name="$1"; shift
+  start "inspect-$name" "$BIN/bin/swarm_inspect" --domain "$DOMAIN" "$@" echo swarm_report --field tau --count 6 \
+    --seconds 90 --json
+  INSPECTORS+=("$LAST_PID")
+}
+watch a --run run-a >"$WORK/a.jsonl"
+watch b --run run-b >"$WORK/b.jsonl"
+watch all >"$WORK/all.jsonl"
 declare -A WORLDS MONS
 for run in a b; do
   A=(--config "$WORK/exp.txtpb" --out "$WORK/$run" --domain "$DOMAIN" --run "run-$run")
@@ -23,13 +35,11 @@ for run in a b; do
   start "$run-world" "$BIN/bin/world_server" "${A[@]}" --quiet --deadline-ms 10000; WORLDS[$run]=$LAST_PID
   for i in 0 1 2; do start "$run-robot$i" "$BIN/bin/robot_node" "${A[@]}" --id $i; done
 done
-taus() {  # RUN-FLAGS...: the distinct taus of the next 6 reports seen
-  "$BIN/bin/swarm_inspect" --domain "$DOMAIN" "$@" echo swarm_report --field tau --count 6 --seconds 60 --json \
-    2>>"$WORK/inspect.err" | grep -o '"tau":[0-9]*' | sort -u | tr '\n' ' '
-}
-[ "$(taus --run run-a)" = '"tau":64 ' ] || fail "swarm_inspect --run run-a saw: $(taus --run run-a)"
-[ "$(taus --run run-b)" = '"tau":128 ' ] || fail "swarm_inspect --run run-b saw: $(taus --run run-b)"
-[ -n "$(taus)" ] || fail "swarm_inspect without --run saw no report ($(tail -1 "$WORK/inspect.err"))"
+for p in "${INSPECTORS[@]}"; do wait_pid "$p" 120 || fail "swarm_inspect exited $?"; done
+taus() { grep -o '"tau":[0-9]*' "$WORK/$1.jsonl" | sort -u | tr '\n' ' '; }
+[ "$(taus a)" = '"tau":64 ' ] || fail "swarm_inspect --run run-a saw: $(taus a)"
+[ "$(taus b)" = '"tau":128 ' ] || fail "swarm_inspect --run run-b saw: $(taus b)"
+[ "$(wc -l <"$WORK/all.jsonl")" -ge 6 ] || fail "swarm_inspect without --run saw $(wc -l <"$WORK/all.jsonl") reports"
 for run in a b; do
   wait_pid "${WORLDS[$run]}" 120 || fail "run $run: world_server exited $? ($(tail -2 "$WORK/$run-world.err"))"
   wait_pid "${MONS[$run]}" 30 || fail "run $run: monitor exited $? ($(tail -1 "$WORK/$run-monitor.err"))"
