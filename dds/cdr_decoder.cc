@@ -25,7 +25,7 @@ std::string alone_config() {
 struct CdrDecoder::Impl {
   struct In {
     const TopicDef* def = nullptr;
-    Entity topic;
+    Entity probe;  // holds `type`
     const ddsi_sertype* type = nullptr;
   };
   std::shared_ptr<Entity> domain;  // declared first: destroyed last
@@ -40,8 +40,7 @@ CdrDecoder::CdrDecoder(const std::vector<std::string>& topics) : impl_(std::make
   for (const auto& name : topics) {
     Impl::In i;
     i.def = find_topic(name);
-    i.topic = create_topic(m.participant, i.def->desc, name, nullptr);
-    i.type = sertype_of(m.participant, i.topic, *i.def);
+    i.type = sertype_of(m.participant, *i.def, &i.probe);
     m.in.emplace(name, std::move(i));
   }
 }

@@ -13,7 +13,7 @@ namespace swarm::dds {
 
 struct DdsReplayer::Impl {
   struct Out {
-    Entity topic, publisher, writer;
+    Entity topic, publisher, writer, probe;
     const ddsi_sertype* type = nullptr;  // the topic's, learnt by the probe
   };
   std::shared_ptr<Entity> body_dom, radio_dom;
@@ -55,7 +55,7 @@ DdsReplayer::DdsReplayer(uint32_t domain, const NetworkDef& net, const std::vect
       wq.reliable().keep_all();
     }
     o.writer = create_writer(o.publisher, o.topic, wq);
-    o.type = sertype_of(part, o.topic, *td);
+    o.type = sertype_of(part, *td, &o.probe);
     m.out.emplace(name, std::move(o));
   }
 }

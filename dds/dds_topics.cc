@@ -37,16 +37,21 @@ void decode(const ddsi_serdata* sd, const dds_topic_descriptor_t* desc, Inspecte
 
 }  // namespace
 
-const ddsi_sertype* sertype_of(const Entity& participant, const Entity& topic, const TopicDef& td) {
-  const std::string probe = "swarm_inspect.probe." + std::to_string(getpid());
+const ddsi_sertype* sertype_of(const Entity& participant, const TopicDef& td, Entity* probe_topic) {
+  // A topic of its own, which no watcher reads (a watcher of every run
+  // reads every partition, so a partition alone would not hide the zero
+  // sample): Cyclone interns a type once per domain, so the probe's type
+  // is the swarm topic's.
+  const std::string probe = "swarm_inspect_probe_" + std::to_string(getpid());
+  *probe_topic = create_topic(participant, td.desc, probe + "_" + td.name, nullptr);
   Qos probe_q;
   probe_q.partition(probe);
   Entity ppub = create_publisher(participant, &probe_q);
   Entity psub = create_subscriber(participant, &probe_q);
   Qos rq;
   rq.reliable().keep_last(1);
-  Entity pw = create_writer(ppub, topic, rq);
-  Entity pr = create_reader(psub, topic, rq);
+  Entity pw = create_writer(ppub, *probe_topic, rq);
+  Entity pr = create_reader(psub, *probe_topic, rq);
   std::vector<unsigned char> zero(td.desc->m_size, 0);
   check(dds_write(pw.get(), zero.data()), "dds_write(probe)");
   ddsi_serdata* sd = nullptr;

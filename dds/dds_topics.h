@@ -34,11 +34,12 @@ bool is_radio_topic(const std::string& topic);
 // Throws std::invalid_argument for a topic not of the swarm.
 const TopicDef* find_topic(const std::string& name);
 
-// The serialized type of `topic` (of `td`) on `participant`, to make and
-// read serialized samples with: the public API hands none out, so a sample
-// written to a reader of our own, in a partition nobody else reads, brings
-// it back. The topic holds it for as long as it lives. Throws DdsError.
-const ddsi_sertype* sertype_of(const Entity& participant, const Entity& topic, const TopicDef& td);
+// The serialized type of `td`'s topic on `participant`, to make and read
+// serialized samples with: the public API hands none out, so a sample
+// written to a reader of our own, on a probe topic of the same type that
+// nobody else reads, brings it back. `probe_topic` (the caller keeps it)
+// holds the type for as long as it lives. Throws DdsError.
+const ddsi_sertype* sertype_of(const Entity& participant, const TopicDef& td, Entity* probe_topic);
 
 // Sets out->message from `sd`, a serialized sample of `topic`, or out->why
 // when it does not decode or fails the swarm's checks.

@@ -146,6 +146,33 @@ TEST(DdsInspectTest, AReplayedSampleDecodesToWhatWasRecorded) {
   EXPECT_EQ(replay.write("swarm_status", "nonsense", DDS_SECS(5)), "a swarm_status sample that does not deserialize");
 }
 
+// The replayer learns each topic's type by writing a zero sample to a
+// reader of its own. A watcher of every run (no --run: every partition)
+// must never see it: a zero report reads as one "with tau 0". The watcher
+// is in the same process, so it matches the probe at once; the replayed
+// status comes after the probe, so the watcher has the probe's by then.
+TEST(DdsInspectTest, AWatcherOfEveryRunNeverSeesTheReplayersTypeProbe) {
+  const std::string cdr = recorded_status(170, 9);
+  ASSERT_FALSE(cdr.empty());
+  DdsInspector viewer(inspect_def(165, {"swarm_status", "swarm_report"}));
+  DdsReplayer replay(165, NetworkDef{}, {"swarm_status", "swarm_report"});
+  std::vector<std::string> seen;
+  bool status = false;
+  ASSERT_TRUE(eventually(
+      [&] {
+        ASSERT_EQ(replay.write("swarm_status", cdr, DDS_SECS(5)), "");
+        viewer.poll(DDS_MSECS(50), [&](const InspectedSample& s) {
+          if (auto* st = std::get_if<WorldStatus>(&s.message); st && st->tick == 9) {
+            status = true;
+          } else {
+            seen.push_back(s.topic + ": " + s.why);
+          }
+        });
+      },
+      [&] { return status; }));
+  EXPECT_EQ(seen, std::vector<std::string>{});
+}
+
 // A reliable reader whose history is full blocks the replay's writer: the
 // replay waits for it (past the writer's 100 ms of blocking) and, when it
 // takes nothing for the whole patience, says so instead of going on as if
