@@ -15,6 +15,7 @@
 # On every host, with the same list of hosts in the same order:
 #   export SWARM_PEER_1=host-a SWARM_PEER_2=host-b SWARM_DDS_INTERFACE=eth0
 #   export SWARM_ROBOTS=50 SWARM_DOMAIN=20      (the whole swarm's robots)
+#   export SWARM_RUN=exp1                       (one name on every host)
 # host-a:  docker/compose.sh -f docker/compose.multihost.yaml --profile world up
 # host-b:  docker/compose.sh -f docker/compose.multihost.yaml --profile robots up --scale robot=50
 # (robots may be split over hosts: --scale robot=25 on two hosts). The
@@ -33,6 +34,9 @@ x-swarm: &swarm
     # DDS Security: docker/compose.sh sets it to the mounted folder when
     # SWARM_SECURITY names one on the host; empty, no security.
     SWARM_SECURE: "${SWARM_SECURE:-}"
+    # The run's name (partitions of its own: another swarm on the domain
+    # never mixes in); docker/compose.sh draws one for the one-host file.
+    SWARM_RUN: "${SWARM_RUN:-}"
     # Read by Cyclone when it expands the peers file.
     SWARM_DDS_INTERFACE: "${SWARM_DDS_INTERFACE:-lo}"
     SWARM_PEER_1: "${SWARM_PEER_1:-localhost}"

@@ -53,6 +53,16 @@ for a in "${args[@]}"; do
   case "$a" in -f|--file|--file=*) has_file=1 ;; esac
 done
 [ $has_file -eq 1 ] || args=(-f "$here/compose.yaml" "${args[@]}")
+# A run of its own for the one-host swarm, as the launcher gives (the
+# multi-host file wants one name on every host: SWARM_RUN, set by the user).
+case " $* " in
+  *" up "*|*" run "*)
+    if [ $has_file -eq 0 ] && [ -z "${SWARM_RUN:-}" ]; then
+      SWARM_RUN="run-$(od -An -N4 -tx4 /dev/urandom | tr -d ' ')"
+      export SWARM_RUN
+      echo "compose: run $SWARM_RUN" >&2
+    fi ;;
+esac
 
 if command -v docker >/dev/null && timeout 10 docker info >/dev/null 2>&1; then
   exec docker-compose "${args[@]}"

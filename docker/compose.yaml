@@ -15,6 +15,8 @@
 #   SWARM_ROBOTS        robots (5); also the robot service's replicas
 #   SWARM_TICKS         ticks (20000)
 #   SWARM_DOMAIN        DDS domain id of the body, the radio uses the next (0)
+#   SWARM_RUN           the run's name (docker/compose.sh draws run-<hex> for
+#                       `up` and prints it; letters, digits, _ and -)
 #   SWARM_DDS_CONFIG    Cyclone XML on the host (launch/cyclonedds-loopback.xml)
 #   SWARM_USER          uid:gid the programs run as; the run folder must be
 #                       writable by it (1000:1000, the image's user)
@@ -39,6 +41,9 @@ x-swarm: &swarm
     # DDS Security: docker/compose.sh sets it to the mounted folder when
     # SWARM_SECURITY names one on the host; empty, no security.
     SWARM_SECURE: "${SWARM_SECURE:-}"
+    # The run's name (partitions of its own: another swarm on the domain
+    # never mixes in); docker/compose.sh draws one for the one-host file.
+    SWARM_RUN: "${SWARM_RUN:-}"
   volumes:
     - ${SWARM_EXPERIMENT:-./experiment.txtpb}:/etc/swarm/experiment.txtpb:ro
     - ${SWARM_DDS_CONFIG:-../launch/cyclonedds-loopback.xml}:/etc/swarm/dds.xml:ro

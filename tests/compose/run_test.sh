@@ -30,7 +30,7 @@ if [ $rc -ne 0 ] && grep -q "object has no attribute 'log_stream'" "$WORK/up.log
   # logs and files below.
   echo "docker-compose's log printer crashed; the run is judged by its logs and files" >&2
   for c in $($ENGINE ps -q --filter "label=com.docker.compose.project=$PROJECT"); do timeout 120 $ENGINE wait "$c" >/dev/null; done
-  "$COMPOSE" -p "$PROJECT" logs --no-color >"$WORK/up.log" 2>&1
+  "$COMPOSE" -p "$PROJECT" logs --no-color >>"$WORK/up.log" 2>&1
   rc=0
 fi
 if [ $rc -ne 0 ]; then
@@ -38,6 +38,10 @@ if [ $rc -ne 0 ]; then
   fail "compose up exited $rc"
 fi
 grep -q "world_server: 20000 ticks" "$WORK/up.log" || fail "no end line of the world in the log"
+# compose.sh drew the run a name of its own, and the world is in it.
+run=$(sed -n 's/^compose: run \(run-[0-9a-f]*\)$/\1/p' "$WORK/up.log" | head -1)
+[ -n "$run" ] || fail "compose.sh named no run"
+grep -q "world_server: domain $DOMAIN, run $run" "$WORK/up.log" || fail "the world is not in run $run"
 sum="$WORK/out/summary.json"
 ts="$WORK/out/timeseries.csv"
 [ -f "$sum" ] && [ -f "$ts" ] || fail "no summary.json or timeseries.csv in the run folder: $(ls "$WORK/out")"
