@@ -63,10 +63,8 @@ int main(int argc, char** argv) {
     std::cerr << "robot_node: " << why << "\n";
     return 2;
   }
-  // A secure robot presents robot-<id>'s certificate, or without --id the
-  // robots' shared one (launch/make_security.sh).
-  const std::string identity = def.id == Joiner::kAnyId ? std::string("robot") : "robot-" + std::to_string(def.id);
-  if (!dds::set_security_identity("robot_node", identity, &net, std::cerr)) return 2;
+  // A secure robot presents robot-<id>'s certificate; a compose replica claims an id first.
+  if (!dds::set_robot_security_identity(robots, setup.out_dir + "/robots", &def.id, &net, std::cerr)) return 2;
   // The log opens once the id is known (after the join): its folder is checked now.
   const std::string log_dir = flags.has("log") ? std::filesystem::path(flags.get("log")).parent_path().string()
                                                : setup.out_dir + "/robots";
@@ -78,7 +76,8 @@ int main(int argc, char** argv) {
 
   try {
     dds::DdsBus bus(swarm::Role::kRobot, {dds::body_domain(domain), net, robots, true,
-                                          swarm::format_identity(swarm::this_process("robot")), setup.world.plants.most()});
+                                          swarm::format_identity(swarm::this_process("robot")),
+                                          setup.world.plants.most(), def.id});
     swarm::robot::RobotProcessEnv env;
     // The radio, once it has discovered the swarm (DdsRadio::ready()): with a
     // writer per destination, discovering the 2 x N x (N-1) gossip endpoints

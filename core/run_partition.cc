@@ -1,5 +1,7 @@
 #include "core/run_partition.h"
 
+#include "core/messages.h"
+
 namespace swarm {
 
 std::string run_name_problem(const std::string& run) {
@@ -36,7 +38,34 @@ std::vector<std::string> watched_partitions(const std::string& run, const std::v
 
 std::vector<std::string> watched_body_partitions(const std::string& run) {
   if (run.empty()) return {"*"};
-  return {run};
+  return {run, in_run(run, "from.*")};
+}
+
+std::string speaker_partition(const std::string& run, uint32_t robot) {
+  return in_run(run, robot == kAnyRobotId ? std::string("from.any") : "from." + std::to_string(robot));
+}
+
+std::string replay_speaker_partition(const std::string& run) { return in_run(run, "from.replay"); }
+
+std::vector<std::string> speakers_partitions(const std::string& run) { return {in_run(run, "from.*")}; }
+
+uint32_t robot_named(const std::string& run, const std::vector<std::string>& partitions) {
+  const std::string prefix = in_run(run, "from.");
+  uint32_t named = kNamesNoRobot;
+  for (const std::string& p : partitions) {
+    if (p.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = p.substr(prefix.size());
+    if (rest == "any" || rest == "replay") continue;
+    // A robot's id as speaker_partition writes it: 1 to 9 digits, no
+    // leading zero.
+    const bool number = !rest.empty() && rest.size() <= 9 && (rest[0] != '0' || rest.size() == 1) &&
+                        rest.find_first_not_of("0123456789") == std::string::npos;
+    if (!number) return kNamesUnclear;
+    const auto k = static_cast<uint32_t>(std::stoul(rest));
+    if (named != kNamesNoRobot && named != k) return kNamesUnclear;
+    named = k;
+  }
+  return named;
 }
 
 }  // namespace swarm

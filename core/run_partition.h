@@ -3,10 +3,15 @@
 // a --run of its own (launch/swarm_launch.sh draws one), never hear each
 // other. Every endpoint of a run is in partitions named for it: the body's
 // topics in "<run>", the gossip in "<run>.robot.<k>" and "<run>.group.<g>".
+// What a robot speaks on the body (motors, reports, joins, stats) is in a
+// partition that names it, "<run>.from.<k>" ("<run>.from.any" before a
+// free id is granted): DDS Security grants robot k's certificate that one
+// partition, and the receivers check the robot a sample claims against it.
 // No run ("") is the default partition and the bare gossip names, as a
 // swarm started without one has always used. Pure: the DDS edge sets these
 // names on its publishers and subscribers.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -25,5 +30,25 @@ std::vector<std::string> body_partitions(const std::string& run);
 // "*.<name>"; for the body "*", which also matches the default partition).
 std::vector<std::string> watched_partitions(const std::string& run, const std::vector<std::string>& names);
 std::vector<std::string> watched_body_partitions(const std::string& run);
+
+// The partition robot `robot` speaks in ("<run>.from.<k>"; kAnyRobotId:
+// "<run>.from.any"); a replay's is "<run>.from.replay".
+std::string speaker_partition(const std::string& run, uint32_t robot);
+std::string replay_speaker_partition(const std::string& run);
+// What the world and the monitor read robots' samples from: every
+// speaker's partition of the run ("<run>.from.*").
+std::vector<std::string> speakers_partitions(const std::string& run);
+// The robot that a writer in `partitions` (of `run`) may speak for:
+// kNamesNoRobot if none names one (a free id's, a replay's, or no speaker's
+// partition at all); kNamesUnclear if they name more than one, or hold a
+// speaker's partition that is no robot's ("<run>.from.2.from.1", which a
+// grant of "*.from.1" allows: believed for no robot).
+inline constexpr uint32_t kNamesNoRobot = 0xFFFFFFFFu;
+inline constexpr uint32_t kNamesUnclear = 0xFFFFFFFEu;
+uint32_t robot_named(const std::string& run, const std::vector<std::string>& partitions);
+// Whether a writer whose partitions named `named` may speak for `robot`:
+// yes if they name it or name none (trust then rests on the writer alone,
+// core/sender_binding.h).
+inline bool may_speak_for(uint32_t named, uint32_t robot) { return named == kNamesNoRobot || named == robot; }
 
 }  // namespace swarm

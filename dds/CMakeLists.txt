@@ -14,6 +14,7 @@ add_library(swarm_dds STATIC
   wire_join.cc
   wire_view.cc
   dds_bus.cc
+  dds_bus_write.cc
   dds_radio.cc
   dds_topics.cc
   dds_inspector.cc

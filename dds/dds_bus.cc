@@ -56,7 +56,7 @@ BodyQos::BodyQos() {
 }
 
 DdsBus::DdsBus(Role role, const BusDef& def)
-    : role_(role), def_(def), robots_(def.robots), bound_nonce_(def.robots, 0) {
+    : role_(role), def_(def), sender_of_(def.net.run), robots_(def.robots), bound_nonce_(def.robots, 0) {
   domain_ = acquire_domain(def.domain, domain_config(def.domain, def.net));
   Qos pq;
   if (!def.identity.empty()) pq.user_data(def.identity);
@@ -70,6 +70,15 @@ DdsBus::DdsBus(Role role, const BusDef& def)
   if (!def.net.run.empty()) gq.partitions(body_partitions(def.net.run));
   pub_ = create_publisher(participant_, &gq);
   sub_ = create_subscriber(participant_, &gq);
+  if (role == Role::kRobot) {
+    Qos sq;
+    sq.partition(speaker_partition(def.net.run, def.robot_id));
+    speak_pub_ = create_publisher(participant_, &sq);
+  } else {
+    Qos sq;
+    sq.partitions(speakers_partitions(def.net.run));
+    speakers_sub_ = create_subscriber(participant_, &sq);
+  }
 
   Qos topic_qos;
   topic_qos.reliable().volatile_durability();
@@ -104,10 +113,10 @@ DdsBus::DdsBus(Role role, const BusDef& def)
 
   auto attach = [this](const Entity& r) { waitset_->attach_reader(r); };
   // A reader whose samples are handled in Cyclone's listener.
-  auto listened = [&](const Entity& topic, const Qos& qos) {
+  auto listened = [&](const Entity& sub, const Entity& topic, const Qos& qos) {
     dds_listener_t* l = dds_create_listener(this);
     dds_lset_data_available(l, &DdsBus::on_data_available);
-    const dds_entity_t r = dds_create_reader(sub_.get(), topic.get(), qos.get(), l);
+    const dds_entity_t r = dds_create_reader(sub.get(), topic.get(), qos.get(), l);
     dds_delete_listener(l);
     check(r, "dds_create_reader(listener)");
     return Entity(r);
@@ -126,12 +135,12 @@ DdsBus::DdsBus(Role role, const BusDef& def)
         w_view_ = create_writer(pub_, t_view_, view_qos);
       }
       if (def.listeners) {
-        r_motor_ = listened(t_motor_, motor_qos);
+        r_motor_ = listened(speakers_sub_, t_motor_, motor_qos);
       } else {
-        r_motor_ = create_reader(sub_, t_motor_, motor_qos);
+        r_motor_ = create_reader(speakers_sub_, t_motor_, motor_qos);
         attach(r_motor_);
       }
-      r_join_ = create_reader(sub_, t_join_, join_qos);
+      r_join_ = create_reader(speakers_sub_, t_join_, join_qos);
       attach(r_join_);
       {
         // Answers to joins from any other process: a second world in this
@@ -143,11 +152,11 @@ DdsBus::DdsBus(Role role, const BusDef& def)
       }
       break;
     case Role::kRobot:
-      w_motor_ = create_writer(pub_, t_motor_, motor_qos);
-      w_report_ = create_writer(pub_, t_report_, report_qos);
-      w_join_ = create_writer(pub_, t_join_, join_qos);
+      w_motor_ = create_writer(speak_pub_, t_motor_, motor_qos);
+      w_report_ = create_writer(speak_pub_, t_report_, report_qos);
+      w_join_ = create_writer(speak_pub_, t_join_, join_qos);
       if (def.listeners) {
-        r_frame_ = listened(t_frame_, frame_qos);
+        r_frame_ = listened(sub_, t_frame_, frame_qos);
       } else {
         r_frame_ = create_reader(sub_, t_frame_, frame_qos);
         attach(r_frame_);
@@ -155,19 +164,19 @@ DdsBus::DdsBus(Role role, const BusDef& def)
       r_status_ = create_reader(sub_, t_control_, join_qos);
       r_join_reply_ = create_reader(sub_, t_join_reply_, join_qos);
       // Keyed by robot, the latest counts: cumulative, so none is missed.
-      w_stats_ = create_writer(pub_, t_stats_, join_qos);
+      w_stats_ = create_writer(speak_pub_, t_stats_, join_qos);
       attach(r_status_);
       attach(r_join_reply_);
       break;
     case Role::kMonitor:
       // Joins and the world's answers: which process is robot k.
-      r_join_ = create_reader(sub_, t_join_, join_qos);
+      r_join_ = create_reader(speakers_sub_, t_join_, join_qos);
       r_join_reply_ = create_reader(sub_, t_join_reply_, join_qos);
       attach(r_join_);
       attach(r_join_reply_);
-      r_report_ = create_reader(sub_, t_report_, report_qos);
+      r_report_ = create_reader(speakers_sub_, t_report_, report_qos);
       r_status_ = create_reader(sub_, t_status_, status_qos);
-      r_stats_ = create_reader(sub_, t_stats_, join_qos);
+      r_stats_ = create_reader(speakers_sub_, t_stats_, join_qos);
       attach(r_report_);
       attach(r_status_);
       attach(r_stats_);
@@ -224,7 +233,9 @@ int DdsBus::take_motors() {
   return take_all<swarm_dds_Motor>(r_motor_, [&](const swarm_dds_Motor& w, const dds_sample_info_t& info) {
     MotorCommand m;
     if (auto why = from_wire(w, &m); !why.empty()) return drop(Drop::kMotor, why);
-    switch (robots_.check(m.robot_id, sender_of_(r_motor_.get(), info.publication_handle), false)) {
+    const Writer from = sender_of_.writer(r_motor_.get(), info.publication_handle);
+    if (!in_partition_of(from, m.robot_id, Drop::kMotor, "motor")) return;
+    switch (robots_.check(m.robot_id, from.process, false)) {
       case SenderBinding::Verdict::kSame:
       case SenderBinding::Verdict::kFirst: break;
       case SenderBinding::Verdict::kUnbound:
@@ -261,99 +272,6 @@ std::string DdsBus::dropped_summary() const {
   return line;
 }
 
-void DdsBus::publish(const Frame& f) {
-  to_wire(f, &wire_frame_);
-  check(dds_write(w_frame_.get(), &wire_frame_.msg), "dds_write(frame)");
-}
-
-void DdsBus::publish(const MotorCommand& m) {
-  swarm_dds_Motor w{};
-  to_wire(m, &w);
-  check(dds_write(w_motor_.get(), &w), "dds_write(motor)");
-}
-
-void DdsBus::publish(const EvaluationReport& r) {
-  swarm_dds_EvaluationReport w{};
-  to_wire(r, &w);
-  check(dds_write(w_report_.get(), &w), "dds_write(report)");
-}
-
-void DdsBus::publish(const WorldStatus& s) {
-  swarm_dds_WorldStatus w{};
-  to_wire(s, &w);
-  check(dds_write(w_status_.get(), &w), "dds_write(status)");
-  if (s.finished) check(dds_write(w_control_.get(), &w), "dds_write(control)");
-}
-
-void DdsBus::publish_join(uint64_t nonce, uint32_t robot_id, bool ready) {
-  join_nonce_ = nonce;
-  swarm_dds_Join w{};
-  to_wire(JoinSample{nonce, robot_id, ready}, &w);
-  check(dds_write(w_join_.get(), &w), "dds_write(join)");
-}
-
-void DdsBus::publish_join_reply(uint64_t nonce, uint32_t robot_id, bool ready) {
-  // A grant binds the robot's id to the process that asked (taken in
-  // poll(), just before). The same ask again (a lost reply), even from
-  // another process that copied its nonce, keeps the first binding.
-  if (nonce == joining_nonce_ && robot_id < def_.robots && joining_.known() && bound_nonce_[robot_id] != nonce) {
-    robots_.bind(robot_id, joining_);
-    bound_nonce_[robot_id] = nonce;
-  }
-  swarm_dds_JoinReply w{};
-  to_wire(JoinSample{nonce, robot_id, ready}, &w);
-  check(dds_write(w_join_reply_.get(), &w), "dds_write(join reply)");
-}
-
-void DdsBus::publish(const RobotStats& s) {
-  WireRobotStats w;
-  to_wire(s, &w);
-  check(dds_write(w_stats_.get(), &w.msg), "dds_write(robot stats)");
-}
-
-void DdsBus::publish(const LockstepWindow& w) {
-  WireLockstep wire;
-  to_wire(w, &wire);
-  check(dds_write(w_lockstep_.get(), &wire.msg), "dds_write(lockstep)");
-}
-
-void DdsBus::publish(const ArenaView& v) {
-  to_wire(v, &wire_view_);
-  check(dds_write(w_view_.get(), &wire_view_.msg), "dds_write(view)");
-}
-
-void DdsBus::wait_for_acks(int64_t timeout_ns) {
-  for (const Entity* w : {&w_frame_, &w_motor_, &w_report_, &w_status_, &w_control_, &w_join_,
-                          &w_join_reply_}) {
-    if (*w) dds_wait_for_acks(w->get(), timeout_ns);
-  }
-}
-
-namespace {
-uint32_t readers_matched(const Entity& writer) {
-  dds_publication_matched_status_t st{};
-  if (!writer || dds_get_publication_matched_status(writer.get(), &st) < 0) return 0;
-  return st.current_count;
-}
-}  // namespace
-
-uint32_t DdsBus::report_readers() const { return readers_matched(w_report_); }
-uint32_t DdsBus::status_readers() const { return readers_matched(w_status_); }
-
-uint32_t DdsBus::lockstep_matched() const {
-  const bool world = role_ == Role::kWorld;
-  const Entity& w = world ? w_frame_ : w_motor_;
-  const Entity& r = world ? r_motor_ : r_frame_;
-  if (!w || !r) return 0;
-  dds_publication_matched_status_t pub{};
-  dds_subscription_matched_status_t sub{};
-  if (dds_get_publication_matched_status(w.get(), &pub) < 0 ||
-      dds_get_subscription_matched_status(r.get(), &sub) < 0) {
-    return 0;
-  }
-  return std::min(pub.current_count, sub.current_count);
-}
-
 int DdsBus::poll(int64_t timeout_ns) {
   waitset_->wait(timeout_ns);
   std::lock_guard<std::mutex> lock(mu_);
@@ -363,7 +281,13 @@ int DdsBus::poll(int64_t timeout_ns) {
     n += take_all<swarm_dds_Join>(r_join_, [&](const swarm_dds_Join& w, const dds_sample_info_t& info) {
       JoinSample j;
       if (auto why = from_wire(w, def_.robots, &j); !why.empty()) return drop(Drop::kJoin, why);
-      const SenderId from = sender_of_(r_join_.get(), info.publication_handle);
+      const Writer writer = sender_of_.writer(r_join_.get(), info.publication_handle);
+      const SenderId from = writer.process;
+      if (role_ == Role::kWorld && writer.robot != kNamesNoRobot && writer.robot != j.robot_id) {
+        // Robot k's certificate may ask for robot k only (a free id is
+        // asked from the free ids' partition).
+        return void(in_partition_of(writer, j.robot_id, Drop::kJoin, "join"));
+      }
       if (role_ == Role::kMonitor) {
         // A grant that came before this join binds its robot now.
         if (const uint32_t k = asked_.note(j.nonce, from); k != JoinAskers::kNoRobot) robots_.bind(k, from);
@@ -438,8 +362,19 @@ int DdsBus::poll(int64_t timeout_ns) {
   return n;
 }
 
+bool DdsBus::in_partition_of(const Writer& w, uint32_t robot, Drop d, const char* what) {
+  if (may_speak_for(w.robot, robot)) return true;
+  const std::string id = robot == kAnyRobotId ? std::string("any free id") : "robot " + std::to_string(robot);
+  drop_foreign(d, std::string("a ") + what + " for " + id + " from a writer in " +
+                      (w.robot == kNamesUnclear ? std::string("a partition of no one robot")
+                                                : "robot " + std::to_string(w.robot) + "'s partition"));
+  return false;
+}
+
 bool DdsBus::from_robot(dds_entity_t reader, const dds_sample_info_t& info, uint32_t robot, Drop d) {
-  const SenderId s = sender_of_(reader, info.publication_handle);
+  const Writer w = sender_of_.writer(reader, info.publication_handle);
+  if (!in_partition_of(w, robot, d, d == Drop::kReport ? "report" : "robot stats sample")) return false;
+  const SenderId s = w.process;
   if (robots_.check(robot, s, true) != SenderBinding::Verdict::kOther) return true;
   drop_foreign(d, "robot " + std::to_string(robot) + "'s, from another process than the one that joined as it");
   return false;

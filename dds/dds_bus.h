@@ -12,7 +12,11 @@
 // that answered its join; the monitor takes robot k's reports and stats only
 // from the process granted k (seen in the joins) and statuses only from the
 // first world it hears. Samples from any other process are dropped, counted by
-// topic ("from another process" in dropped_summary) and warned about.
+// topic ("from another process" in dropped_summary) and warned about. A
+// robot speaks in a partition that names it (core/run_partition.h), and a
+// sample for robot k from a writer whose partition names another robot is
+// dropped the same way: under DDS Security that binds each robot's samples
+// to its certificate.
 
 #include <array>
 #include <atomic>
@@ -51,6 +55,10 @@ struct BusDef {
   // Robot: a frame whose robot ate more plants in one tick is refused (the
   // most the run's arena holds: PlantDef::most()).
   int32_t max_plants = kMaxPlantsEaten;
+  // Robot: the id it speaks for, which names the partition of its motors,
+  // reports, joins and stats (core/run_partition.h); kAnyRobotId for one
+  // that takes a free id.
+  uint32_t robot_id = kAnyRobotId;
 };
 
 // The lockstep's readers and writers: Frame and Motor (shared with
@@ -94,6 +102,7 @@ class DdsBus : public NodeLink {
   // monitor's, an inspector's).
   uint32_t report_readers() const;
   uint32_t status_readers() const;
+  uint32_t join_readers() const;  // the world's, the monitor's
 
   // Robot: frames are checked and copied for this robot's slot only (the
   // whole frame costs 4 us of a robot's ~110 us tick, for 49 slots it never
@@ -127,6 +136,9 @@ class DdsBus : public NodeLink {
   // the world granted that id (at a join the monitor saw), or else the
   // first to speak for it (a monitor started after the joins).
   bool from_robot(dds_entity_t reader, const dds_sample_info_t& info, uint32_t robot, Drop d);
+  // World, monitor: whether the writer's partition lets it speak for
+  // `robot` (dropped and said if not).
+  bool in_partition_of(const Writer& w, uint32_t robot, Drop d, const char* what);
   int take_frames();
   int take_motors();
   static void on_data_available(dds_entity_t reader, void* arg);
@@ -135,7 +147,9 @@ class DdsBus : public NodeLink {
   BusDef def_;
   std::shared_ptr<Entity> domain_;  // declared first: destroyed last
   Entity participant_;
-  Entity pub_, sub_;  // in the run's partition; before the endpoints: deleted after them
+  // Before the endpoints: deleted after them. In the run's partition, and
+  // (a robot's writers, the readers of what robots speak) in the speakers'.
+  Entity pub_, sub_, speak_pub_, speakers_sub_;
   Entity t_frame_, t_motor_, t_report_, t_status_, t_control_, t_join_, t_join_reply_, t_stats_,
       t_lockstep_, t_view_;
   Entity w_frame_, w_motor_, w_report_, w_status_, w_control_, w_join_, w_join_reply_, w_stats_,

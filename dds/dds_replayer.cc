@@ -44,6 +44,10 @@ DdsReplayer::DdsReplayer(uint32_t domain, const NetworkDef& net, const std::vect
     Qos gq;
     if (td->radio) {
       gq.partition(in_run(net.run, "robot.replay"));
+    } else if (td->spoken) {
+      // A robot's topics, where the world and a monitor hear robots (as a
+      // writer that speaks for no robot in particular).
+      gq.partition(replay_speaker_partition(net.run));
     } else if (!net.run.empty()) {
       gq.partitions(body_partitions(net.run));
     }

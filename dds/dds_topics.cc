@@ -65,17 +65,17 @@ const ddsi_sertype* sertype_of(const Entity& participant, const TopicDef& td, En
 
 const std::vector<TopicDef>& topic_defs() {
   static const std::vector<TopicDef> defs = {
-      {"swarm_frame", &swarm_dds_Frame_desc, false},
-      {"swarm_motor", &swarm_dds_Motor_desc, false},
-      {"swarm_status", &swarm_dds_WorldStatus_desc, false},
-      {"swarm_control", &swarm_dds_WorldStatus_desc, false},
-      {"swarm_report", &swarm_dds_EvaluationReport_desc, false},
-      {"swarm_robot_stats", &swarm_dds_RobotStats_desc, false},
-      {"swarm_lockstep", &swarm_dds_LockstepWindow_desc, false},
-      {"swarm_join", &swarm_dds_Join_desc, false},
-      {"swarm_join_reply", &swarm_dds_JoinReply_desc, false},
-      {"swarm_gossip", &swarm_dds_Gossip_desc, true},
-      {"swarm_view", &swarm_dds_ArenaView_desc, false},
+      {"swarm_frame", &swarm_dds_Frame_desc, false, false},
+      {"swarm_motor", &swarm_dds_Motor_desc, false, true},
+      {"swarm_status", &swarm_dds_WorldStatus_desc, false, false},
+      {"swarm_control", &swarm_dds_WorldStatus_desc, false, false},
+      {"swarm_report", &swarm_dds_EvaluationReport_desc, false, true},
+      {"swarm_robot_stats", &swarm_dds_RobotStats_desc, false, true},
+      {"swarm_lockstep", &swarm_dds_LockstepWindow_desc, false, false},
+      {"swarm_join", &swarm_dds_Join_desc, false, true},
+      {"swarm_join_reply", &swarm_dds_JoinReply_desc, false, false},
+      {"swarm_gossip", &swarm_dds_Gossip_desc, true, false},
+      {"swarm_view", &swarm_dds_ArenaView_desc, false, false},
   };
   return defs;
 }

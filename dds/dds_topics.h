@@ -24,6 +24,7 @@ struct TopicDef {
   const char* name;
   const dds_topic_descriptor_t* desc;
   bool radio;  // on the radio's domain (D+1), else the body's (D)
+  bool spoken;  // a robot's, in its speaker's partition (core/run_partition.h)
 };
 
 // In the order the inspector lists them.

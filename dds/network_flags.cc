@@ -2,8 +2,10 @@
 
 #include <cstdlib>
 
+#include "core/messages.h"
 #include "core/run_partition.h"
 #include "util/file_io.h"
+#include "util/id_claim.h"
 #include "util/text.h"
 
 namespace swarm::dds {
@@ -62,6 +64,19 @@ bool set_security_identity(const char* program, const std::string& identity, Net
   }
   err << program << ": DDS Security on, presenting " << identity << " (" << net->security.dir << ")\n";
   return true;
+}
+
+bool set_robot_security_identity(uint32_t robots, const std::string& claims_dir, uint32_t* id, NetworkDef* net,
+                                 std::ostream& err) {
+  if (net->security.dir.empty()) return true;
+  // A robot given --id holds its claim as well, so that one without takes
+  // another.
+  const bool given = *id != kAnyRobotId;
+  if (auto why = util::claim_id(claims_dir, robots, id); !why.empty()) {
+    err << "robot_node: --secure" << (given ? "" : " without --id") << ": " << why << "\n";
+    return false;
+  }
+  return set_security_identity("robot_node", "robot-" + std::to_string(*id), net, err);
 }
 
 std::string parse_gossip_flags(const util::Flags& flags, uint32_t robots, uint32_t cache_size,

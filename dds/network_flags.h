@@ -56,6 +56,12 @@ std::string check_unicast_capacity(uint32_t robots, const NetworkDef& net);
 // (launch/make_security.sh), and says so on `err` ("<program>: DDS
 // Security on, ..."). False, with the reason on `err`, when it cannot.
 bool set_security_identity(const char* program, const std::string& identity, NetworkDef* net, std::ostream& err);
+// The same for robot_node: robot-<id>'s certificate, each of which may
+// speak for its robot only. The robot claims its id in `claims_dir`
+// (util/id_claim.h); one without an id (*id == kAnyRobotId: a compose
+// replica) claims the lowest that no running robot holds, into *id.
+bool set_robot_security_identity(uint32_t robots, const std::string& claims_dir, uint32_t* id, NetworkDef* net,
+                                 std::ostream& err);
 
 // robot_node's --gossip-writers, --gossip-groups and --max-gossip-writers
 // into `out` (defaults: groups of the newscast cache size; 64 writers, 2 x

@@ -24,7 +24,8 @@
 #   SWARM_START_TIMEOUT seconds the world waits for all robots (300)
 #   SWARM_SECURITY      a folder made by launch/make_security.sh (readable by
 #                       SWARM_USER): DDS Security on, every process presents
-#                       its certificate (the robots their shared one)
+#                       its certificate (each robot claims an id in the run
+#                       folder and presents robot-<id>'s)
 #
 # Bounded failure: every process parses the same experiment file, so a bad
 # one stops all of them at once with exit 2 and the error on the world's log

@@ -1,13 +1,17 @@
 #!/usr/bin/env bash
 # DDS Security for a swarm (docs/distributed.md, "Secure mode"): a CA, one
 # certificate per process, and the governance and permissions documents
-# signed by the CA, into DIR; the CA's key is deleted once all is signed. Only the world may write frames, statuses and
-# the end of the run; robots only motors, reports, joins, their stats and
-# gossip; the monitor and the inspector write nothing. Every authenticated
-# participant may read every topic (each process creates all the swarm's
-# topics, and Cyclone allows creating only topics granted). DDS permissions
-# grant topics, not key values: that a robot writes only its own motor and
-# report is left to the receivers' checks. Needs openssl (Debian's).
+# signed by the CA, into DIR; the CA's key is deleted once all is signed.
+# Only the world may write frames, statuses and the end of the run; the
+# monitor and the inspector write nothing; robot k writes motors, reports,
+# joins and stats only in its own partition ("from.k" of any run,
+# core/run_partition.h), which the receivers hold against the robot a
+# sample claims: a stolen robot certificate speaks for that robot only.
+# Robots without --id (compose replicas) claim an id and present its
+# certificate (util/id_claim.h). Gossip may go to any robot's partition.
+# Every authenticated participant may read every topic (each process
+# creates all the swarm's topics, and Cyclone allows creating only topics
+# granted). Needs openssl (Debian's).
 # Usage: make_security.sh DIR ROBOTS DOMAIN   (the body domain; the radio is DOMAIN+1)
 set -euo pipefail
 if [ $# -ne 3 ] || [ "${1:-}" = --help ]; then
@@ -22,9 +26,8 @@ cd "$dir"
 set -f  # topic names such as '*' are not file patterns here
 ec=(-newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes)
 openssl req -x509 "${ec[@]}" -keyout ca.key.pem -out ca.pem -days 3650 -subj "/CN=swarm CA" 2>/dev/null
-# robot: one certificate for robots started without --id (compose replicas
-# that take free ids); robot-<i>: robot i's own.
-names=(world monitor inspect robot)
+# robot-<i>: robot i's own.
+names=(world monitor inspect)
 for i in $(seq 0 $((robots - 1))); do names+=("robot-$i"); done
 for n in "${names[@]}"; do
   openssl req "${ec[@]}" -keyout "$n.key.pem" -out "$n.csr" -subj "/CN=$n" 2>/dev/null
@@ -62,19 +65,25 @@ cat >governance.xml <<XML
 </dds>
 XML
 topics() { for t in "$@"; do printf '<topic>%s</topic>' "$t"; done; }
-# grant NAME "PUBLISHED" "SUBSCRIBED" DOMAIN...
+parts() { for p in "$@"; do printf '<partition>%s</partition>' "$p"; done; }
+# rule DOMAIN "PUBLISHED" "PARTITIONS": one allow rule that publishes those
+# topics in those partitions and subscribes every topic in every partition.
+rule() {
+  local pub="$2" partitions="$3"
+  echo "      <allow_rule>"
+  echo "        <domains><id>$1</id></domains>"
+  [ -n "$pub" ] && echo "        <publish><topics>$(topics $pub)</topics><partitions>$(parts $partitions)</partitions></publish>"
+  echo "        <subscribe><topics>$(topics '*')</topics><partitions>$(parts '*')</partitions></subscribe>"
+  echo "      </allow_rule>"
+}
+# grant NAME RULES...: NAME's certificate may do what the rules allow.
 grant() {
-  local name="$1" pub="$2" sub="$3"; shift 3
-  local ids=""; for d in "$@"; do ids+="<id>$d</id>"; done
+  local name="$1"; shift
   cat <<XML
     <grant name="$name">
       <subject_name>CN=$name</subject_name>
       <validity><not_before>2020-01-01T00:00:00</not_before><not_after>2099-01-01T00:00:00</not_after></validity>
-      <allow_rule>
-        <domains>$ids</domains>
-        $( [ -n "$pub" ] && echo "<publish><topics>$(topics $pub)</topics><partitions><partition>*</partition></partitions></publish>" )
-        $( [ -n "$sub" ] && echo "<subscribe><topics>$(topics $sub)</topics><partitions><partition>*</partition></partitions></subscribe>" )
-      </allow_rule>
+$(printf '%s\n' "$@")
       <default>DENY</default>
     </grant>
 XML
@@ -83,11 +92,13 @@ XML
   echo '<?xml version="1.0" encoding="UTF-8"?>'
   echo '<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">'
   echo '  <permissions>'
-  grant world "swarm_frame swarm_status swarm_control swarm_join_reply swarm_lockstep swarm_view" "*" "$domain"
-  grant monitor "" "*" "$domain"
-  grant inspect "" "*" "$domain" "$radio"
-  for r in robot $(seq -f 'robot-%g' 0 $((robots - 1))); do
-    grant "$r" "swarm_motor swarm_report swarm_join swarm_robot_stats swarm_gossip" "*" "$domain" "$radio"
+  grant world "$(rule "$domain" "swarm_frame swarm_status swarm_control swarm_join_reply swarm_lockstep swarm_view" '*')"
+  grant monitor "$(rule "$domain" "" "")"
+  grant inspect "$(rule "$domain" "" "")" "$(rule "$radio" "" "")"
+  for i in $(seq 0 $((robots - 1))); do
+    # Robot i's partition with a run ("<run>.from.i") and without one.
+    grant "robot-$i" "$(rule "$domain" "swarm_motor swarm_report swarm_join swarm_robot_stats" "from.$i *.from.$i")" \
+      "$(rule "$radio" "swarm_gossip" '*')"
   done
   echo '  </permissions>'
   echo '</dds>'

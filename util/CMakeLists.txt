@@ -3,6 +3,7 @@
 # stop on request, text, clocks, the progress line, logging.
 add_library(swarm_util STATIC
   file_io.cc
+  id_claim.cc
   flags.cc
   logging.cc
   line_reader.cc

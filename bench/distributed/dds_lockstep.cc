@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/run_partition.h"
 #include "dds/dds_bus.h"
 #include "dds/dds_config.h"
 #include "dds/dds_entities.h"
@@ -71,7 +72,9 @@ struct Shared {
 };
 
 struct Endpoint {
-  Entity domain, participant, t_frame, t_motor, writer, reader;
+  // A robot's motors go through a publisher in its speaker's partition, the
+  // world reads them through a subscriber of every speaker's, as DdsBus does.
+  Entity domain, participant, t_frame, t_motor, speak, speakers, writer, reader;
   Endpoint(uint32_t d, bool multicast) {
     NetworkDef net;
     net.multicast = multicast;
@@ -82,10 +85,20 @@ struct Endpoint {
     t_frame = create_topic(participant, &swarm_dds_Frame_desc, "swarm_frame", &topic_qos);
     t_motor = create_topic(participant, &swarm_dds_Motor_desc, "swarm_motor", &topic_qos);
   }
+  void speak_as(uint32_t robot) {
+    Qos q;
+    q.partition(swarm::speaker_partition("", robot));
+    speak = create_publisher(participant, &q);
+  }
+  void hear_speakers() {
+    Qos q;
+    q.partitions(swarm::speakers_partitions(""));
+    speakers = create_subscriber(participant, &q);
+  }
   void listen(const Entity& topic, const Qos& qos, dds_on_data_available_fn fn, void* arg) {
     dds_listener_t* l = dds_create_listener(arg);
     dds_lset_data_available(l, fn);
-    const dds_entity_t r = dds_create_reader(participant.get(), topic.get(), qos.get(), l);
+    const dds_entity_t r = dds_create_reader((speakers ? speakers : participant).get(), topic.get(), qos.get(), l);
     dds_delete_listener(l);
     reader = Entity(check(r, "dds_create_reader"));
   }
@@ -234,7 +247,8 @@ int robot_on_bus(uint32_t id, uint32_t robots, uint32_t domain, bool multicast, 
     }
     RobotCtx ctx{id, &ep, &sh, g.get()};
     const BodyQos qos;
-    ep.writer = create_writer(ep.participant, ep.t_motor, qos.motor);
+    ep.speak_as(id);
+    ep.writer = create_writer(ep.speak, ep.t_motor, qos.motor);
     ep.listen(ep.t_frame, qos.frame, on_frame, &ctx);
     std::unique_lock<std::mutex> lock(sh.mu);
     // The world's stop frame ends us (and its death: PR_SET_PDEATHSIG).
@@ -380,6 +394,7 @@ int main(int argc, char** argv) {
     w.frame.plants_eaten = {static_cast<uint32_t>(robots), static_cast<uint32_t>(robots), eaten.data(), false};
     const BodyQos qos;
     ep.writer = create_writer(ep.participant, ep.t_frame, qos.frame);
+    ep.hear_speakers();
     ep.listen(ep.t_motor, qos.motor, on_motor, &w);
 
     const auto t_start = std::chrono::steady_clock::now();

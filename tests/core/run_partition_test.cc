@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/messages.h"
+
 namespace swarm {
 namespace {
 
@@ -33,7 +35,37 @@ TEST(RunPartitionTest, AWatcherWithoutARunReadsEveryRun) {
   EXPECT_EQ(watched_partitions("", V{"robot.*"}), (V{"robot.*", "*.robot.*"}));
   EXPECT_EQ(watched_partitions("r7", V{"robot.*"}), V{"r7.robot.*"});
   EXPECT_EQ(watched_body_partitions(""), V{"*"});
-  EXPECT_EQ(watched_body_partitions("r7"), V{"r7"});
+  EXPECT_EQ(watched_body_partitions("r7"), (V{"r7", "r7.from.*"}));
+}
+
+// A robot speaks in a partition that names it; the receivers read every
+// speaker's, and a writer's partitions say which robot it may speak for.
+TEST(RunPartitionTest, ARobotSpeaksInAPartitionThatNamesIt) {
+  EXPECT_EQ(speaker_partition("", 3), "from.3");
+  EXPECT_EQ(speaker_partition("r7", 3), "r7.from.3");
+  EXPECT_EQ(speaker_partition("r7", kAnyRobotId), "r7.from.any");
+  EXPECT_EQ(replay_speaker_partition("r7"), "r7.from.replay");
+  EXPECT_EQ(speakers_partitions(""), V{"from.*"});
+  EXPECT_EQ(speakers_partitions("r7"), V{"r7.from.*"});
+  EXPECT_EQ(robot_named("r7", V{"r7.from.3"}), 3u);
+  EXPECT_EQ(robot_named("", V{"from.1023"}), 1023u);
+  EXPECT_EQ(robot_named("r7", V{"r7", "r7.from.12"}), 12u);
+  EXPECT_EQ(robot_named("r7", V{"r7.from.3", "r7.from.3"}), 3u);
+  // Names no robot: no partition, another run's, no run's, a free id's, a
+  // replay's.
+  for (const V& none : {V{}, V{""}, V{"r7"}, V{"r8.from.3"}, V{"from.3"}, V{"r7.from.any"}, V{"r7.from.replay"}}) {
+    EXPECT_EQ(robot_named("r7", none), kNamesNoRobot) << (none.empty() ? "(none)" : none[0]);
+  }
+  // Unclear, so believed for no robot: two robots, or a speaker's partition
+  // that is no robot's (a grant of "*.from.1" allows "r7.from.2.from.1").
+  for (const V& unclear : {V{"r7.from.3", "r7.from.4"}, V{"r7.from.2.from.1"}, V{"r7.from.*"}, V{"r7.from."},
+                           V{"r7.from.03"}, V{"r7.from.3x"}, V{"r7.from.1234567890"}, V{"r7.from.3", "r7.from.x"}}) {
+    EXPECT_EQ(robot_named("r7", unclear), kNamesUnclear) << unclear[0];
+  }
+  EXPECT_TRUE(may_speak_for(3, 3));
+  EXPECT_TRUE(may_speak_for(kNamesNoRobot, 3));
+  EXPECT_FALSE(may_speak_for(4, 3));
+  EXPECT_FALSE(may_speak_for(kNamesUnclear, 3));
 }
 
 }  // namespace

@@ -132,6 +132,41 @@ TEST(DdsBusTest, FrameMotorReportAndStatusTravelBetweenRoles) {
   EXPECT_EQ(world.foreign(Drop::kJoin), 0u);  // its own answers are not another world's
 }
 
+// A robot speaks in a partition that names it (under DDS Security, all its
+// certificate may write in): what it says there for another robot is
+// dropped and counted, before trust on first use would have believed it
+// (robot 2 has not spoken yet, and the monitor trusts the first to speak).
+TEST(DdsBusTest, ARobotsPartitionLetsItSpeakForItselfOnly) {
+  BusDef one = def_for(167);
+  one.robot_id = 1;
+  DdsBus world(Role::kWorld, def_for(167)), monitor(Role::kMonitor, def_for(167)), robot(Role::kRobot, one);
+  ReportSink mon;
+  monitor.add(static_cast<ReportHandler*>(&mon));
+  std::vector<uint32_t> asked;
+  world.on_join = [&](uint64_t, uint32_t id, bool) { asked.push_back(id); };
+  EvaluationReport mine, theirs;
+  mine.robot_id = 1;
+  mine.tick = 7;
+  mine.tau = 64;
+  theirs = mine;
+  theirs.robot_id = 2;
+  ASSERT_TRUE(eventually(
+      [&] {
+        robot.publish(theirs);
+        robot.publish(mine);
+        robot.publish_join(9, 2, false);
+        robot.publish_join(8, 1, false);
+        monitor.poll(DDS_MSECS(20));
+        world.poll(DDS_MSECS(20));
+      },
+      [&] { return !mon.reports.empty() && !asked.empty(); }));
+  for (const auto& r : mon.reports) EXPECT_EQ(r.robot_id, 1u);
+  for (uint32_t id : asked) EXPECT_EQ(id, 1u);
+  EXPECT_GE(monitor.foreign(Drop::kReport), 1u);
+  EXPECT_GE(world.foreign(Drop::kJoin), 1u);
+  EXPECT_NE(monitor.dropped_summary().find("from another process"), std::string::npos);
+}
+
 // Issue 33: a sample is believed for who wrote it. Motors for robot 1 from
 // a process that did not join as it, frames and statuses from a second
 // "world", and reports for robot 1 from another process are dropped and

@@ -14,21 +14,17 @@
 namespace swarm::dds {
 namespace {
 
-// The topics of every `grant NAME "PUBLISHED" ...` line.
+// The topics of every `$(rule DOMAIN "PUBLISHED" PARTITIONS)` of a grant.
 std::set<std::string> published_in(const std::string& script) {
   std::set<std::string> out;
-  std::istringstream lines(script);
-  std::string line;
-  while (std::getline(lines, line)) {
-    const auto at = line.find("grant ");
-    if (at == std::string::npos || line.find_first_not_of(' ') != at) continue;
-    // Past the name, which may be quoted itself ("$r").
-    auto name_end = at + 6;
-    if (line[name_end] == '"') name_end = line.find('"', name_end + 1) + 1;
-    const auto open = line.find('"', line.find(' ', name_end));
-    const auto close = open == std::string::npos ? open : line.find('"', open + 1);
-    if (close == std::string::npos) continue;
-    std::istringstream topics(line.substr(open + 1, close - open - 1));
+  const std::string call = "$(rule ";
+  for (auto at = script.find(call); at != std::string::npos; at = script.find(call, at + 1)) {
+    // Past the domain ("$domain"), the topics are the next quoted words.
+    const auto domain_end = script.find('"', script.find('"', at) + 1);
+    const auto open = domain_end == std::string::npos ? domain_end : script.find('"', domain_end + 1);
+    const auto close = open == std::string::npos ? open : script.find('"', open + 1);
+    if (close == std::string::npos) break;
+    std::istringstream topics(script.substr(open + 1, close - open - 1));
     for (std::string t; topics >> t;) out.insert(t);
   }
   return out;

@@ -10,6 +10,8 @@
 //                     1e300 (not 100 plants / tau)
 //   motor             motors of robot --robot for the swarm's current tick,
 //                     from this process (not the one that joined as it)
+//   join              joins asking for robot --robot (not ready), each with a
+//                     nonce of its own, as a stranger locking it out would
 //   genome            gossip to every robot: a fresh item of robot --robot
 //                     whose genome has fitness 999,999 (under newscast's
 //                     old limit of 1e6)
@@ -33,11 +35,13 @@ using swarm::dds::DdsBus;
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kUsage = R"(usage: rogue_publisher --domain D --robots N WHAT [TICK]
-WHAT: frame TICK | finished TICK | report TICK | fitness | motor | genome
+WHAT: frame TICK | finished TICK | report TICK | fitness | motor | join | genome
 TICK: a tick, or +K: K ticks after the swarm's current one
 Options: --robot R (default 0) --count C (default 3)
   --secure DIR --identity NAME  join with NAME's certificate from DIR
                     (launch/make_security.sh; another CA's, to be refused)
+  --as K            write motors and reports in robot K's partition (a
+                    stolen robot-K certificate's); default the free ids'
   --wait S          how long to wait for the swarm's readers (default 20)
   --every-ms M      M ms between samples (default 0: at once): a rogue that
                     keeps at it is not foiled by one sample lost in discovery
@@ -92,7 +96,7 @@ bool await(F matched) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  swarm::util::Flags flags({"domain", "robots", "robot", "count", "secure", "identity", "wait", "every-ms"}, {});
+  swarm::util::Flags flags({"domain", "robots", "robot", "count", "secure", "identity", "wait", "every-ms", "as"}, {});
   if (auto err = flags.parse(argc, argv); !err.empty() || flags.help()) {
     std::cerr << (err.empty() ? "" : "rogue_publisher: " + err + "\n") << kUsage;
     return err.empty() ? 0 : 2;
@@ -115,12 +119,15 @@ int main(int argc, char** argv) {
   uint64_t wait_s = 20;
   if (flags.has("wait") && !swarm::util::parse_u64(flags.get("wait"), &wait_s)) return 2;
   g_wait_s = static_cast<double>(wait_s);
+  uint64_t as = swarm::kAnyRobotId;
+  if (flags.has("as") && !swarm::util::parse_u64(flags.get("as"), &as)) return 2;
   uint64_t every_ms = 0;
   if (flags.has("every-ms") && !swarm::util::parse_u64(flags.get("every-ms"), &every_ms)) return 2;
   const auto pace = [every_ms] {
     if (every_ms) std::this_thread::sleep_for(std::chrono::milliseconds(every_ms));  // the rogue's pace
   };
   const auto n = static_cast<uint32_t>(robots);
+  const auto speaker = static_cast<uint32_t>(as);
   const auto body = static_cast<uint32_t>(domain);
   try {
     // TICK: absolute, or +K after the swarm's tick read just before the write.
@@ -134,7 +141,7 @@ int main(int argc, char** argv) {
     if (pos.size() > 1 && pos[1][0] == '+') {
       relative = true;
       if (!swarm::util::parse_u64(pos[1].substr(1), &offset)) return 2;
-    } else if (!relative && (pos.size() < 2 || !swarm::util::parse_u64(pos[1], &tick))) {
+    } else if (!relative && what != "join" && (pos.size() < 2 || !swarm::util::parse_u64(pos[1], &tick))) {
       std::cerr << kUsage;
       return 2;
     }
@@ -171,7 +178,7 @@ int main(int argc, char** argv) {
       }
       bus.wait_for_acks(DDS_SECS(10));  // bounded; every matched reader has it then
     } else if (what == "report" || what == "fitness") {
-      DdsBus bus(swarm::Role::kRobot, {body, net, n, false, "role=rogue"});
+      DdsBus bus(swarm::Role::kRobot, {body, net, n, false, "role=rogue", swarm::dds::kMaxPlantsEaten, speaker});
       // The monitor's report reader must know our writer: what we write
       // before, and then leave, it never sees.
       if (!await([&] { return bus.report_readers() >= 1; })) return 1;
@@ -189,7 +196,7 @@ int main(int argc, char** argv) {
       }
       bus.wait_for_acks(DDS_SECS(10));  // bounded; every matched reader has it then
     } else if (what == "motor") {
-      DdsBus bus(swarm::Role::kRobot, {body, net, n, false, "role=rogue"});
+      DdsBus bus(swarm::Role::kRobot, {body, net, n, false, "role=rogue", swarm::dds::kMaxPlantsEaten, speaker});
       if (!await([&] { return bus.lockstep_matched() >= 1; })) return 1;
       for (uint64_t i = 0; i < count; ++i) {
         swarm::MotorCommand m;
@@ -200,6 +207,14 @@ int main(int argc, char** argv) {
         pace();
       }
       bus.wait_for_acks(DDS_SECS(10));  // bounded; the world has them then
+    } else if (what == "join") {
+      DdsBus bus(swarm::Role::kRobot, {body, net, n, false, "role=rogue", swarm::dds::kMaxPlantsEaten, speaker});
+      if (!await([&] { return bus.join_readers() >= 1; })) return 1;
+      for (uint64_t i = 0; i < count; ++i) {
+        bus.publish_join(0xBAD0000 + i, static_cast<uint32_t>(robot), false);
+        bus.wait_for_acks(DDS_SECS(10));  // keep-last 1: each is delivered before the next
+        pace();
+      }
     } else if (what == "genome") {
       swarm::dds::RadioDef def;
       def.domain = swarm::dds::radio_domain(body);
