@@ -60,8 +60,9 @@ std::vector<std::string> gossip_partitions(uint32_t receivers, uint32_t groups) 
   const auto add = [&out](std::string p) {
     if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(std::move(p));
   };
-  for (uint32_t k = 0; k < receivers; ++k) add(partition_name(false, k));
-  for (uint32_t k = 0; k < receivers && groups > 0; ++k) add(partition_name(true, k % groups));
+  // Each sender writes in a partition of its own within these.
+  for (uint32_t k = 0; k < receivers; ++k) add(partition_name(false, k) + ".from.*");
+  for (uint32_t k = 0; k < receivers && groups > 0; ++k) add(partition_name(true, k % groups) + ".from.*");
   return out;
 }
 

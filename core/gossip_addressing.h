@@ -57,8 +57,9 @@ struct GossipAddressing {
 
 // The partitions that carry the gossip to robots 0 .. receivers-1 (0: to
 // every robot): theirs (kAll, kCache) and their groups' in a swarm whose
-// robots address it in `groups` groups (kGroups). What the inspector reads:
-// a partition no writer uses costs nothing.
+// robots address it in `groups` groups (kGroups), each sender's within
+// them ("robot.3.from.*"). What the inspector reads: a partition no writer
+// uses costs nothing.
 std::vector<std::string> gossip_partitions(uint32_t receivers, uint32_t groups);
 
 }  // namespace swarm

@@ -49,12 +49,19 @@ std::string replay_speaker_partition(const std::string& run) { return in_run(run
 
 std::vector<std::string> speakers_partitions(const std::string& run) { return {in_run(run, "from.*")}; }
 
-uint32_t robot_named(const std::string& run, const std::vector<std::string>& partitions) {
-  const std::string prefix = in_run(run, "from.");
+std::string from_robot(const std::string& partition, uint32_t robot) {
+  return partition + ".from." + std::to_string(robot);
+}
+
+std::string from_any_robot(const std::string& partition) { return partition + ".from.*"; }
+
+uint32_t robot_named(const std::vector<std::string>& partitions) {
   uint32_t named = kNamesNoRobot;
   for (const std::string& p : partitions) {
-    if (p.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::string rest = p.substr(prefix.size());
+    size_t at = p.rfind("from.");
+    while (at != std::string::npos && at > 0 && p[at - 1] != '.') at = p.rfind("from.", at - 1);
+    if (at == std::string::npos) continue;
+    const std::string rest = p.substr(at + 5);
     if (rest == "any" || rest == "replay") continue;
     // A robot's id as speaker_partition writes it: 1 to 9 digits, no
     // leading zero.

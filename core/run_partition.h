@@ -38,14 +38,20 @@ std::string replay_speaker_partition(const std::string& run);
 // What the world and the monitor read robots' samples from: every
 // speaker's partition of the run ("<run>.from.*").
 std::vector<std::string> speakers_partitions(const std::string& run);
-// The robot that a writer in `partitions` (of `run`) may speak for:
-// kNamesNoRobot if none names one (a free id's, a replay's, or no speaker's
-// partition at all); kNamesUnclear if they name more than one, or hold a
-// speaker's partition that is no robot's ("<run>.from.2.from.1", which a
-// grant of "*.from.1" allows: believed for no robot).
+// A partition of robot `robot`'s own within `partition` (the gossip it
+// sends to a group: "<run>.group.g.from.<k>"), and the pattern of every
+// robot's there ("<run>.group.g.from.*").
+std::string from_robot(const std::string& partition, uint32_t robot);
+std::string from_any_robot(const std::string& partition);
+// The robot that a writer in `partitions` may speak for: the number after
+// the last "from." of each (what a grant of "*.from.<k>" allows, so also
+// "<run>.from.2.from.1" is robot 1's). kNamesNoRobot if none names one (a
+// free id's "from.any", a replay's "from.replay", or no "from." at all);
+// kNamesUnclear if they name more than one, or a "from." is followed by
+// something else (a pattern, a number with a leading zero).
 inline constexpr uint32_t kNamesNoRobot = 0xFFFFFFFFu;
 inline constexpr uint32_t kNamesUnclear = 0xFFFFFFFEu;
-uint32_t robot_named(const std::string& run, const std::vector<std::string>& partitions);
+uint32_t robot_named(const std::vector<std::string>& partitions);
 // Whether a writer whose partitions named `named` may speak for `robot`:
 // yes if they name it or name none (trust then rests on the writer alone,
 // core/sender_binding.h).

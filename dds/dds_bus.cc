@@ -56,7 +56,7 @@ BodyQos::BodyQos() {
 }
 
 DdsBus::DdsBus(Role role, const BusDef& def)
-    : role_(role), def_(def), sender_of_(def.net.run), robots_(def.robots), bound_nonce_(def.robots, 0) {
+    : role_(role), def_(def), robots_(def.robots), bound_nonce_(def.robots, 0) {
   domain_ = acquire_domain(def.domain, domain_config(def.domain, def.net));
   Qos pq;
   if (!def.identity.empty()) pq.user_data(def.identity);

@@ -38,7 +38,8 @@ uint64_t count_gossip_endpoints(Entity& builtin, uint64_t* known, const char* wh
 std::string to_string(const RadioCounters& c) {
   return std::to_string(c.sent) + " sent, " + std::to_string(c.received) + " received; dropped " +
          std::to_string(c.dropped_queue) + " queue full, " + std::to_string(c.dropped_decode) +
-         " undecodable, " + std::to_string(c.dropped_foreign) + " foreign; " +
+         " undecodable, " + std::to_string(c.dropped_foreign) + " foreign, " +
+         std::to_string(c.dropped_sender) + " as another robot; " +
          std::to_string(c.writers_made) + " writers made, " + std::to_string(c.writers_evicted) +
          " evicted";
 }
@@ -76,7 +77,7 @@ DdsRadio::DdsRadio(uint32_t self, const RadioDef& def)
   tq.best_effort();
   topic_ = create_topic(participant_, &swarm_dds_Gossip_desc, kTopic, &tq);
   Qos sq;
-  sq.partition(in_run(def_.net.run, def_.partition(def_.group_of(self))));
+  sq.partition(from_any_robot(in_run(def_.net.run, def_.partition(def_.group_of(self)))));
   subscriber_ = create_subscriber(participant_, &sq);
   Qos rq;
   rq.best_effort().keep_last(32);
@@ -212,7 +213,7 @@ Entity& DdsRadio::writer_for(uint32_t group) {
     ++counters_.writers_evicted;
   }
   Qos pq;
-  pq.partition(in_run(def_.net.run, def_.partition(group)));
+  pq.partition(from_robot(in_run(def_.net.run, def_.partition(group)), self_));
   Entity pub = create_publisher(participant_, &pq);
   Qos wq;
   wq.best_effort().keep_last(8);
@@ -249,18 +250,21 @@ void DdsRadio::take(dds_entity_t reader) {
     }
     for (dds_return_t i = 0; i < n; ++i) {
       uint32_t dest = 0;
-      if (info[i].valid_data && gossip_destination(sd[i], &dest) && dest == self_) decode(sd[i]);
+      if (info[i].valid_data && gossip_destination(sd[i], &dest) && dest == self_) {
+        decode(sd[i], reader, info[i].publication_handle);
+      }
       ddsi_serdata_unref(sd[i]);
     }
     if (static_cast<uint32_t>(n) < kBatch) return;
   }
 }
 
-void DdsRadio::decode(const ddsi_serdata* sd) {
+void DdsRadio::decode(const ddsi_serdata* sd, dds_entity_t reader, dds_instance_handle_t writer) {
   GossipMessage m;
   std::string why = "it does not deserialize";
   std::lock_guard<std::mutex> rl(recv_mu_);
   if (ddsi_serdata_to_sample(sd, &recv_wire_, nullptr, nullptr)) why = from_wire(recv_wire_, def_.limits, &m);
+  const uint32_t named = why.empty() ? sender_of_.writer(reader, writer).robot : kNamesNoRobot;
   const int64_t now = util::wall_ns();
   std::lock_guard<std::mutex> lock(mu_);
   if (!why.empty()) {
@@ -269,6 +273,14 @@ void DdsRadio::decode(const ddsi_serdata* sd) {
   }
   if (m.destination != self_) {
     ++counters_.dropped_foreign;
+    return;
+  }
+  if (!may_speak_for(named, m.sender)) {
+    if (++counters_.dropped_sender == 1 || counters_.dropped_sender % 1000 == 0) {
+      spdlog::warn("gossip sample #{} dropped: sent as robot {} from a writer in {}", counters_.dropped_sender,
+                   m.sender, named == kNamesUnclear ? std::string("a partition of no one robot")
+                                                    : "robot " + std::to_string(named) + "'s partition");
+    }
     return;
   }
   // Counted as the transport delivered it, before our queue may drop it.

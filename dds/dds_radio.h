@@ -4,6 +4,9 @@
 // Addressed, not broadcast: a message to robot d is written into the
 // partition of d's group (or d's own, core/gossip_addressing.h), which only
 // the robots of that group read, and each keeps only what is addressed to it.
+// Within it, each sender writes in a partition of its own
+// ("<group's>.from.<k>", core/run_partition.h), and a message whose sender
+// is another robot than that partition names is dropped and counted.
 //
 // send() converts and writes on the caller's thread (a best-effort write
 // never blocks); Cyclone's receive thread of the radio domain takes,
@@ -26,6 +29,7 @@
 #include "dds/dds_config.h"
 #include "dds/dds_convert.h"
 #include "dds/dds_entities.h"
+#include "dds/sender_of.h"
 #include "core/gossip.h"
 #include "core/gossip_addressing.h"
 #include "core/link_stats.h"
@@ -63,13 +67,17 @@ struct RadioCounters {
   uint64_t dropped_queue = 0;    // a queue was full
   uint64_t dropped_decode = 0;   // a sample did not decode (shape limits)
   uint64_t dropped_foreign = 0;  // addressed to another robot (must not happen)
+  // Sent as another robot than the writer's partition names (issue 33:
+  // under DDS Security robot k's certificate writes gossip only as k).
+  uint64_t dropped_sender = 0;
   uint64_t writers_made = 0;     // gossip writers created (kCache: each one discovered by all)
   uint64_t writers_evicted = 0;  // deleted to stay within max_writers
 
-  uint64_t dropped() const { return dropped_queue + dropped_decode + dropped_foreign; }
+  uint64_t dropped() const { return dropped_queue + dropped_decode + dropped_foreign + dropped_sender; }
 };
-// "N sent, N received; dropped N queue full, N undecodable, N foreign; N
-// writers made, N evicted": a robot's last log line about its radio.
+// "N sent, N received; dropped N queue full, N undecodable, N foreign, N
+// as another robot; N writers made, N evicted": a robot's last log line
+// about its radio.
 std::string to_string(const RadioCounters& c);
 
 class DdsRadio : public CountingRadio {
@@ -116,7 +124,8 @@ class DdsRadio : public CountingRadio {
  private:
   static void on_data_available(dds_entity_t reader, void* arg);
   void take(dds_entity_t reader);  // every gossip sample, ours into inbox_
-  void decode(const ddsi_serdata* sd);  // one of ours
+  // One of ours, from `writer` (as `reader` matched it).
+  void decode(const ddsi_serdata* sd, dds_entity_t reader, dds_instance_handle_t writer);
   Entity& writer_for(uint32_t group);
   uint32_t matched_peers_locked() const;  // writers_mu_ held
 
@@ -141,6 +150,7 @@ class DdsRadio : public CountingRadio {
   // receive thread and, for a write of our own process, on the writer's.
   std::mutex recv_mu_;
   swarm_dds_Gossip recv_wire_{};
+  SenderOf sender_of_;  // the robot each writer's partition names (recv_mu_)
   WireGossip send_wire_;  // send()'s buffers, kept between messages (writers_mu_)
   RadioCounters counters_;
   LinkStats links_;

@@ -1,6 +1,7 @@
 #include "dds/sender_of.h"
 
 #include <cstring>
+#include <string>
 #include <vector>
 
 namespace swarm::dds {
@@ -23,7 +24,7 @@ Writer SenderOf::writer(dds_entity_t reader, dds_instance_handle_t publication) 
     }
     dds_free(names);
   }
-  w.robot = robot_named(run_, partitions);
+  w.robot = robot_named(partitions);
   dds_builtintopic_free_endpoint(e);
   if (known_.size() >= kMax) known_.clear();
   known_.emplace(publication, w);

@@ -11,7 +11,6 @@
 #include <dds/dds.h>
 
 #include <cstddef>
-#include <string>
 #include <unordered_map>
 
 #include "core/run_partition.h"
@@ -27,7 +26,6 @@ struct Writer {
 class SenderOf {
  public:
   static constexpr size_t kMax = 4096;
-  explicit SenderOf(std::string run = "") : run_(std::move(run)) {}
   // Writer `publication` as matched by `reader`; unknown if the writer is
   // no longer matched.
   Writer writer(dds_entity_t reader, dds_instance_handle_t publication);
@@ -36,7 +34,6 @@ class SenderOf {
   }
 
  private:
-  std::string run_;
   std::unordered_map<dds_instance_handle_t, Writer> known_;
 };
 

@@ -7,8 +7,10 @@
 # joins and stats only in its own partition ("from.k" of any run,
 # core/run_partition.h), which the receivers hold against the robot a
 # sample claims: a stolen robot certificate speaks for that robot only.
-# Robots without --id (compose replicas) claim an id and present its
-# certificate (util/id_claim.h). Gossip may go to any robot's partition.
+# Robot k's gossip goes to any robot's or group's partition, but only to
+# its own sender's partition there ("<...>.from.k"), which the radios hold
+# against the sender a message names. Robots without --id (compose
+# replicas) claim an id and present its certificate (util/id_claim.h).
 # Every authenticated participant may read every topic (each process
 # creates all the swarm's topics, and Cyclone allows creating only topics
 # granted). Needs openssl (Debian's).
@@ -96,9 +98,10 @@ XML
   grant monitor "$(rule "$domain" "" "")"
   grant inspect "$(rule "$domain" "" "")" "$(rule "$radio" "" "")"
   for i in $(seq 0 $((robots - 1))); do
-    # Robot i's partition with a run ("<run>.from.i") and without one.
+    # Robot i's partition with a run ("<run>.from.i") and without one; its
+    # gossip's within each group's ("group.g.from.i").
     grant "robot-$i" "$(rule "$domain" "swarm_motor swarm_report swarm_join swarm_robot_stats" "from.$i *.from.$i")" \
-      "$(rule "$radio" "swarm_gossip" '*')"
+      "$(rule "$radio" "swarm_gossip" "*.from.$i")"
   done
   echo '  </permissions>'
   echo '</dds>'

@@ -10,10 +10,11 @@ TEST(GossipAddressingTest, PartitionsOfTheFirstReceivers) {
   using V = std::vector<std::string>;
   EXPECT_EQ(gossip_partitions(0, 0), (V{"robot.*", "group.*"}));
   EXPECT_EQ(gossip_partitions(0, 7), (V{"robot.*", "group.*"}));
-  EXPECT_EQ(gossip_partitions(3, 0), (V{"robot.0", "robot.1", "robot.2"}));
-  EXPECT_EQ(gossip_partitions(4, 3),
-            (V{"robot.0", "robot.1", "robot.2", "robot.3", "group.0", "group.1", "group.2"}));
-  EXPECT_EQ(gossip_partitions(2, 3), (V{"robot.0", "robot.1", "group.0", "group.1"}));
+  // Every sender's partition within each receiver's and group's.
+  EXPECT_EQ(gossip_partitions(3, 0), (V{"robot.0.from.*", "robot.1.from.*", "robot.2.from.*"}));
+  EXPECT_EQ(gossip_partitions(4, 3), (V{"robot.0.from.*", "robot.1.from.*", "robot.2.from.*", "robot.3.from.*",
+                                        "group.0.from.*", "group.1.from.*", "group.2.from.*"}));
+  EXPECT_EQ(gossip_partitions(2, 3), (V{"robot.0.from.*", "robot.1.from.*", "group.0.from.*", "group.1.from.*"}));
 }
 
 TEST(GossipAddressingTest, ParsesItsThreeNamesOnly) {

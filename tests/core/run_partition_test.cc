@@ -47,20 +47,28 @@ TEST(RunPartitionTest, ARobotSpeaksInAPartitionThatNamesIt) {
   EXPECT_EQ(replay_speaker_partition("r7"), "r7.from.replay");
   EXPECT_EQ(speakers_partitions(""), V{"from.*"});
   EXPECT_EQ(speakers_partitions("r7"), V{"r7.from.*"});
-  EXPECT_EQ(robot_named("r7", V{"r7.from.3"}), 3u);
-  EXPECT_EQ(robot_named("", V{"from.1023"}), 1023u);
-  EXPECT_EQ(robot_named("r7", V{"r7", "r7.from.12"}), 12u);
-  EXPECT_EQ(robot_named("r7", V{"r7.from.3", "r7.from.3"}), 3u);
-  // Names no robot: no partition, another run's, no run's, a free id's, a
-  // replay's.
-  for (const V& none : {V{}, V{""}, V{"r7"}, V{"r8.from.3"}, V{"from.3"}, V{"r7.from.any"}, V{"r7.from.replay"}}) {
-    EXPECT_EQ(robot_named("r7", none), kNamesNoRobot) << (none.empty() ? "(none)" : none[0]);
+  EXPECT_EQ(robot_named(V{"r7.from.3"}), 3u);
+  EXPECT_EQ(robot_named(V{"from.1023"}), 1023u);
+  EXPECT_EQ(robot_named(V{"r7", "r7.from.12"}), 12u);
+  EXPECT_EQ(robot_named(V{"r7.from.3", "r7.from.3"}), 3u);
+  // Gossip: the sender's partition within the group's.
+  EXPECT_EQ(from_robot("r7.group.2", 5), "r7.group.2.from.5");
+  EXPECT_EQ(from_any_robot("r7.group.2"), "r7.group.2.from.*");
+  EXPECT_EQ(robot_named(V{"r7.group.2.from.5"}), 5u);
+  EXPECT_EQ(robot_named(V{"robot.3.from.0"}), 0u);
+  // The last "from." is the robot whose grant ("*.from.1") allowed it.
+  EXPECT_EQ(robot_named(V{"r7.from.2.from.1"}), 1u);
+  // Names no robot: no partition, the default, the body's, a free id's, a
+  // replay's, a word that only ends in "from".
+  for (const V& none : {V{}, V{""}, V{"r7"}, V{"r7.from.any"}, V{"r7.from.replay"}, V{"robot.replay"},
+                        V{"r7.xfrom.3"}}) {
+    EXPECT_EQ(robot_named(none), kNamesNoRobot) << (none.empty() ? "(none)" : none[0]);
   }
-  // Unclear, so believed for no robot: two robots, or a speaker's partition
-  // that is no robot's (a grant of "*.from.1" allows "r7.from.2.from.1").
-  for (const V& unclear : {V{"r7.from.3", "r7.from.4"}, V{"r7.from.2.from.1"}, V{"r7.from.*"}, V{"r7.from."},
-                           V{"r7.from.03"}, V{"r7.from.3x"}, V{"r7.from.1234567890"}, V{"r7.from.3", "r7.from.x"}}) {
-    EXPECT_EQ(robot_named("r7", unclear), kNamesUnclear) << unclear[0];
+  // Unclear, so believed for no robot: two robots, or a "from." followed by
+  // no plain number.
+  for (const V& unclear : {V{"r7.from.3", "r7.from.4"}, V{"r7.from.*"}, V{"r7.from."}, V{"r7.from.03"},
+                           V{"r7.from.3x"}, V{"r7.from.1234567890"}, V{"r7.from.3", "r7.from.x"}}) {
+    EXPECT_EQ(robot_named(unclear), kNamesUnclear) << unclear[0];
   }
   EXPECT_TRUE(may_speak_for(3, 3));
   EXPECT_TRUE(may_speak_for(kNamesNoRobot, 3));

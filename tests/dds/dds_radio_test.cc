@@ -84,6 +84,29 @@ INSTANTIATE_TEST_SUITE_P(Writers, AddressingTest,
                                            std::pair{GossipWriters::kGroups, 178u}),
                          [](const auto& info) { return std::string(to_string(info.param.first)); });
 
+// Each sender writes in a partition of its own (under DDS Security all its
+// certificate may write in): a message that robot 1's radio sends as robot
+// 2 is dropped and counted, robot 1's own passes.
+TEST(DdsRadioTest, ARadioSendsAsItsOwnRobotOnly) {
+  RadioDef d = def_for(169);
+  d.peers = {0, 1};
+  DdsRadio r0(0, d), r1(1, d);
+  for (DdsRadio* r : {&r0, &r1}) ASSERT_TRUE(eventually([] { std::this_thread::yield(); }, [&] { return r->ready(); }));
+  std::vector<GossipMessage> got;
+  uint64_t id = 0;
+  ASSERT_TRUE(eventually(
+      [&] {
+        r1.send(message(2, 0, ++id), 5);
+        r1.send(message(1, 0, ++id), 5);
+        r0.receive(0, 6, got);
+        std::this_thread::yield();
+      },
+      [&] { return !got.empty(); }));
+  for (const auto& m : got) EXPECT_EQ(m.sender, 1u);
+  EXPECT_GE(r0.counters().dropped_sender, 1u);
+  EXPECT_NE(to_string(r0.counters()).find(" as another robot"), std::string::npos);
+}
+
 // kCache keeps at most max_writers, the least recently used going first.
 TEST(DdsRadioTest, CacheWritersStayWithinTheirBound) {
   RadioDef d = def_for(158, GossipWriters::kCache);
