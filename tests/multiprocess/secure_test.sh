@@ -6,7 +6,8 @@
 # certificate the same forged frames do arrive (and are dropped as from
 # the far future): the refusals are the security's doing. A stolen robot
 # certificate speaks for its robot only: robot 1's may not write in robot
-# 2's partition, and its reports and joins for robot 2 are dropped and said.
+# 2's partition (reports, gossip), and its reports and joins for robot 2
+# from its own are dropped and said.
 source "$(dirname "$0")/lib.sh" "$@"
 bash "$SRC/launch/make_security.sh" "$WORK/sec" 3 "$DOMAIN" 2>/dev/null || fail "make_security.sh failed"
 bash "$SRC/launch/make_security.sh" "$WORK/other" 3 "$DOMAIN" 2>/dev/null || fail "make_security.sh (another CA) failed"
@@ -43,6 +44,8 @@ rogue frame 5000000 --secure "$WORK/sec" --identity world || fail "with the swar
 # is dropped by the world and the monitor, each saying why.
 rogue report +1 --secure "$WORK/sec" --identity robot-1 --as 2 --robot 2 && fail "robot 1's certificate wrote in robot 2's partition"
 tail -1 "$WORK/rogue.log" | grep -qi "security" || fail "the refused writer: $(tail -1 "$WORK/rogue.log")"
+rogue genome --secure "$WORK/sec" --identity robot-1 --robot 2 && fail "robot 1's certificate sent gossip as robot 2"
+tail -1 "$WORK/rogue.log" | grep -qi "security" || fail "the refused gossip writer: $(tail -1 "$WORK/rogue.log")"
 rogue fitness --secure "$WORK/sec" --identity robot-1 --as 1 --robot 2 || fail "robot 1's certificate in its own partition: $(tail -1 "$WORK/rogue.log")"
 rogue join --secure "$WORK/sec" --identity robot-1 --as 1 --robot 2 || fail "robot 1's join: $(tail -1 "$WORK/rogue.log")"
 for _ in $(seq 100); do grep -q "a join for robot 2 from a writer in robot 1's partition" "$WORK/world.err" && break; sleep 0.1; done
