@@ -9,6 +9,7 @@
 #include "dds/dds_bus.h"
 #include "dds/dds_radio.h"
 #include "dds/dds_topics.h"
+#include "dds/sender_of.h"
 #include "util/wall_clock.h"
 
 namespace swarm::dds {
@@ -44,6 +45,7 @@ struct DdsInspector::Impl {
   };
   Side body, radio;
   bool keep_cdr = false;
+  SenderOf sender_of;  // the robot each writer's partition names
   // What discovery has told so far, by GUID (built-in samples are taken).
   std::map<std::string, ParticipantInfo> participants_seen;
   std::map<std::string, EndpointInfo> endpoints_seen;
@@ -141,6 +143,17 @@ bool DdsInspector::listen(const std::string& topic, bool on) {
 DdsInspector::~DdsInspector() = default;
 
 namespace {
+
+// The robot a sample of a robot's topic speaks for (a gossip's sender);
+// kNamesNoRobot for the others, and for a join asking any free id.
+uint32_t speaker_of(const Decoded& d) {
+  if (const auto* m = std::get_if<MotorCommand>(&d)) return m->robot_id;
+  if (const auto* r = std::get_if<EvaluationReport>(&d)) return r->robot_id;
+  if (const auto* j = std::get_if<JoinSample>(&d)) return j->robot_id == kAnyRobotId ? kNamesNoRobot : j->robot_id;
+  if (const auto* st = std::get_if<RobotStats>(&d)) return st->robot_id;
+  if (const auto* g = std::get_if<GossipSample>(&d)) return g->msg.sender;
+  return kNamesNoRobot;
+}
 
 // Takes every sample of a built-in topic reader: a live one is handed to
 // `alive`, the key of one whose instance is gone (the participant or
@@ -271,6 +284,18 @@ int DdsInspector::poll(int64_t timeout_ns, const std::function<void(const Inspec
             ddsi_serdata_to_ser(sds[i], 0, s.bytes, s.cdr.data());
           }
           decode_sample(*r.def, sds[i], &s);
+          // A robot speaks in a partition that names it: what a writer
+          // says for another robot is flagged, as the receivers drop it.
+          if (const uint32_t k = speaker_of(s.message); s.why.empty() && k != kNamesNoRobot &&
+                                                         (r.def->spoken || r.def->radio)) {
+            const uint32_t named = m.sender_of.writer(r.reader.get(), s.writer).robot;
+            if (!may_speak_for(named, k)) {
+              s.why = "for robot " + std::to_string(k) + " from a writer in " +
+                      (named == kNamesUnclear ? std::string("a partition of no one robot")
+                                              : "robot " + std::to_string(named) + "'s partition");
+              s.message = std::monostate{};
+            }
+          }
           f(s);
           ++total;
         }

@@ -146,6 +146,34 @@ TEST(DdsInspectTest, AReplayedSampleDecodesToWhatWasRecorded) {
   EXPECT_EQ(replay.write("swarm_status", "nonsense", DDS_SECS(5)), "a swarm_status sample that does not deserialize");
 }
 
+// What a robot's writer says for another robot is flagged with the reason
+// the world and the monitor drop it for; its own passes.
+TEST(DdsInspectTest, ASampleForAnotherRobotThanItsWritersPartitionIsFlagged) {
+  DdsInspector viewer(inspect_def(171, {"swarm_report"}));
+  BusDef one = world_def(171);
+  one.robot_id = 1;
+  DdsBus robot(Role::kRobot, one);
+  EvaluationReport mine, theirs;
+  mine.robot_id = 1;
+  mine.tick = 7;
+  mine.tau = 64;
+  theirs = mine;
+  theirs.robot_id = 2;
+  std::vector<std::string> flagged;
+  bool own = false;
+  ASSERT_TRUE(eventually(
+      [&] {
+        robot.publish(theirs);
+        robot.publish(mine);
+        viewer.poll(DDS_MSECS(50), [&](const InspectedSample& s) {
+          if (!s.why.empty()) flagged.push_back(s.why);
+          if (auto* r = std::get_if<EvaluationReport>(&s.message)) own = own || r->robot_id == 1;
+        });
+      },
+      [&] { return own && !flagged.empty(); }));
+  for (const auto& why : flagged) EXPECT_EQ(why, "for robot 2 from a writer in robot 1's partition");
+}
+
 // The replayer learns each topic's type by writing a zero sample to a
 // reader of its own. A watcher of every run (no --run: every partition)
 // must never see it: a zero report reads as one "with tau 0". The watcher
