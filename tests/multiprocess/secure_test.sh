@@ -48,9 +48,14 @@ rogue genome --secure "$WORK/sec" --identity robot-1 --robot 2 && fail "robot 1'
 tail -1 "$WORK/rogue.log" | grep -qi "security" || fail "the refused gossip writer: $(tail -1 "$WORK/rogue.log")"
 rogue fitness --secure "$WORK/sec" --identity robot-1 --as 1 --robot 2 || fail "robot 1's certificate in its own partition: $(tail -1 "$WORK/rogue.log")"
 rogue join --secure "$WORK/sec" --identity robot-1 --as 1 --robot 2 || fail "robot 1's join: $(tail -1 "$WORK/rogue.log")"
-for _ in $(seq 100); do grep -q "a join for robot 2 from a writer in robot 1's partition" "$WORK/world.err" && break; sleep 0.1; done
+rogue motor --secure "$WORK/sec" --identity robot-1 --as 1 --robot 2 || fail "robot 1's motors: $(tail -1 "$WORK/rogue.log")"
+# Nor may a robot's certificate write what only the world writes.
+rogue finished 1 --secure "$WORK/sec" --identity robot-1 && fail "robot 1's certificate wrote the run's end"
+tail -1 "$WORK/rogue.log" | grep -qi "security" || fail "the refused status writer: $(tail -1 "$WORK/rogue.log")"
+for _ in $(seq 100); do grep -q "a motor for robot 2 from a writer in robot 1's partition" "$WORK/world.err" && break; sleep 0.1; done
 grep -q "a report for robot 2 from a writer in robot 1's partition" "$WORK/monitor.err" || fail "the monitor did not say: $(grep dropped "$WORK/monitor.err")"
 grep -q "a join for robot 2 from a writer in robot 1's partition" "$WORK/world.err" || fail "the world did not say: $(grep dropped "$WORK/world.err")"
+grep -q "a motor for robot 2 from a writer in robot 1's partition" "$WORK/world.err" || fail "the world did not say: $(grep dropped "$WORK/world.err")"
 kill -TERM "$WORLD"
 wait_pid "$WORLD" 30; [ $? = 130 ] || fail "the stopped world did not exit 130"
 wait_pid "$MON" 30 || fail "monitor exited $?"
