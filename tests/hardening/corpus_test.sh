@@ -4,8 +4,9 @@
 # naming what is wrong, within a bound: no crash, no hang, no silent
 # acceptance, no vague error. Rogue DDS samples and kills of each process
 # have their multi-process tests (tests/multiprocess/rogue_test.sh,
-# world_killed_test.sh, monitor_restart_test.sh, kill_restart_test.sh,
-# crash_restart_test.sh); this corpus counts them too, by name.
+# secure_test.sh, world_killed_test.sh, monitor_restart_test.sh,
+# kill_restart_test.sh, crash_restart_test.sh); this corpus counts them
+# too, by name.
 # Usage: corpus_test.sh BIN SRC
 set -u
 BIN="$1/bin"; SRC="$2"
@@ -192,7 +193,10 @@ spoil vtext; rm -f "$W/vtext/view.pb.zst"; echo "robots: 5" >"$W/vtext/view.pb";
 # --- hostile traffic and kills: counted by their own tests (see above).
 multiprocess=(rogue:frame-ahead rogue:frame-near-2^64 rogue:finished-ahead rogue:report-past-run
   rogue:report-ahead rogue:report-fitness rogue:genome-fitness kill:world kill:monitor kill:robot
-  kill:2-of-8-robots stop:robot stop:world kill:monitor-3-times stop:4-ways two-runs-one-domain)
+  kill:2-of-8-robots stop:robot stop:world kill:monitor-3-times stop:4-ways two-runs-one-domain
+  secure:no-certificate secure:another-ca secure:robot-cert-in-another-partition
+  secure:robot-cert-report-for-another secure:robot-cert-join-for-another
+  secure:robot-cert-motor-for-another secure:robot-cert-gossip-as-another secure:robot-cert-finished)
 
 echo "corpus: $n inputs here and ${#multiprocess[@]} in the multi-process tests; $crashes crashes, $hangs hangs, $silent accepted, $wrong with another exit status, $vague vague"
 [ $((crashes + hangs + silent + wrong + vague)) -eq 0 ]
