@@ -5,7 +5,7 @@
 # gossip delivered; `down` leaves nothing of the project behind (the trap
 # in lib.sh checks, also when the test fails). With a third argument
 # `secure`, the same run under DDS Security (SWARM_SECURITY): every
-# container presents its certificate.
+# container presents its certificate, each robot replica its own.
 source "$(dirname "$0")/lib.sh" "$@"
 secure="${3:-}"
 build_image
@@ -41,7 +41,8 @@ grep -q "world_server: 20000 ticks" "$WORK/up.log" || fail "no end line of the w
 # compose.sh drew the run a name of its own, and the world is in it.
 run=$(sed -n 's/^compose: run \(run-[0-9a-f]*\)$/\1/p' "$WORK/up.log" | head -1)
 [ -n "$run" ] || fail "compose.sh named no run"
-grep -q "world_server: domain $DOMAIN, run $run" "$WORK/up.log" || fail "the world is not in run $run"
+grep -q "world_server: domain $DOMAIN, run $run" "$WORK/out/world_server.log" ||
+  fail "the world is not in run $run: $(grep -m1 "world_server: domain" "$WORK/out/world_server.log")"
 sum="$WORK/out/summary.json"
 ts="$WORK/out/timeseries.csv"
 [ -f "$sum" ] && [ -f "$ts" ] || fail "no summary.json or timeseries.csv in the run folder: $(ls "$WORK/out")"
@@ -58,5 +59,8 @@ fill=$(tail -1 "$ts" | cut -d, -f"$(col "$ts" mean_cache_fill)")
 [ "$(ls "$WORK/out/robots" | grep -c '^robot-[0-4]\.log$')" = 5 ] || fail "robot logs: $(ls "$WORK/out/robots")"
 if [ "$secure" = secure ]; then
   [ "$(grep -c "DDS Security on, presenting" "$WORK/up.log")" -ge 7 ] || fail "not every container said it runs secure"
+  # Each replica claimed an id of its own and presents that robot's certificate.
+  [ "$(grep -o "presenting robot-[0-4] " "$WORK/up.log" | sort -u | wc -l)" = 5 ] ||
+    fail "the replicas' certificates: $(grep -o "presenting robot[^ ]*" "$WORK/up.log" | sort | uniq -c)"
 fi
 echo "ok: 5 robots present, $received gossip messages received, caches full${secure:+ (DDS Security)}"
