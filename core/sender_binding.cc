@@ -50,4 +50,17 @@ SenderId JoinAskers::sender(uint64_t nonce) const {
   return it == by_nonce_.end() ? SenderId{} : it->second.sender;
 }
 
+bool IncarnationOwners::check(uint32_t sender, uint32_t incarnation, SenderId s) {
+  if (!s.known() || sender >= robots_) return true;
+  const auto [it, fresh] = owners_.try_emplace(sender, Owner{incarnation, s});
+  Owner& o = it->second;
+  if (fresh || o.process == s) {
+    o.incarnation = incarnation;
+    return true;
+  }
+  if (o.incarnation == incarnation) return false;
+  o = Owner{incarnation, s};  // a new incarnation: a restarted robot
+  return true;
+}
+
 }  // namespace swarm

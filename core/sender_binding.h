@@ -79,4 +79,30 @@ class JoinAskers {
   std::deque<uint64_t> order_;
 };
 
+// Whose each radio incarnation is (issue 33): a sender numbers its gossip
+// within an incarnation (core/link_stats.h), and a message of robot k's
+// current incarnation from another process is refused (a stranger that
+// sniffed it could otherwise number ahead of the honest robot, or replay
+// its messages into the loss counts). A new incarnation is a new process
+// (a restarted robot) and is taken, from whoever sends it, and so is the
+// old one's again: without DDS Security nothing tells a restart from a
+// stranger, and refusing the old numbers would hand a living robot's
+// gossip to the first stranger with numbers of its own. At most one entry
+// per robot id below `robots`.
+class IncarnationOwners {
+ public:
+  explicit IncarnationOwners(uint32_t robots) : robots_(robots) {}
+  // May `s` send robot `sender`'s messages of `incarnation`? A sender not
+  // known ({0, 0}) or out of range changes nothing and is let through.
+  bool check(uint32_t sender, uint32_t incarnation, SenderId s);
+
+ private:
+  struct Owner {
+    uint32_t incarnation = 0;
+    SenderId process;
+  };
+  uint32_t robots_;
+  std::unordered_map<uint32_t, Owner> owners_;
+};
+
 }  // namespace swarm

@@ -39,7 +39,8 @@ std::string to_string(const RadioCounters& c) {
   return std::to_string(c.sent) + " sent, " + std::to_string(c.received) + " received; dropped " +
          std::to_string(c.dropped_queue) + " queue full, " + std::to_string(c.dropped_decode) +
          " undecodable, " + std::to_string(c.dropped_foreign) + " foreign, " +
-         std::to_string(c.dropped_sender) + " as another robot; " +
+         std::to_string(c.dropped_sender) + " as another robot, " + std::to_string(c.dropped_incarnation) +
+         " of another's incarnation; " +
          std::to_string(c.writers_made) + " writers made, " + std::to_string(c.writers_evicted) +
          " evicted";
 }
@@ -60,7 +61,7 @@ bool gossip_destination(const ddsi_serdata* sd, uint32_t* out) {
 }
 
 DdsRadio::DdsRadio(uint32_t self, const RadioDef& def)
-    : self_(self), def_(def), incarnation_(std::random_device{}()) {
+    : self_(self), def_(def), owners_(def.limits.robots), incarnation_(std::random_device{}()) {
   if (def_.writers == GossipWriters::kGroups && def_.groups == 0) def_.groups = 1;
   NetworkDef net = radio_network(def.net);
   // With multicast, a writer with more than one reader sends once to the
@@ -264,7 +265,8 @@ void DdsRadio::decode(const ddsi_serdata* sd, dds_entity_t reader, dds_instance_
   std::string why = "it does not deserialize";
   std::lock_guard<std::mutex> rl(recv_mu_);
   if (ddsi_serdata_to_sample(sd, &recv_wire_, nullptr, nullptr)) why = from_wire(recv_wire_, def_.limits, &m);
-  const uint32_t named = why.empty() ? sender_of_.writer(reader, writer).robot : kNamesNoRobot;
+  const Writer from = why.empty() ? sender_of_.writer(reader, writer) : Writer{};
+  const uint32_t named = from.robot;
   const int64_t now = util::wall_ns();
   std::lock_guard<std::mutex> lock(mu_);
   if (!why.empty()) {
@@ -280,6 +282,13 @@ void DdsRadio::decode(const ddsi_serdata* sd, dds_entity_t reader, dds_instance_
       spdlog::warn("gossip sample #{} dropped: sent as robot {} from a writer in {}", counters_.dropped_sender,
                    m.sender, named == kNamesUnclear ? std::string("a partition of no one robot")
                                                     : "robot " + std::to_string(named) + "'s partition");
+    }
+    return;
+  }
+  if (!owners_.check(m.sender, recv_wire_.incarnation, from.process)) {
+    if (++counters_.dropped_incarnation == 1 || counters_.dropped_incarnation % 1000 == 0) {
+      spdlog::warn("gossip sample #{} dropped: robot {}'s incarnation {} from another process than the one "
+                   "that numbers it", counters_.dropped_incarnation, m.sender, recv_wire_.incarnation);
     }
     return;
   }

@@ -70,14 +70,19 @@ struct RadioCounters {
   // Sent as another robot than the writer's partition names (issue 33:
   // under DDS Security robot k's certificate writes gossip only as k).
   uint64_t dropped_sender = 0;
+  // Of a robot's current incarnation, from another process than the one
+  // that numbers it (core/sender_binding.h, IncarnationOwners).
+  uint64_t dropped_incarnation = 0;
   uint64_t writers_made = 0;     // gossip writers created (kCache: each one discovered by all)
   uint64_t writers_evicted = 0;  // deleted to stay within max_writers
 
-  uint64_t dropped() const { return dropped_queue + dropped_decode + dropped_foreign + dropped_sender; }
+  uint64_t dropped() const {
+    return dropped_queue + dropped_decode + dropped_foreign + dropped_sender + dropped_incarnation;
+  }
 };
 // "N sent, N received; dropped N queue full, N undecodable, N foreign, N
-// as another robot; N writers made, N evicted": a robot's last log line
-// about its radio.
+// as another robot, N of another's incarnation; N writers made, N
+// evicted": a robot's last log line about its radio.
 std::string to_string(const RadioCounters& c);
 
 class DdsRadio : public CountingRadio {
@@ -151,6 +156,7 @@ class DdsRadio : public CountingRadio {
   std::mutex recv_mu_;
   swarm_dds_Gossip recv_wire_{};
   SenderOf sender_of_;  // the robot each writer's partition names (recv_mu_)
+  IncarnationOwners owners_;  // mu_
   WireGossip send_wire_;  // send()'s buffers, kept between messages (writers_mu_)
   RadioCounters counters_;
   LinkStats links_;

@@ -65,5 +65,25 @@ TEST(JoinAskersTest, AGrantThatOvertakesItsJoinBindsWhenTheJoinComes) {
   EXPECT_EQ(a.size(), 2u);  // an unknown sender is not kept
 }
 
+// A robot's current incarnation is its process's: another process that
+// copies it is refused; a new incarnation is a restarted robot, from
+// whichever process (and so are the old one's numbers again).
+TEST(IncarnationOwnersTest, AnIncarnationIsItsProcesssAndANewOneIsARestart) {
+  IncarnationOwners owners(3);
+  const SenderId a{1, 1}, b{2, 2}, unknown{};
+  EXPECT_TRUE(owners.check(1, 77, a));
+  EXPECT_TRUE(owners.check(1, 77, a));
+  EXPECT_FALSE(owners.check(1, 77, b));  // a copy of robot 1's incarnation
+  EXPECT_TRUE(owners.check(1, 77, a));   // the honest one stays
+  EXPECT_TRUE(owners.check(2, 77, b));   // another robot's, the same number
+  EXPECT_TRUE(owners.check(1, 78, b));   // robot 1 restarted in process b
+  EXPECT_FALSE(owners.check(1, 78, a));  // a copy of the new one
+  EXPECT_TRUE(owners.check(1, 77, a));   // a's numbers again: taken (see the header)
+  EXPECT_FALSE(owners.check(1, 77, b));
+  EXPECT_TRUE(owners.check(1, 78, unknown));  // a writer already gone: not judged
+  EXPECT_TRUE(owners.check(3, 78, b));        // out of range: the codec refuses it
+  EXPECT_TRUE(owners.check(3, 78, a));
+}
+
 }  // namespace
 }  // namespace swarm

@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <thread>
 
+#include "core/run_partition.h"
+#include "dds/wire_gossip.h"
 #include "dds_test_util.h"
+#include "swarm_dds.h"
 
 namespace swarm::dds {
 namespace {
@@ -105,6 +109,67 @@ TEST(DdsRadioTest, ARadioSendsAsItsOwnRobotOnly) {
   for (const auto& m : got) EXPECT_EQ(m.sender, 1u);
   EXPECT_GE(r0.counters().dropped_sender, 1u);
   EXPECT_NE(to_string(r0.counters()).find(" as another robot"), std::string::npos);
+}
+
+// Robot 1's current incarnation is its process's: the same numbers from
+// another process (a stranger that sniffed them, writing in robot 1's
+// partition as anyone may without DDS Security) are dropped and counted.
+// Raw writers, so that the test chooses the incarnation.
+TEST(DdsRadioTest, ARobotsIncarnationIsBelievedFromItsProcessOnly) {
+  RadioDef d = def_for(173);
+  d.peers = {0, 1};
+  DdsRadio r0(0, d);
+  const std::string partition = from_robot(d.partition(d.group_of(0)), 1);
+  struct Raw {
+    Entity participant, topic, publisher, writer;
+  };
+  auto raw = [&] {
+    Raw w;
+    w.participant = create_participant(173);
+    Qos tq;
+    tq.best_effort();
+    w.topic = create_topic(w.participant, &swarm_dds_Gossip_desc, "swarm_gossip", &tq);
+    Qos pq;
+    pq.partition(partition);
+    w.publisher = create_publisher(w.participant, &pq);
+    Qos wq;
+    wq.best_effort().keep_last(8);
+    w.writer = create_writer(w.publisher, w.topic, wq);
+    return w;
+  };
+  Raw honest = raw(), stranger = raw();
+  uint64_t seq = 0;
+  auto send = [&](Raw& w, uint32_t incarnation, uint64_t id) {
+    WireGossip wire;
+    to_wire(message(1, 0, id), &wire);
+    wire.msg.incarnation = incarnation;
+    wire.msg.seq = ++seq;
+    ASSERT_GE(dds_write(w.writer.get(), &wire.msg), 0);
+  };
+  std::vector<GossipMessage> got;
+  auto heard = [&](uint64_t id) {
+    return std::any_of(got.begin(), got.end(), [id](const GossipMessage& m) { return m.exchange_id == id; });
+  };
+  // The honest process first (local delivery: matched at once).
+  ASSERT_TRUE(eventually([&] { send(honest, 77, 1); r0.receive(0, 6, got); }, [&] { return heard(1); }));
+  send(stranger, 77, 2);
+  send(honest, 77, 3);
+  ASSERT_TRUE(eventually([&] { r0.receive(0, 6, got); }, [&] { return heard(3); }));
+  EXPECT_FALSE(heard(2));
+  EXPECT_EQ(r0.counters().dropped_incarnation, 1u);
+  // A new incarnation is a restarted robot, from whichever process: the
+  // stranger's own is taken (only DDS Security can refuse it), and so is
+  // the honest one's again; a copy of the current one still is not.
+  send(stranger, 78, 4);
+  ASSERT_TRUE(eventually([&] { r0.receive(0, 6, got); }, [&] { return heard(4); }));
+  send(honest, 77, 5);
+  send(stranger, 77, 6);
+  send(honest, 77, 7);
+  ASSERT_TRUE(eventually([&] { r0.receive(0, 6, got); }, [&] { return heard(7); }));
+  EXPECT_TRUE(heard(5));
+  EXPECT_FALSE(heard(6));
+  EXPECT_EQ(r0.counters().dropped_incarnation, 2u);
+  EXPECT_NE(to_string(r0.counters()).find("2 of another's incarnation"), std::string::npos);
 }
 
 // kCache keeps at most max_writers, the least recently used going first.
