@@ -140,8 +140,9 @@ TEST(DdsRadioTest, ARobotsIncarnationIsBelievedFromItsProcessOnly) {
   Raw honest = raw(), stranger = raw();
   uint64_t seq = 0;
   auto send = [&](Raw& w, uint32_t incarnation, uint64_t id) {
+    const GossipMessage msg = message(1, 0, id);  // the wire borrows its buffers
     WireGossip wire;
-    to_wire(message(1, 0, id), &wire);
+    to_wire(msg, &wire);
     wire.msg.incarnation = incarnation;
     wire.msg.seq = ++seq;
     ASSERT_GE(dds_write(w.writer.get(), &wire.msg), 0);
