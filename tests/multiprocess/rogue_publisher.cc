@@ -12,6 +12,7 @@
 //                     from this process (not the one that joined as it)
 //   join              joins asking for robot --robot (not ready), each with a
 //                     nonce of its own, as a stranger locking it out would
+//                     (once the world's and the monitor's readers know us)
 //   genome            gossip to every robot: a fresh item of robot --robot
 //                     whose genome has fitness 999,999 (under newscast's
 //                     old limit of 1e6)
@@ -209,7 +210,9 @@ int main(int argc, char** argv) {
       bus.wait_for_acks(DDS_SECS(10));  // bounded; the world has them then
     } else if (what == "join") {
       DdsBus bus(swarm::Role::kRobot, {body, net, n, false, "role=rogue", swarm::dds::kMaxPlantsEaten, speaker});
-      if (!await([&] { return bus.join_readers() >= 1; })) return 1;
+      // Both readers of joins, the world's and the monitor's: a join
+      // written before the world's reader knows us never reaches it.
+      if (!await([&] { return bus.join_readers() >= 2; })) return 1;
       for (uint64_t i = 0; i < count; ++i) {
         bus.publish_join(0xBAD0000 + i, static_cast<uint32_t>(robot), false);
         bus.wait_for_acks(DDS_SECS(10));  // keep-last 1: each is delivered before the next
