@@ -144,12 +144,7 @@ TEST(DdsBusTest, ARobotsPartitionLetsItSpeakForItselfOnly) {
   monitor.add(static_cast<ReportHandler*>(&mon));
   std::vector<uint32_t> asked;
   world.on_join = [&](uint64_t, uint32_t id, bool) { asked.push_back(id); };
-  EvaluationReport mine, theirs;
-  mine.robot_id = 1;
-  mine.tick = 7;
-  mine.tau = 64;
-  theirs = mine;
-  theirs.robot_id = 2;
+  const EvaluationReport mine = testing::report_of(1), theirs = testing::report_of(2);
   ASSERT_TRUE(eventually(
       [&] {
         robot.publish(theirs);

@@ -153,12 +153,7 @@ TEST(DdsInspectTest, ASampleForAnotherRobotThanItsWritersPartitionIsFlagged) {
   BusDef one = world_def(171);
   one.robot_id = 1;
   DdsBus robot(Role::kRobot, one);
-  EvaluationReport mine, theirs;
-  mine.robot_id = 1;
-  mine.tick = 7;
-  mine.tau = 64;
-  theirs = mine;
-  theirs.robot_id = 2;
+  const EvaluationReport mine = testing::report_of(1), theirs = testing::report_of(2);
   std::vector<std::string> flagged;
   bool own = false;
   ASSERT_TRUE(eventually(

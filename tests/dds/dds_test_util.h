@@ -2,6 +2,8 @@
 #include <chrono>
 #include <functional>
 
+#include "core/messages.h"
+
 namespace swarm::dds::testing {
 
 // Polls `step` until `done` holds or `seconds` pass; true if done. Each
@@ -15,6 +17,15 @@ inline bool eventually(const std::function<void()>& step, const std::function<bo
     step();
   }
   return true;
+}
+
+// A report of `robot`, honest in form (tick 7, tau 64).
+inline EvaluationReport report_of(uint32_t robot) {
+  EvaluationReport r;
+  r.robot_id = robot;
+  r.tick = 7;
+  r.tau = 64;
+  return r;
 }
 
 }  // namespace swarm::dds::testing
